@@ -1,0 +1,59 @@
+# PKG-EXADEM: LAMMPS (Debian's 7 Jan 2022 source) built with this package compiled in.
+cmake_minimum_required(VERSION 3.16)
+project(pkg-exadem CXX C)
+
+set(LAMMPS_ROOT "" CACHE PATH "LAMMPS source tree (the Debian source package, unpacked)")
+option(EXADEM_KOKKOS "Build LAMMPS's KOKKOS package and our /kk styles (external Kokkos)" ON)
+option(EXADEM_CUDA "Kokkos CUDA backend (reserved; needs a CUDA-enabled Kokkos)" OFF)
+option(EXADEM_TESTS "Build the GoogleTest unit tests" ON)
+
+if(NOT EXISTS "${LAMMPS_ROOT}/cmake/CMakeLists.txt")
+  message(FATAL_ERROR "LAMMPS_ROOT='${LAMMPS_ROOT}' is not a LAMMPS source tree; run scripts/setup.sh")
+endif()
+if(EXADEM_CUDA)
+  message(FATAL_ERROR "EXADEM_CUDA: the CUDA build is not available yet")
+endif()
+
+set(EXADEM_PKG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/PKG-EXADEM)
+
+# LAMMPS configuration: the packages we build on or compare against.
+set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)
+set(BUILD_MPI ON CACHE BOOL "")
+set(BUILD_OMP ON CACHE BOOL "")
+set(LAMMPS_EXCEPTIONS ON CACHE BOOL "" FORCE)
+foreach(pkg GRANULAR BODY OPENMP MPIIO PYTHON)
+  set(PKG_${pkg} ON CACHE BOOL "" FORCE)
+endforeach()
+set(PKG_KOKKOS ${EXADEM_KOKKOS} CACHE BOOL "" FORCE)
+if(EXADEM_KOKKOS)
+  set(EXTERNAL_KOKKOS ON CACHE BOOL "" FORCE)
+endif()
+
+# Our styles go into the global style lists before LAMMPS generates its style headers.
+list(APPEND CMAKE_MODULE_PATH ${LAMMPS_ROOT}/cmake/Modules)
+include(StyleHeaderUtils)
+RegisterStyles(${EXADEM_PKG_DIR})
+
+add_subdirectory(${LAMMPS_ROOT}/cmake lammps)
+
+file(GLOB EXADEM_SOURCES CONFIGURE_DEPENDS ${EXADEM_PKG_DIR}/[^.]*.cpp)
+target_sources(lammps PRIVATE ${EXADEM_SOURCES})
+target_include_directories(lammps PRIVATE ${EXADEM_PKG_DIR})
+
+# List EXADEM among the installed packages (lmp -h, lammps().installed_packages).
+set(pkgs_header ${CMAKE_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
+file(READ ${pkgs_header} pkgs_text)
+if(NOT pkgs_text MATCHES "\"EXADEM\"")
+  string(REPLACE "  NULL\n" "  \"EXADEM\",\n  NULL\n" pkgs_text "${pkgs_text}")
+  file(WRITE ${pkgs_header} "${pkgs_text}")
+endif()
+
+# lmp next to liblammps at the top of the build tree.
+set_target_properties(lmp lammps PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(EXADEM_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

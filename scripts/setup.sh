@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# Set up PKG-EXADEM on a Debian bookworm machine: system packages, the LAMMPS and
+# Kokkos sources (from Debian source packages, cached), and a ninja+ccache build
+# of LAMMPS with the package compiled in. Idempotent: a second run takes seconds.
+#
+# Environment:
+#   EXADEM_CACHE   download + ccache cache      (default: ~/.cache/pkg-exadem)
+#   EXADEM_BUILD   build directory              (default: <repo>/build)
+#   EXADEM_KOKKOS  build the KOKKOS package     (default: on)
+#   EXADEM_JOBS    parallel build jobs          (default: nproc)
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cache=${EXADEM_CACHE:-$HOME/.cache/pkg-exadem}
+build=${EXADEM_BUILD:-$repo/build}
+kokkos=${EXADEM_KOKKOS:-on}
+jobs=${EXADEM_JOBS:-$(nproc)}
+PY=/usr/bin/python3            # the project's interpreter (Debian's, with its modules)
+
+LAMMPS_DEB_VERSION=20220106.git7586adbb6a+ds1-2
+TRILINOS_DEB_VERSION=13.2.0-4
+
+step() { printf '\n== [setup] %s\n' "$*"; }
+mkdir -p "$cache"
+
+# --- 1. system packages --------------------------------------------------
+pkgs=(build-essential cmake ninja-build ccache dpkg-dev xz-utils
+      libopenmpi-dev openmpi-bin libeigen3-dev libccd-dev libgtest-dev
+      python3-dev python3-pytest python3-numpy python3-matplotlib lammps)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  step "installing Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}"
+else
+  step "Debian packages present"
+fi
+
+# --- 2. source packages, through a private apt configuration --------------
+# One deb-src line with the system's mirror and keyring; the system's own
+# sources and lists are never touched.
+apt_src() {
+  local aptdir=$cache/apt
+  mkdir -p "$aptdir/lists/partial"
+  if [ ! -f "$aptdir/sources.list" ]; then
+    local uri keyring
+    uri=$(awk '/^URIs:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
+    keyring=$(awk '/^Signed-By:/{print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
+    uri=${uri:-http://deb.debian.org/debian}
+    keyring=${keyring:-/usr/share/keyrings/debian-archive-keyring.gpg}
+    echo "deb-src [signed-by=$keyring] $uri bookworm main" > "$aptdir/sources.list"
+  fi
+  local opts=(-o "Dir::Etc::SourceList=$aptdir/sources.list" -o Dir::Etc::SourceParts=/nonexistent
+              -o "Dir::State::Lists=$aptdir/lists")
+  if [ ! -f "$aptdir/updated" ]; then
+    apt-get "${opts[@]}" update -qq && touch "$aptdir/updated"
+  fi
+  (cd "$cache/src" && apt-get "${opts[@]}" source "$@")
+}
+mkdir -p "$cache/src"
+
+lammps_src=$cache/src/lammps-${LAMMPS_DEB_VERSION%-*}
+lammps_src=${lammps_src/+ds1/}
+if [ ! -f "$cache/src/lammps.ok" ]; then
+  step "fetching the LAMMPS source package ($LAMMPS_DEB_VERSION)"
+  apt_src "lammps=$LAMMPS_DEB_VERSION"
+  touch "$cache/src/lammps.ok"
+fi
+lammps_src=$(ls -d "$cache"/src/lammps-*/ | head -n1); lammps_src=${lammps_src%/}
+echo "LAMMPS source: $lammps_src"
+
+kokkos_src=$cache/src/kokkos-3.4.01
+if [ "$kokkos" = on ] && [ ! -f "$kokkos_src/CMakeLists.txt" ]; then
+  step "fetching Kokkos 3.4.01 from the Trilinos source package ($TRILINOS_DEB_VERSION)"
+  if ! ls "$cache"/src/trilinos_*.orig.tar.* >/dev/null 2>&1; then
+    apt_src --download-only "trilinos=$TRILINOS_DEB_VERSION"
+  fi
+  tarball=$(ls "$cache"/src/trilinos_*.orig.tar.* | head -n1)
+  tmp=$(mktemp -d "$cache/src/kokkos.XXXX")
+  top=$(tar -tf "$tarball" | head -n1 | cut -d/ -f1 || true)
+  tar -xf "$tarball" -C "$tmp" "$top/packages/kokkos"
+  rm -rf "$kokkos_src"; mv "$tmp/$top/packages/kokkos" "$kokkos_src"; rm -rf "$tmp"
+fi
+
+# --- 3. Kokkos (OpenMP backend) -------------------------------------------
+export CCACHE_DIR=$cache/ccache
+ccache -M 5G >/dev/null
+kokkos_prefix=$cache/kokkos-openmp
+if [ "$kokkos" = on ] && [ ! -f "$kokkos_prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ]; then
+  step "building Kokkos 3.4.01 (OpenMP, Serial)"
+  cmake -S "$kokkos_src" -B "$cache/kokkos-build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_INSTALL_PREFIX="$kokkos_prefix" \
+    -DCMAKE_POSITION_INDEPENDENT_CODE=ON -DBUILD_SHARED_LIBS=ON \
+    -DKokkos_ENABLE_OPENMP=ON -DKokkos_ENABLE_SERIAL=ON -DKokkos_CXX_STANDARD=17 >/dev/null
+  cmake --build "$cache/kokkos-build" -j "$jobs"
+  cmake --install "$cache/kokkos-build" >/dev/null
+fi
+
+# --- 4. LAMMPS with PKG-EXADEM built in -----------------------------------
+step "building LAMMPS + PKG-EXADEM in $build"
+cfg=(-DLAMMPS_ROOT="$lammps_src" -DEXADEM_KOKKOS="$kokkos"
+     -DPython_EXECUTABLE="$PY" -DCMAKE_BUILD_TYPE=Release)
+[ "$kokkos" = on ] && cfg+=(-DKokkos_DIR="$kokkos_prefix/lib/cmake/Kokkos")
+if [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$repo" -B "$build" -G Ninja "${cfg[@]}"
+fi
+cmake --build "$build" -j "$jobs"
+
+# --- 5. the LAMMPS Python module, loading our library ---------------------
+site=$($PY -c 'import sys; print(f"/usr/local/lib/python3.{sys.version_info.minor}/dist-packages")')
+mkdir -p "$site"
+rm -rf "$site/lammps"
+cp -r "$lammps_src/python/lammps" "$site/lammps"
+ln -sf "$build/liblammps.so.0" "$site/lammps/liblammps.so"
+$PY - <<PYEOF
+from lammps import lammps
+lmp = lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])
+assert "EXADEM" in lmp.installed_packages, lmp.installed_packages
+print("[setup] python:", lmp.version(), "packages:", " ".join(lmp.installed_packages))
+lmp.close()
+PYEOF
+step "done: $build/lmp"

@@ -1,0 +1,105 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: the contact-law keywords
+------------------------------------------------------------------------- */
+
+#include "exadem_coeffs.h"
+
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace ExaDEM {
+
+static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion or rolling";
+
+static double value_of(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg)
+{
+  if (iarg + 1 >= narg)
+    lmp->error->all(FLERR, "{}: keyword '{}' expects a value", where, arg[iarg]);
+  return utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+}
+
+int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg,
+                          ContactSpec &spec)
+{
+  Error *error = lmp->error;
+  const std::string key = arg[iarg];
+  ContactParams &p = spec.params;
+
+  if (key == "kn") {
+    p.kn = value_of(lmp, where, narg, arg, iarg);
+    if (!(p.kn > 0.0)) error->all(FLERR, "{}: kn must be > 0, got {}", where, arg[iarg + 1]);
+    spec.has_kn = true;
+    return 2;
+  }
+  if (key == "kt") {
+    p.kt = value_of(lmp, where, narg, arg, iarg);
+    if (!(p.kt >= 0.0)) error->all(FLERR, "{}: kt must be >= 0, got {}", where, arg[iarg + 1]);
+    spec.has_kt = true;
+    return 2;
+  }
+  if (key == "mu") {
+    p.mu = value_of(lmp, where, narg, arg, iarg);
+    if (!(p.mu >= 0.0)) error->all(FLERR, "{}: mu must be >= 0, got {}", where, arg[iarg + 1]);
+    spec.has_mu = true;
+    return 2;
+  }
+  if (key == "damp" || key == "restitution" || key == "gamman") {
+    if (!spec.damping.empty())
+      error->all(FLERR, "{}: '{}' given after '{}': use one of damp, restitution or gamman", where,
+                 key, spec.damping);
+    const double value = value_of(lmp, where, narg, arg, iarg);
+    p.damp_ratio = p.gamman = 0.0;
+    if (key == "damp") {
+      if (!(value >= 0.0 && value <= 1.0))
+        error->all(FLERR, "{}: damp (damping ratio) must be in [0, 1], got {}", where, arg[iarg + 1]);
+      p.damp_ratio = value;
+    } else if (key == "restitution") {
+      if (!(value > 0.0 && value <= 1.0))
+        error->all(FLERR, "{}: restitution must be in (0, 1], got {}", where, arg[iarg + 1]);
+      p.damp_ratio = damping_ratio_from_restitution(value);
+    } else {
+      if (!(value >= 0.0)) error->all(FLERR, "{}: gamman must be >= 0, got {}", where, arg[iarg + 1]);
+      p.gamman = value;
+    }
+    spec.damping = key;
+    return 2;
+  }
+  if (key == "cohesion" || key == "rolling")
+    error->all(FLERR, "{}: keyword '{}' is not supported yet", where, key);
+  return 0;
+}
+
+ContactParams finish_contact_keywords(LAMMPS *lmp, const std::string &where, const ContactSpec &spec)
+{
+  const char *missing = nullptr;
+  if (!spec.has_kn)
+    missing = "kn";
+  else if (!spec.has_kt)
+    missing = "kt";
+  else if (!spec.has_mu)
+    missing = "mu";
+  else if (spec.damping.empty())
+    missing = "damp, restitution or gamman";
+  if (missing) lmp->error->all(FLERR, "{}: missing keyword {}", where, missing);
+  return spec.params;
+}
+
+ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int narg, char **arg)
+{
+  ContactSpec spec;
+  int iarg = 0;
+  while (iarg < narg) {
+    const int used = parse_contact_keyword(lmp, where, narg, arg, iarg, spec);
+    if (used == 0)
+      lmp->error->all(FLERR, "{}: unknown keyword '{}'; expected {}", where, arg[iarg], LAW_KEYWORDS);
+    iarg += used;
+  }
+  return finish_contact_keywords(lmp, where, spec);
+}
+
+}    // namespace ExaDEM

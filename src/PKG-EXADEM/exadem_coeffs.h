@@ -1,0 +1,45 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: the contact-law keywords, parsed once for every user.
+
+   kn K kt K mu M (damp Z | restitution E | gamman G) [cohesion FC DNCUT] [rolling KR MUR]
+
+   pair_coeff lines and wall fixes accept the same words with the same checks.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_COEFFS_H
+#define LMP_EXADEM_COEFFS_H
+
+#include "exadem_contact_law.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace ExaDEM {
+
+// Law keywords collected so far, with what was given.
+struct ContactSpec {
+  ContactParams params;
+  bool has_kn = false, has_kt = false, has_mu = false;
+  std::string damping;    // the damping keyword used, empty if none yet
+};
+
+// Parses the law keyword at arg[iarg] and its values into spec. Returns the number
+// of words consumed, or 0 when arg[iarg] is not a law keyword. 'where' names the
+// command in error messages.
+int parse_contact_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg, char **arg,
+                          int iarg, ContactSpec &spec);
+
+// Checks that the required keywords were all given and returns the parameters.
+ContactParams finish_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &where,
+                                      const ContactSpec &spec);
+
+// Parses a list made only of law keywords (a pair_coeff line past I J).
+ContactParams parse_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg,
+                                     char **arg);
+
+}    // namespace ExaDEM
+
+#endif

@@ -1,0 +1,186 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: the contact law, shared by every user of it.
+
+   Small stateless functions: parameters in a plain struct, inputs by value.
+   The sphere pair style, the walls, the polyhedron pair style and the Kokkos
+   variants all call these, so they evaluate the very same expressions.
+
+   Conventions for one contact between bodies i and j:
+     n     unit normal pointing from j to i
+     dn    overlap (> 0 in contact)
+     vrel  velocity of i's material point at the contact minus j's
+     force returned is the force on i; j receives its opposite.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_CONTACT_LAW_H
+#define LMP_EXADEM_CONTACT_LAW_H
+
+#include <cmath>
+
+#if defined(KOKKOS_INLINE_FUNCTION)
+#define EXADEM_INLINE KOKKOS_INLINE_FUNCTION
+#else
+#define EXADEM_INLINE inline
+#endif
+
+namespace ExaDEM {
+
+struct Vec3 {
+  double x, y, z;
+};
+
+EXADEM_INLINE Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+EXADEM_INLINE Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+EXADEM_INLINE Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
+EXADEM_INLINE Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+EXADEM_INLINE double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+EXADEM_INLINE Vec3 cross(Vec3 a, Vec3 b)
+{
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Coefficients of one type pair (or of a wall).
+struct ContactParams {
+  double kn = 0.0;          // normal spring stiffness
+  double kt = 0.0;          // tangential spring stiffness
+  double mu = 0.0;          // Coulomb friction coefficient
+  double damp_ratio = 0.0;  // normal damping as a fraction of critical: c = 2 Z sqrt(kn meff)
+  double gamman = 0.0;      // normal damping per unit mass: c = meff gamman
+};
+
+// Damping ratio of the linear spring-dashpot whose coefficient of restitution is e,
+// from e = exp(-pi Z / sqrt(1 - Z^2)) (damped oscillator, contact ends at zero overlap).
+EXADEM_INLINE double damping_ratio_from_restitution(double e)
+{
+  if (e >= 1.0) return 0.0;
+  const double l = std::log(e);
+  return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+
+EXADEM_INLINE double restitution_from_damping_ratio(double z)
+{
+  if (z >= 1.0) return 0.0;
+  return std::exp(-M_PI * z / std::sqrt(1.0 - z * z));
+}
+
+// Viscous normal damping coefficient c of the pair, force = -c vn.
+EXADEM_INLINE double damping_coefficient(const ContactParams &p, double meff)
+{
+  double c = meff * p.gamman;
+  if (p.damp_ratio > 0.0) c += 2.0 * p.damp_ratio * std::sqrt(p.kn * meff);
+  return c;
+}
+
+// Duration of a linear spring-dashpot collision: half a damped period, pi / omega_d.
+// Infinite at or beyond critical damping (the bodies never separate).
+EXADEM_INLINE double collision_time(const ContactParams &p, double meff)
+{
+  const double w0sq = p.kn / meff;
+  const double g = damping_coefficient(p, meff) / (2.0 * meff);
+  const double wdsq = w0sq - g * g;
+  if (wdsq <= 0.0) return INFINITY;
+  return M_PI / std::sqrt(wdsq);
+}
+
+// Normal force magnitude (positive: repulsive): Hooke spring plus viscous dashpot,
+// F = kn dn - c vn  (Cundall & Strack 1979). vn = dot(vrel, n) < 0 while approaching.
+EXADEM_INLINE double normal_force(const ContactParams &p, double dn, double vn, double meff)
+{
+  return p.kn * dn - damping_coefficient(p, meff) * vn;
+}
+
+// The same force as seen by a velocity-Verlet step of length dt. Such a step
+// hands the force routine velocities half a step behind the positions (vn_half)
+// and turns the force at t into a kick over the window [t - dt/2, t + dt/2]. Two
+// first-order errors of a plain evaluation are removed:
+//  - the dashpot uses the normal velocity at t, predicted from this contact's own
+//    force (implicit in the dashpot);
+//  - the dashpot jumps from zero when the contact starts, so at its first step
+//    (first_step) it is weighted by the time the contact spent in this window and
+//    in the previous one, which saw no contact: dt/2 + tau, tau = dn / |vn_half|
+//    being the time since the onset (the overlap grows linearly during a drift).
+//    The end of the contact is settled by separation_force() one step later.
+// The law is unchanged as dt -> 0; restitution and contact time converge at O(dt^2).
+EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double vn_half, double meff,
+                                     double dt, bool first_step)
+{
+  const double c = damping_coefficient(p, meff);
+  if (c == 0.0) return p.kn * dn;
+  const double h = 0.5 * dt / meff;
+  const double vn = (vn_half + h * p.kn * dn) / (1.0 + h * c);
+  double w = 1.0;
+  if (first_step && vn_half < 0.0) w = 0.5 + std::fmin(dn, -vn_half * dt) / (-vn_half * dt);
+  return p.kn * dn - w * c * vn;
+}
+
+// Dashpot impulse owed by a contact that ended during the last drift, applied as
+// a normal force (along n, on i) at the first step without overlap (dn <= 0 now).
+// The last contact step credited its whole window; the contact actually lasted
+// dt/2 + tau_off within that window and the present one, tau_off being the time
+// from that step to the separation, so the difference is settled here.
+EXADEM_INLINE double separation_force(const ContactParams &p, double dn, double vn_half, double meff,
+                                      double dt)
+{
+  const double c = damping_coefficient(p, meff);
+  if (c == 0.0 || vn_half <= 0.0) return 0.0;
+  const double dn_last = dn + vn_half * dt;    // overlap at the last contact step
+  if (dn_last <= 0.0) return 0.0;
+  const double tau_off = std::fmin(dn_last / vn_half, dt);
+  return -(tau_off / dt - 0.5) * c * vn_half;
+}
+
+// Tangential spring force with Coulomb cap (Cundall & Strack 1979).
+// ft is the spring force on i kept from the previous step: it is first brought
+// back onto the current tangent plane, then loaded by the tangential velocity
+// vt over dt, then capped at mu fn (gross sliding); a contact in tension (the
+// dashpot pulling at the end of an impact) transmits no friction. Returns the
+// new force; the caller stores it as the contact's history.
+EXADEM_INLINE Vec3 tangential_force(const ContactParams &p, Vec3 n, Vec3 vt, double fn,
+                                    double dt, Vec3 ft)
+{
+  ft = ft - dot(ft, n) * n;
+  ft = ft - (p.kt * dt) * vt;
+  const double cap = fn > 0.0 ? p.mu * fn : 0.0;
+  const double ftsq = dot(ft, ft);
+  if (ftsq > cap * cap) ft = (cap / std::sqrt(ftsq)) * ft;
+  return ft;
+}
+
+// Elastic energy stored in a contact: normal and tangential springs.
+EXADEM_INLINE double elastic_energy(const ContactParams &p, double dn, Vec3 ft)
+{
+  double e = 0.5 * p.kn * dn * dn;
+  if (p.kt > 0.0) e += 0.5 * dot(ft, ft) / p.kt;
+  return e;
+}
+
+// Relative velocity at the contact point of two spheres (or of any two bodies
+// given their contact-point lever arms): arm_i = contact - x_i, arm_j = contact - x_j.
+EXADEM_INLINE Vec3 contact_velocity(Vec3 vi, Vec3 wi, Vec3 arm_i, Vec3 vj, Vec3 wj, Vec3 arm_j)
+{
+  return (vi + cross(wi, arm_i)) - (vj + cross(wj, arm_j));
+}
+
+// One contact evaluated within a velocity-Verlet step of length dt (vrel half a
+// step behind the positions): total force on i and the new tangential history.
+struct ContactForce {
+  Vec3 force;    // on i (fn n + ft)
+  Vec3 ft;       // tangential spring force, to store as history
+  double fn;     // normal force magnitude
+};
+
+EXADEM_INLINE ContactForce contact_force(const ContactParams &p, Vec3 n, double dn, Vec3 vrel,
+                                         double meff, double dt, Vec3 ft_old, bool first_step)
+{
+  const double vn = dot(vrel, n);
+  const Vec3 vt = vrel - vn * n;
+  ContactForce c;
+  c.fn = normal_force_vv(p, dn, vn, meff, dt, first_step);
+  c.ft = tangential_force(p, n, vt, c.fn, dt, ft_old);
+  c.force = c.fn * n + c.ft;
+  return c;
+}
+
+}    // namespace ExaDEM
+
+#endif

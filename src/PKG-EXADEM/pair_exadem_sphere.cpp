@@ -1,0 +1,436 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/sphere
+------------------------------------------------------------------------- */
+
+#include "pair_exadem_sphere.h"
+
+#include "exadem_coeffs.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using ExaDEM::ContactParams;
+using ExaDEM::Vec3;
+
+static constexpr int HISTORY_SIZE = 3;    // tangential spring force on i
+
+// Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
+static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
+{
+  if (frozen_i) return mj;
+  if (frozen_j) return mi;
+  return mi * mj / (mi + mj);
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  restartinfo = 1;
+  // Keep the contact flag of every neighbor pair across rebuilds, not only of pairs
+  // overlapping at the rebuild: a contact that just ended still owes its dashpot
+  // settlement (separation_force) at the next step.
+  beyond_contact = 1;
+  ntypes_alloc = 0;
+  dt = 0.0;
+  freeze_group_bit = 0;
+  fix_history = nullptr;
+
+  // The history fix replaces this placeholder at the first init, keeping its
+  // place in the fix list (a fix defined later must see the history updated).
+  history_id = "EXADEM_SPHERE_HISTORY" + std::to_string(instance_me);
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairExaDEMSphere::~PairExaDEMSphere()
+{
+  if (copymode) return;
+  if (!fix_history)
+    modify->delete_fix(history_id + "_DUMMY");
+  else
+    modify->delete_fix(history_id);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // The setup force evaluation must not advance the tangential springs.
+  const bool update_history = !update->setupflag;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int stride = ntypes_alloc + 1;
+  const ContactParams *coeff_table = coeffs.data();
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    const Vec3 vi = {v[i][0], v[i][1], v[i][2]};
+    const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
+    const double radi = radius[i];
+    const double mi = rmass[i];
+    const bool frozen_i = mask[i] & freeze_group_bit;
+    const ContactParams *prow = coeff_table + type[i] * stride;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = firsttouch[i];
+    double *history = firsthistory[i];
+
+    Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const Vec3 del = xi - Vec3{x[j][0], x[j][1], x[j][2]};
+      const double rsq = dot(del, del);
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      double *hist = history + HISTORY_SIZE * jj;
+
+      if (rsq >= radsum * radsum) {
+        if (touch[jj]) {
+          // Separated during the last drift: settle the dashpot, forget the spring.
+          touch[jj] = 0;
+          hist[0] = hist[1] = hist[2] = 0.0;
+          const double r = std::sqrt(rsq);
+          const Vec3 n = (1.0 / r) * del;
+          const double vn = dot(vi - Vec3{v[j][0], v[j][1], v[j][2]}, n);
+          const double fc = ExaDEM::separation_force(prow[type[j]], radsum - r, vn,
+                                                     effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_group_bit), dt);
+          if (fc != 0.0) {
+            fsum = fsum + fc * n;
+            if (newton_pair || j < nlocal) {
+              f[j][0] -= fc * n.x;
+              f[j][1] -= fc * n.y;
+              f[j][2] -= fc * n.z;
+            }
+            if (evflag)
+              ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fc * n.x, fc * n.y, fc * n.z,
+                           del.x, del.y, del.z);
+          }
+        }
+        continue;
+      }
+
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const Vec3 n = rinv * del;
+      const double dn = radsum - r;
+
+      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_group_bit);
+
+      // Contact point at the middle of the overlap.
+      const Vec3 arm_i = -(radi - 0.5 * dn) * n;
+      const Vec3 arm_j = (radj - 0.5 * dn) * n;
+      const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, {v[j][0], v[j][1], v[j][2]},
+                                                 {omega[j][0], omega[j][1], omega[j][2]}, arm_j);
+
+      const ContactParams &p = prow[type[j]];
+      const ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, vrel, meff, dt,
+                                                           {hist[0], hist[1], hist[2]}, !touch[jj]);
+
+      touch[jj] = 1;
+      if (update_history) {
+        hist[0] = c.ft.x;
+        hist[1] = c.ft.y;
+        hist[2] = c.ft.z;
+      }
+
+      fsum = fsum + c.force;
+      tsum = tsum + cross(arm_i, c.ft);
+      if (newton_pair || j < nlocal) {
+        const Vec3 tj = cross(arm_j, -c.ft);
+        f[j][0] -= c.force.x;
+        f[j][1] -= c.force.y;
+        f[j][2] -= c.force.z;
+        torque[j][0] += tj.x;
+        torque[j][1] += tj.y;
+        torque[j][2] += tj.z;
+      }
+
+      if (evflag) {
+        const double evdwl = eflag ? ExaDEM::elastic_energy(p, dn, c.ft) : 0.0;
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, c.force.x, c.force.y, c.force.z,
+                     del.x, del.y, del.z);
+      }
+    }
+
+    f[i][0] += fsum.x;
+    f[i][1] += fsum.y;
+    f[i][2] += fsum.z;
+    torque[i][0] += tsum.x;
+    torque[i][1] += tsum.y;
+    torque[i][2] += tsum.z;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::allocate()
+{
+  allocated = 1;
+  ntypes_alloc = atom->ntypes;
+  const int n = ntypes_alloc + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  // Every I,J must be given explicitly (there is no mixing); init_style() checks
+  // coeff_given and names a missing pair, so LAMMPS's generic check is satisfied here.
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = 1;
+  coeffs.assign(n * n, ContactParams());
+  coeff_given.assign(n * n, 0);
+  maxrad_dynamic.assign(n, 0.0);
+  maxrad_frozen.assign(n, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::settings(int narg, char **arg)
+{
+  if (narg > 0) error->all(FLERR, "pair_style exadem/sphere takes no arguments, got '{}'", arg[0]);
+  check_atom_style();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::check_atom_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "pair_style exadem/sphere requires atom attributes radius, rmass, omega and "
+               "torque (atom_style sphere); atom_style {} does not have them",
+               atom->atom_style);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn K kt K mu M (damp Z | restitution E | gamman G)
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::coeff(int narg, char **arg)
+{
+  if (narg < 2) error->all(FLERR, "pair_coeff for exadem/sphere: expected I J and keywords");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const std::string where = fmt::format("pair_coeff {} {}", arg[0], arg[1]);
+  const ContactParams p = ExaDEM::parse_contact_keywords(lmp, where, narg - 2, arg + 2);
+
+  int count = 0;
+  const int n = ntypes_alloc + 1;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      coeffs[i * n + j] = coeffs[j * n + i] = p;
+      coeff_given[i * n + j] = coeff_given[j * n + i] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "{}: no type pair in range", where);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::init_style()
+{
+  check_atom_style();
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "pair_style exadem/sphere requires ghost velocities: use comm_modify vel yes");
+
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++)
+      if (!coeff_given[i * (ntypes_alloc + 1) + j])
+        error->all(FLERR, "pair_style exadem/sphere: missing pair_coeff for atom types {} {}", i, j);
+
+  int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->size = 1;
+  neighbor->requests[irequest]->history = 1;
+
+  dt = update->dt;
+
+  if (fix_history == nullptr) {
+    auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, HISTORY_SIZE);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+
+  int ifreeze = modify->find_fix_by_style("^freeze");
+  freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
+
+  // Largest radius per type, for the neighbor cutoff: atoms present now and
+  // those fix pour / fix deposit will insert.
+  std::vector<double> dyn(ntypes + 1, 0.0), frz(ntypes + 1, 0.0);
+  int ipour = modify->find_fix_by_style("^pour");
+  int idep = modify->find_fix_by_style("^deposit");
+  for (int t = 1; t <= ntypes; t++) {
+    int itype = t;
+    if (ipour >= 0) dyn[t] = MAX(dyn[t], *((double *) modify->fix[ipour]->extract("radius", itype)));
+    itype = t;
+    if (idep >= 0) dyn[t] = MAX(dyn[t], *((double *) modify->fix[idep]->extract("radius", itype)));
+  }
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double &r = (mask[i] & freeze_group_bit) ? frz[type[i]] : dyn[type[i]];
+    r = MAX(r, radius[i]);
+  }
+  MPI_Allreduce(&dyn[1], &maxrad_dynamic[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&frz[1], &maxrad_frozen[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+
+  report_collision_time();
+}
+
+/* ----------------------------------------------------------------------
+   Shortest collision time over the type pairs present, for the lightest
+   atoms of each type; warn when the timestep resolves it poorly.
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::report_collision_time()
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(ntypes + 1, INFINITY), mmin(ntypes + 1, INFINITY);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MIN(local[atom->type[i]], atom->rmass[i]);
+  MPI_Allreduce(&local[1], &mmin[1], ntypes, MPI_DOUBLE, MPI_MIN, world);
+
+  double tc = INFINITY;
+  int ti = 0, tj = 0;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      if (!std::isfinite(mmin[i]) || !std::isfinite(mmin[j])) continue;
+      const double meff = mmin[i] * mmin[j] / (mmin[i] + mmin[j]);
+      ContactParams p = params(i, j);
+      double t = ExaDEM::collision_time(p, meff);
+      // At or beyond critical damping the contact never ends; the undamped
+      // period still sets the integration limit.
+      if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
+      if (t < tc) {
+        tc = t;
+        ti = i;
+        tj = j;
+      }
+    }
+  if (!std::isfinite(tc)) return;
+
+  const double steps = tc / update->dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair exadem/sphere: shortest collision time t_c = {:.6g} (types {} {}),"
+                   " timestep = t_c/{:.4g}\n", tc, ti, tj, steps);
+  if (steps < 10.0 && comm->me == 0)
+    error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_c/10 = {:.6g} (collision time "
+                   "t_c = {:.6g}): contacts are poorly resolved", update->dt, tc / 10.0, tc);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairExaDEMSphere::init_one(int i, int j)
+{
+  // Sum of the largest radii, except frozen-frozen pairs, which never interact.
+  double cut = maxrad_dynamic[i] + maxrad_dynamic[j];
+  cut = MAX(cut, maxrad_frozen[i] + maxrad_dynamic[j]);
+  cut = MAX(cut, maxrad_dynamic[i] + maxrad_frozen[j]);
+  return cut;
+}
+
+/* ----------------------------------------------------------------------
+   restart: the coefficient table (history lives in fix neigh/history)
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::write_restart(FILE *fp)
+{
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const int k = i * (ntypes_alloc + 1) + j;
+      fwrite(&coeff_given[k], sizeof(int), 1, fp);
+      fwrite(&coeffs[k], sizeof(ContactParams), 1, fp);
+    }
+}
+
+void PairExaDEMSphere::read_restart(FILE *fp)
+{
+  allocate();
+  const int ntypes = atom->ntypes;
+  const int n = ntypes_alloc + 1;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      int given = 0;
+      ContactParams p;
+      if (comm->me == 0) {
+        utils::sfread(FLERR, &given, sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &p, sizeof(ContactParams), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(&given, 1, MPI_INT, 0, world);
+      MPI_Bcast(&p, sizeof(ContactParams), MPI_BYTE, 0, world);
+      coeff_given[i * n + j] = coeff_given[j * n + i] = given;
+      coeffs[i * n + j] = coeffs[j * n + i] = p;
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMSphere::reset_dt()
+{
+  dt = update->dt;
+}
+
+double PairExaDEMSphere::memory_usage()
+{
+  return (double) coeffs.size() * sizeof(ContactParams) + Pair::memory_usage();
+}
+
+double PairExaDEMSphere::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i];
+}
+
+double PairExaDEMSphere::radii2cut(double r1, double r2)
+{
+  return r1 + r2;
+}

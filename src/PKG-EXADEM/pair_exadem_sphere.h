@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/sphere
+
+   Spheres (atom_style sphere) interacting through the ExaDEM contact law
+   (exadem_contact_law.h): Hooke normal spring with viscous damping, tangential
+   spring with Coulomb cap. Coefficients per type pair. Tangential history is
+   kept by fix neigh/history, so it follows neighbor rebuilds, migration
+   between ranks and restart files.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(exadem/sphere,PairExaDEMSphere);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_EXADEM_SPHERE_H
+#define LMP_PAIR_EXADEM_SPHERE_H
+
+#include "exadem_contact_law.h"
+#include "pair.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairExaDEMSphere : public Pair {
+ public:
+  PairExaDEMSphere(class LAMMPS *);
+  ~PairExaDEMSphere() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void reset_dt() override;
+  double memory_usage() override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
+
+  // Coefficients of type pair (i,j), 1-based types.
+  const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
+
+ protected:
+  double dt;
+  int freeze_group_bit;
+  int ntypes_alloc;
+  std::vector<ExaDEM::ContactParams> coeffs;    // (ntypes+1)^2, symmetric
+  std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
+  std::vector<double> maxrad_dynamic, maxrad_frozen;
+
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+  std::string history_id;
+
+  void allocate();
+  void check_atom_style();
+  void report_collision_time();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

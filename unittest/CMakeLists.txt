@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+add_executable(test_contact_law test_contact_law.cpp)
+target_include_directories(test_contact_law PRIVATE ${EXADEM_PKG_DIR})
+target_link_libraries(test_contact_law PRIVATE GTest::gtest_main)
+add_test(NAME contact_law COMMAND test_contact_law)

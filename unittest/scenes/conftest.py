@@ -1,0 +1,85 @@
+"""Shared helpers for the LAMMPS-driven scene tests (LAMMPS Python API and lmp)."""
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+from lammps import lammps
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+BUILD = pathlib.Path(os.environ.get("EXADEM_BUILD", REPO / "build"))
+LMP = BUILD / "lmp"
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+
+
+def new_lammps():
+    return lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])
+
+
+@pytest.fixture
+def lmp():
+    instance = new_lammps()
+    yield instance
+    instance.close()
+
+
+def commands(instance, text):
+    """Run a block of LAMMPS input lines."""
+    for line in text.strip().splitlines():
+        line = line.strip()
+        if line and not line.startswith("#"):
+            instance.command(line)
+
+
+def run_lmp(script_text, workdir, nprocs=1, extra=()):
+    """Run an input through the lmp binary (under mpirun when nprocs > 1)."""
+    workdir = pathlib.Path(workdir)
+    (workdir / "in.test").write_text(script_text)
+    cmd = [str(LMP), "-nocite", "-in", "in.test", "-log", "log.lammps", "-screen", "none", *extra]
+    if nprocs > 1:
+        cmd = MPIRUN + ["-np", str(nprocs)] + cmd
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
+    if res.returncode != 0:
+        log = (workdir / "log.lammps").read_text() if (workdir / "log.lammps").exists() else ""
+        raise RuntimeError(f"lmp failed ({res.returncode}):\n{res.stdout}\n{res.stderr}\n{log[-3000:]}")
+    return (workdir / "log.lammps").read_text()
+
+
+def read_dump(path):
+    """Last frame of a 'dump custom ... id x y z ...' text dump, sorted by id."""
+    lines = pathlib.Path(path).read_text().splitlines()
+    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[start].split()[2:]
+    data = np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
+    data = data[np.argsort(data[:, cols.index("id")])]
+    return {c: data[:, k] for k, c in enumerate(cols)}
+
+
+def atoms_array(instance, name, n=3):
+    """Per-atom array of the local atoms as a numpy copy, indexed by atom id - 1."""
+    nlocal = instance.extract_global("nlocal")
+    ids = np.ctypeslib.as_array(instance.extract_atom("id"), shape=(nlocal,)).copy()
+    ptr = instance.extract_atom(name)
+    if n == 1:
+        vals = np.ctypeslib.as_array(ptr, shape=(nlocal,)).copy()
+    else:
+        vals = np.array([[ptr[i][k] for k in range(n)] for i in range(nlocal)])
+    out = np.empty_like(vals)
+    out[ids - 1] = vals
+    return out
+
+
+# Measured figures that tests report beside pass/fail (printed after the run).
+REPORTS = []
+
+
+def report(line):
+    REPORTS.append(line)
+
+
+def pytest_terminal_summary(terminalreporter):
+    if REPORTS:
+        terminalreporter.section("exadem measurements")
+        for line in REPORTS:
+            terminalreporter.write_line(line)
