@@ -38,6 +38,8 @@ add_subdirectory(${LAMMPS_ROOT}/cmake lammps)
 
 file(GLOB EXADEM_SOURCES CONFIGURE_DEPENDS ${EXADEM_PKG_DIR}/[^.]*.cpp)
 target_sources(lammps PRIVATE ${EXADEM_SOURCES})
+# Debug info for the package's own code (profiles and backtraces; no cost at run time).
+set_source_files_properties(${EXADEM_SOURCES} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS -g)
 target_include_directories(lammps PRIVATE ${EXADEM_PKG_DIR})
 
 # List EXADEM among the installed packages (lmp -h, lammps().installed_packages).

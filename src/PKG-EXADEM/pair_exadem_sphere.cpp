@@ -27,7 +27,11 @@ using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
-static constexpr int HISTORY_SIZE = 3;    // tangential spring force on i
+// History of one contact: the tangential spring force on i, then its phase at
+// the last step evaluated, which the setup evaluation of a continued run needs to
+// reproduce the forces of that step exactly.
+static constexpr int HISTORY_SIZE = 4;
+enum ContactPhase { PHASE_NONE = 0, PHASE_FIRST = 1, PHASE_ON = 2, PHASE_SEPARATED = 3 };
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
 static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
@@ -35,6 +39,34 @@ static inline double effective_mass(double mi, double mj, bool frozen_i, bool fr
   if (frozen_i) return mj;
   if (frozen_j) return mi;
   return mi * mj / (mi + mj);
+}
+
+/* ----------------------------------------------------------------------
+   Neighbor screening: most neighbor pairs of a granular scene are not in
+   contact, so the pair loop first keeps, branch-free, the neighbors jj of one
+   atom that overlap it or touched it at the previous step (touch[jj] != 0).
+   Returns their count; their indices go to cand.
+------------------------------------------------------------------------- */
+
+// Neighbors first..jnum-1, appended to cand[n...]; returns the new count.
+static int screen_neighbors_scalar(const int *jlist, int first, int jnum, const int *touch,
+                                   const double *x, const double *radius, const double *xi,
+                                   double radi, int *cand, int n)
+{
+  for (int jj = first; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
+    const double radsum = radi + radius[j];
+    cand[n] = jj;
+    n += (dx * dx + dy * dy + dz * dz < radsum * radsum) | (touch[jj] != 0);
+  }
+  return n;
+}
+
+static int screen_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
+                            const double *radius, const double *xi, double radi, int *cand)
+{
+  return screen_neighbors_scalar(jlist, 0, jnum, touch, x, radius, xi, radi, cand, 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -50,6 +82,7 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   // overlapping at the rebuild: a contact that just ended still owes its dashpot
   // settlement (separation_force) at the next step.
   beyond_contact = 1;
+  nondefault_history_transfer = 1;
   ntypes_alloc = 0;
   dt = 0.0;
   freeze_group_bit = 0;
@@ -58,6 +91,7 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   // The history fix replaces this placeholder at the first init, keeping its
   // place in the fix list (a fix defined later must see the history updated).
   history_id = "EXADEM_SPHERE_HISTORY" + std::to_string(instance_me);
+  halfstep_id = "EXADEM_SPHERE_HALFSTEP" + std::to_string(instance_me);
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
 }
 
@@ -70,6 +104,7 @@ PairExaDEMSphere::~PairExaDEMSphere()
     modify->delete_fix(history_id + "_DUMMY");
   else
     modify->delete_fix(history_id);
+  if (modify->find_fix(halfstep_id) >= 0) modify->delete_fix(halfstep_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -85,19 +120,22 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   // The setup force evaluation must not advance the tangential springs.
   const bool update_history = !update->setupflag;
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  const int *mask = atom->mask;
+  // Per-atom arrays are contiguous blocks: index them flat (one load less per access).
+  const double *_noalias const x = atom->x[0];
+  const double *_noalias const v = atom->v[0];
+  const double *_noalias const omega = atom->omega[0];
+  double *_noalias const f = atom->f[0];
+  double *_noalias const torque = atom->torque[0];
+  const double *_noalias const radius = atom->radius;
+  const double *_noalias const rmass = atom->rmass;
+  const int *_noalias const type = atom->type;
+  const int *_noalias const mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const int freeze_bit = freeze_group_bit;
   const int stride = ntypes_alloc + 1;
   const ContactParams *coeff_table = coeffs.data();
+  const double dtstep = dt;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -108,87 +146,105 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-    const Vec3 vi = {v[i][0], v[i][1], v[i][2]};
-    const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
+    const Vec3 xi = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    const Vec3 vi = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
     const double radi = radius[i];
     const double mi = rmass[i];
-    const bool frozen_i = mask[i] & freeze_group_bit;
+    const bool frozen_i = mask[i] & freeze_bit;
     const ContactParams *prow = coeff_table + type[i] * stride;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = firsttouch[i];
     double *history = firsthistory[i];
 
+    if ((int) candidates.size() < jnum) candidates.resize(jnum);
+    int *cand = candidates.data();
+    const int ncand = screen_neighbors(jlist, jnum, touch, x, radius, &x[3 * i], radi, cand);
+
     Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
 
-    for (int jj = 0; jj < jnum; jj++) {
+    for (int k = 0; k < ncand; k++) {
+      const int jj = cand[k];
       const int j = jlist[jj] & NEIGHMASK;
-      const Vec3 del = xi - Vec3{x[j][0], x[j][1], x[j][2]};
+      const Vec3 del = xi - Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
       const double rsq = dot(del, del);
       const double radj = radius[j];
       const double radsum = radi + radj;
       double *hist = history + HISTORY_SIZE * jj;
+      const int phase = touch[jj] ? static_cast<int>(hist[3]) : PHASE_NONE;
 
       if (rsq >= radsum * radsum) {
-        if (touch[jj]) {
-          // Separated during the last drift: settle the dashpot, forget the spring.
-          touch[jj] = 0;
+        // A contact that ended during the last drift settles its dashpot now
+        // (again at a setup evaluation, which reproduces that step).
+        const bool ended = update_history ? (phase == PHASE_FIRST || phase == PHASE_ON)
+                                          : (phase == PHASE_SEPARATED);
+        if (update_history) {
           hist[0] = hist[1] = hist[2] = 0.0;
-          const double r = std::sqrt(rsq);
-          const Vec3 n = (1.0 / r) * del;
-          const double vn = dot(vi - Vec3{v[j][0], v[j][1], v[j][2]}, n);
-          const double fc = ExaDEM::separation_force(prow[type[j]], radsum - r, vn,
-                                                     effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_group_bit), dt);
-          if (fc != 0.0) {
-            fsum = fsum + fc * n;
-            if (newton_pair || j < nlocal) {
-              f[j][0] -= fc * n.x;
-              f[j][1] -= fc * n.y;
-              f[j][2] -= fc * n.z;
-            }
-            if (evflag)
-              ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fc * n.x, fc * n.y, fc * n.z,
-                           del.x, del.y, del.z);
+          hist[3] = ended ? PHASE_SEPARATED : PHASE_NONE;
+          touch[jj] = ended;
+        }
+        if (!ended) continue;
+        const double r = std::sqrt(rsq);
+        const Vec3 n = (1.0 / r) * del;
+        const double vn = dot(vi - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]}, n);
+        const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
+        const double fc = ExaDEM::separation_force(prow[type[j]], radsum - r, vn, meff, dtstep);
+        if (fc != 0.0) {
+          const Vec3 fij = fc * n;
+          fsum = fsum + fij;
+          if (newton_pair || j < nlocal) {
+            f[3 * j] -= fij.x;
+            f[3 * j + 1] -= fij.y;
+            f[3 * j + 2] -= fij.z;
           }
+          if (evflag)
+            ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij.x, fij.y, fij.z, del.x, del.y,
+                         del.z);
         }
         continue;
       }
 
       const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      const Vec3 n = rinv * del;
+      const Vec3 n = (1.0 / r) * del;
       const double dn = radsum - r;
+      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
 
-      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_group_bit);
-
-      // Contact point at the middle of the overlap.
-      const Vec3 arm_i = -(radi - 0.5 * dn) * n;
-      const Vec3 arm_j = (radj - 0.5 * dn) * n;
-      const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, {v[j][0], v[j][1], v[j][2]},
-                                                 {omega[j][0], omega[j][1], omega[j][2]}, arm_j);
+      // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
+      const double arm_i = radi - 0.5 * dn;
+      const double arm_j = radj - 0.5 * dn;
+      const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
+      const Vec3 vrel = (vi - vj) - cross(arm_i * wi + arm_j * wj, n);
 
       const ContactParams &p = prow[type[j]];
-      const ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, vrel, meff, dt,
-                                                           {hist[0], hist[1], hist[2]}, !touch[jj]);
-
+      const bool first_step = update_history ? (phase == PHASE_NONE || phase == PHASE_SEPARATED)
+                                             : (phase == PHASE_FIRST);
+      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, vrel, meff, dtstep,
+                                                     {hist[0], hist[1], hist[2]}, first_step);
       touch[jj] = 1;
       if (update_history) {
         hist[0] = c.ft.x;
         hist[1] = c.ft.y;
         hist[2] = c.ft.z;
+        hist[3] = first_step ? PHASE_FIRST : PHASE_ON;
+      } else {
+        // setup: the springs as the last step left them
+        c.ft = {hist[0], hist[1], hist[2]};
+        c.force = c.fn * n + c.ft;
       }
 
+      // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
+      const Vec3 nxft = cross(n, c.ft);
       fsum = fsum + c.force;
-      tsum = tsum + cross(arm_i, c.ft);
+      tsum = tsum - arm_i * nxft;
       if (newton_pair || j < nlocal) {
-        const Vec3 tj = cross(arm_j, -c.ft);
-        f[j][0] -= c.force.x;
-        f[j][1] -= c.force.y;
-        f[j][2] -= c.force.z;
-        torque[j][0] += tj.x;
-        torque[j][1] += tj.y;
-        torque[j][2] += tj.z;
+        f[3 * j] -= c.force.x;
+        f[3 * j + 1] -= c.force.y;
+        f[3 * j + 2] -= c.force.z;
+        torque[3 * j] -= arm_j * nxft.x;
+        torque[3 * j + 1] -= arm_j * nxft.y;
+        torque[3 * j + 2] -= arm_j * nxft.z;
       }
 
       if (evflag) {
@@ -198,12 +254,12 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       }
     }
 
-    f[i][0] += fsum.x;
-    f[i][1] += fsum.y;
-    f[i][2] += fsum.z;
-    torque[i][0] += tsum.x;
-    torque[i][1] += tsum.y;
-    torque[i][2] += tsum.z;
+    f[3 * i] += fsum.x;
+    f[3 * i + 1] += fsum.y;
+    f[3 * i + 2] += fsum.z;
+    torque[3 * i] += tsum.x;
+    torque[3 * i + 1] += tsum.y;
+    torque[3 * i + 2] += tsum.z;
   }
 }
 
@@ -293,11 +349,14 @@ void PairExaDEMSphere::init_style()
   dt = update->dt;
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, HISTORY_SIZE);
+    auto cmd = fmt::format("{} all EXADEM/HISTORY {}", history_id, HISTORY_SIZE);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
+  // Runs continued by a new 'run' or a restart start from the forces an unsplit
+  // run would see (see fix_exadem_halfstep.h).
+  if (modify->find_fix(halfstep_id) < 0) modify->add_fix(halfstep_id + " all EXADEM/HALFSTEP");
 
   int ifreeze = modify->find_fix_by_style("^freeze");
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
@@ -423,6 +482,17 @@ void PairExaDEMSphere::reset_dt()
 double PairExaDEMSphere::memory_usage()
 {
   return (double) coeffs.size() * sizeof(ContactParams) + Pair::memory_usage();
+}
+
+/* ----------------------------------------------------------------------
+   history of a pair seen from the other atom: the spring force reverses, the
+   phase does not
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::transfer_history(double *source, double *target)
+{
+  for (int k = 0; k < 3; k++) target[k] = -source[k];
+  target[3] = source[3];
 }
 
 double PairExaDEMSphere::atom2cut(int i)

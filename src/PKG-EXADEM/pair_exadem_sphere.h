@@ -37,6 +37,7 @@ class PairExaDEMSphere : public Pair {
   void read_restart(FILE *) override;
   void reset_dt() override;
   double memory_usage() override;
+  void transfer_history(double *, double *) override;
   double atom2cut(int) override;
   double radii2cut(double, double) override;
 
@@ -50,10 +51,11 @@ class PairExaDEMSphere : public Pair {
   std::vector<ExaDEM::ContactParams> coeffs;    // (ntypes+1)^2, symmetric
   std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
   std::vector<double> maxrad_dynamic, maxrad_frozen;
+  std::vector<int> candidates;    // neighbors of one atom that may be in contact
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
-  std::string history_id;
+  std::string history_id, halfstep_id;
 
   void allocate();
   void check_atom_style();

@@ -1,0 +1,61 @@
+"""Shared runner for the side-by-side benchmarks: alternating runs of lmp inputs,
+timesteps/s parsed from LAMMPS's "Loop time" line, max RSS from the kernel."""
+import os
+import pathlib
+import re
+import statistics
+import subprocess
+import sys
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+BUILD = pathlib.Path(os.environ.get("EXADEM_BUILD", REPO / "build"))
+LMP = BUILD / "lmp"
+
+
+def lammps_root():
+    """The LAMMPS source tree the build was configured with (for data files)."""
+    cache = (BUILD / "CMakeCache.txt").read_text()
+    return pathlib.Path(re.search(r"^LAMMPS_ROOT:PATH=(.*)$", cache, re.M).group(1))
+
+
+def run_once(args, cwd, env=None, mpi=1):
+    """Runs lmp once; returns (timesteps per second, max RSS in MB, log text)."""
+    cmd = [str(LMP), "-nocite", "-log", "none", "-echo", "none", *args]
+    if mpi > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, env={**os.environ, **(env or {})})
+    out, _ = proc.communicate()
+    _, status, usage = os.wait4(proc.pid, 0) if proc.returncode is None else (0, 0, None)
+    if proc.returncode != 0:
+        sys.exit(f"lmp failed: {' '.join(cmd)}\n{out[-3000:]}")
+    m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", out)
+    if not m:
+        sys.exit(f"no 'Loop time' line in output of {' '.join(cmd)}\n{out[-3000:]}")
+    rate = int(m.group(2)) / float(m.group(1))
+    return rate, out
+
+
+def max_rss_mb(args, cwd, env=None):
+    """Max resident set size of one serial lmp run, in MB."""
+    cmd = [str(LMP), "-nocite", "-log", "none", "-echo", "none", "-screen", "none", *args]
+    proc = subprocess.Popen(cmd, cwd=cwd, env={**os.environ, **(env or {})})
+    _, status, usage = os.wait4(proc.pid, 0)
+    if status != 0:
+        sys.exit(f"lmp failed: {' '.join(cmd)}")
+    return usage.ru_maxrss / 1024.0
+
+
+def compare(cases, cwd, rounds=3):
+    """cases: {name: (args, env)}; runs them alternately `rounds` times.
+    Returns {name: (median timesteps/s, list of all, max RSS MB)}."""
+    rates = {name: [] for name in cases}
+    for r in range(rounds):
+        for name, (args, env) in cases.items():
+            rate, _ = run_once(args, cwd, env)
+            rates[name].append(rate)
+            print(f"  round {r + 1}: {name:28s} {rate:9.2f} timesteps/s", flush=True)
+    out = {}
+    for name, (args, env) in cases.items():
+        out[name] = (statistics.median(rates[name]), rates[name], max_rss_mb(args, cwd, env))
+    return out

@@ -1,0 +1,37 @@
+#!/usr/bin/env python3
+"""bench/chute: LAMMPS's 32,000-sphere chute (bench/in.chute) with exadem/sphere and with
+gran/hooke/history: same kn, damping, friction, timestep; same binary; alternating runs.
+
+Usage: bench/chute/run.py [--steps N] [--rounds R]
+Prints timesteps/s of both, their ratio and the max RSS of each run.
+"""
+import argparse
+import pathlib
+import platform
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+import benchlib  # noqa: E402
+
+here = pathlib.Path(__file__).resolve().parent
+ap = argparse.ArgumentParser()
+ap.add_argument("--steps", type=int, default=1000)
+ap.add_argument("--rounds", type=int, default=5)
+opt = ap.parse_args()
+
+data = benchlib.lammps_root() / "bench" / "data.chute"
+common = ["-in", "in.chute", "-var", "data", str(data), "-var", "steps", str(opt.steps)]
+cases = {
+    "exadem/sphere": (common + ["-var", "pair", "exadem"], None),
+    "gran/hooke/history": (common + ["-var", "pair", "gran"], None),
+}
+print(f"bench/chute: {opt.steps} steps, {opt.rounds} alternating rounds, 1 core, "
+      f"{time.strftime('%Y-%m-%d')} on {platform.node()} ({platform.processor() or platform.machine()})")
+res = benchlib.compare(cases, here, opt.rounds)
+ours, ref = res["exadem/sphere"], res["gran/hooke/history"]
+for name, (med, all_rates, rss) in res.items():
+    print(f"{name:20s} median {med:8.2f} timesteps/s  (min {min(all_rates):.2f}, max {max(all_rates):.2f})"
+          f"  max RSS {rss:6.1f} MB")
+print(f"ratio exadem/sphere / gran/hooke/history: speed {ours[0] / ref[0]:.3f}x, "
+      f"max RSS {ours[2] / ref[2]:.3f}")

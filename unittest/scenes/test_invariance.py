@@ -1,0 +1,121 @@
+"""Invariances of pair exadem/sphere: 1 vs 2 MPI ranks, newton on/off, restart vs
+continuous run (contact history included), against a run that loses the history."""
+import numpy as np
+import pytest
+
+from conftest import read_dump, run_lmp
+
+# A dense granular gas in a periodic box: frequent oblique contacts lasting tens of
+# steps, so tangential springs are loaded whenever the run is split.
+SCENE = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+boundary        p p p
+newton          {newton}
+comm_modify     vel yes
+comm_style      {comm_style}
+region          box block 0 12 0 12 0 12
+create_box      2 box
+lattice         sc 0.84
+create_atoms    1 box
+set             type 1 type/fraction 2 0.3 4127
+set             type 1 diameter 1.0 density 1.0
+set             type 2 diameter 0.9 density 2.0
+velocity        all create 2.0 8271 loop geom
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
+pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20
+neighbor        0.15 bin
+neigh_modify    every 1 delay 0 check yes
+fix             1 all nve/sphere
+timestep        2e-4
+thermo          100
+{balance}
+"""
+
+DUMP = "dump d all custom {every} {name} id xu yu zu vx vy vz omegax omegay omegaz\n" \
+       "dump_modify d sort id format float %.16e\n"
+
+
+def trajectories(tmp_path, name, nprocs=1, newton="off", comm_style="brick", balance=""):
+    work = tmp_path / name
+    work.mkdir()
+    script = SCENE.format(newton=newton, comm_style=comm_style, balance=balance)
+    script += DUMP.format(every=600, name="final.dump") + "run 600\n"
+    run_lmp(script, work, nprocs)
+    return read_dump(work / "final.dump")
+
+
+def max_diff(a, b, keys=("xu", "yu", "zu", "vx", "vy", "vz", "omegax", "omegay", "omegaz")):
+    return max(float(np.max(np.abs(a[k] - b[k]))) for k in keys)
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    return trajectories(tmp_path_factory.mktemp("serial"), "serial")
+
+
+def test_two_ranks_match_one(serial, tmp_path):
+    two = trajectories(tmp_path, "two", nprocs=2)
+    assert max_diff(serial, two) < 1e-8
+
+
+def test_newton_on_matches_off(serial, tmp_path):
+    on = trajectories(tmp_path, "newton_on", newton="on")
+    assert max_diff(serial, on) < 1e-8
+
+
+def test_tiled_rcb_two_ranks_match_one(serial, tmp_path):
+    rcb = trajectories(tmp_path, "rcb", nprocs=2, comm_style="tiled",
+                       balance="fix lb all balance 100 1.0 rcb")
+    assert max_diff(serial, rcb) < 1e-8
+
+
+def test_restart_continues_like_unsplit_run(serial, tmp_path):
+    """300 steps, write_restart, a new LAMMPS reads it and runs 300 more: same as 600
+    steps in one go. The same split through write_data (which keeps no contact
+    history) must differ, or the test would not see the history at all."""
+    work = tmp_path / "split"
+    work.mkdir()
+    first = SCENE.format(newton="off", comm_style="brick", balance="") + \
+        "run 300\nwrite_restart state.restart\nwrite_data state.data pair ij\n"
+    run_lmp(first, work, nprocs=2)
+
+    second = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+comm_modify     vel yes
+read_restart    state.restart
+neighbor        0.15 bin
+neigh_modify    every 1 delay 0 check yes
+fix             1 all nve/sphere
+timestep        2e-4
+""" + DUMP.format(every=300, name="final.dump") + "run 300\n"
+    run_lmp(second, work, nprocs=2)
+    restarted = read_dump(work / "final.dump")
+    assert max_diff(serial, restarted) < 1e-8
+
+    nohist = work / "nohist"
+    nohist.mkdir()
+    (nohist / "state.data").write_bytes((work / "state.data").read_bytes())
+    third = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+comm_modify     vel yes
+read_data       state.data
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
+pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20
+neighbor        0.15 bin
+neigh_modify    every 1 delay 0 check yes
+fix             1 all nve/sphere
+timestep        2e-4
+""" + DUMP.format(every=300, name="final.dump") + "run 300\n"
+    run_lmp(third, nohist, nprocs=2)
+    lost = read_dump(nohist / "final.dump")
+    assert max_diff(serial, lost) > 1e-6
