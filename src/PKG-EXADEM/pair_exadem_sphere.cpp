@@ -295,10 +295,8 @@ void PairExaDEMSphere::settings(int narg, char **arg)
 void PairExaDEMSphere::check_atom_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
-               "pair_style exadem/sphere requires atom attributes radius, rmass, omega and "
-               "torque (atom_style sphere); atom_style {} does not have them",
-               atom->atom_style);
+    error->all(FLERR, "pair exadem/sphere: atom_style {} lacks radius/rmass/omega/torque; use "
+               "atom_style sphere", atom->atom_style);
 }
 
 /* ----------------------------------------------------------------------

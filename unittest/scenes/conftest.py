@@ -39,7 +39,11 @@ def run_lmp(script_text, workdir, nprocs=1, extra=()):
     cmd = [str(LMP), "-nocite", "-in", "in.test", "-log", "log.lammps", "-screen", "none", *extra]
     if nprocs > 1:
         cmd = MPIRUN + ["-np", str(nprocs)] + cmd
-    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
+    # The LAMMPS module initialised MPI in this process (singleton); its variables
+    # must not leak into a new mpirun.
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600,
+                         stdin=subprocess.DEVNULL, env=env)
     if res.returncode != 0:
         log = (workdir / "log.lammps").read_text() if (workdir / "log.lammps").exists() else ""
         raise RuntimeError(f"lmp failed ({res.returncode}):\n{res.stdout}\n{res.stderr}\n{log[-3000:]}")

@@ -1,0 +1,91 @@
+"""Bad input to pair exadem/sphere gets a LAMMPS error that names the argument."""
+import pytest
+
+from conftest import commands, new_lammps
+
+BOX = """
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 single 1 1 1
+create_atoms 2 single 2 2 2
+fix 1 all nve/sphere
+"""
+
+GOOD = "kn 1e5 kt 3e4 mu 0.5 restitution 0.8"
+
+
+def error_of(text):
+    lmp = new_lammps()
+    try:
+        commands(lmp, text)
+    except Exception as err:    # LAMMPS raises with its error message
+        return str(err)
+    finally:
+        lmp.close()
+    return None
+
+
+@pytest.mark.parametrize("coeffs, expected", [
+    ("kn 0 kt 3e4 mu 0.5 damp 0.1", "kn must be > 0, got 0"),
+    ("kn -5 kt 3e4 mu 0.5 damp 0.1", "kn must be > 0, got -5"),
+    ("kn 1e5 kt -1 mu 0.5 damp 0.1", "kt must be >= 0, got -1"),
+    ("kn 1e5 kt 3e4 mu -0.1 damp 0.1", "mu must be >= 0, got -0.1"),
+    ("kn 1e5 kt 3e4 mu 0.5 damp 1.5", "damp (damping ratio) must be in [0, 1], got 1.5"),
+    ("kn 1e5 kt 3e4 mu 0.5 damp -0.2", "damp (damping ratio) must be in [0, 1], got -0.2"),
+    ("kn 1e5 kt 3e4 mu 0.5 restitution 0", "restitution must be in (0, 1], got 0"),
+    ("kn 1e5 kt 3e4 mu 0.5 restitution 1.2", "restitution must be in (0, 1], got 1.2"),
+    ("kn 1e5 kt 3e4 mu 0.5 gamman -3", "gamman must be >= 0, got -3"),
+    ("kn 1e5 kt 3e4 mu 0.5", "missing keyword damp, restitution or gamman"),
+    ("kt 3e4 mu 0.5 damp 0.1", "missing keyword kn"),
+    ("kn 1e5 mu 0.5 damp 0.1", "missing keyword kt"),
+    ("kn 1e5 kt 3e4 damp 0.1", "missing keyword mu"),
+    ("kn 1e5 kt 3e4 mu 0.5 damp 0.1 gamman 3", "'gamman' given after 'damp'"),
+    ("kn 1e5 kt 3e4 mu 0.5 damp 0.1 stiffness 3", "unknown keyword 'stiffness'"),
+    ("kn 1e5 kt 3e4 mu 0.5 damp", "keyword 'damp' expects a value"),
+    ("kn abc kt 3e4 mu 0.5 damp 0.1", "abc"),
+    (GOOD + " cohesion 1 0.1", "keyword 'cohesion' is not supported yet"),
+    (GOOD + " rolling 1 0.1", "keyword 'rolling' is not supported yet"),
+])
+def test_bad_coefficients_are_named(coeffs, expected):
+    msg = error_of(BOX + f"pair_style exadem/sphere\npair_coeff 1 1 {coeffs}\n")
+    assert msg is not None and expected in msg, msg
+    assert "pair_coeff 1 1" in msg or expected == "abc", msg
+
+
+def test_missing_pair_coeff_names_the_types():
+    msg = error_of(BOX + f"pair_style exadem/sphere\npair_coeff 1 1 {GOOD}\npair_coeff 2 2 {GOOD}\nrun 0\n")
+    assert msg is not None and "missing pair_coeff for atom types 1 2" in msg, msg
+
+
+def test_atom_style_without_rotation_is_refused():
+    msg = error_of("""
+units lj
+atom_style atomic
+region box block 0 4 0 4 0 4
+create_box 1 box
+pair_style exadem/sphere
+""")
+    assert msg is not None and "atom_style atomic lacks radius/rmass/omega/torque" in msg, msg
+
+
+def test_pair_style_takes_no_arguments():
+    msg = error_of(BOX + "pair_style exadem/sphere 1.0\n")
+    assert msg is not None and "takes no arguments" in msg, msg
+
+
+def test_ghost_velocities_required():
+    msg = error_of(BOX.replace("comm_modify vel yes", "") +
+                   f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
+    assert msg is not None and "comm_modify vel yes" in msg, msg
+
+
+def test_large_timestep_warns_with_collision_time(tmp_path):
+    from conftest import run_lmp
+    log = run_lmp(BOX + f"pair_style exadem/sphere\npair_coeff * * {GOOD}\n"
+                  "set type * diameter 1.0 density 1.0\ntimestep 0.001\nrun 0\n", tmp_path)
+    # m = pi/6, meff = pi/12, z(e=0.8) = 0.0709: t_c = pi / sqrt(kn/meff (1 - z^2))
+    assert "shortest collision time t_c = 0.0050" in log, log
+    assert "WARNING: pair exadem/sphere: timestep 0.001 > t_c/10" in log, log
