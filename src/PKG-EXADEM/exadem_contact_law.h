@@ -95,38 +95,36 @@ EXADEM_INLINE double normal_force(const ContactParams &p, double dn, double vn, 
 // first-order errors of a plain evaluation are removed:
 //  - the dashpot uses the normal velocity at t, predicted from this contact's own
 //    force (implicit in the dashpot);
-//  - the dashpot jumps from zero when the contact starts, so at its first step
-//    (first_step) it is weighted by the time the contact spent in this window and
-//    in the previous one, which saw no contact: dt/2 + tau, tau = dn / |vn_half|
-//    being the time since the onset (the overlap grows linearly during a drift).
-//    The end of the contact is settled by separation_force() one step later.
+//  - the dashpot jumps from zero when a contact starts, so at its first step
+//    (overlap dn_prev <= 0 one step back) it is weighted by the time the contact
+//    spent in this window and in the previous one, which saw no contact:
+//    dt/2 + tau, tau = dt dn / (dn - dn_prev) being the time since the onset.
+//    The end of a contact is settled by separation_force() one step later.
 // The law is unchanged as dt -> 0; restitution and contact time converge at O(dt^2).
-EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double vn_half, double meff,
-                                     double dt, bool first_step)
+EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double dn_prev,
+                                     double vn_half, double meff, double dt)
 {
   const double c = damping_coefficient(p, meff);
   if (c == 0.0) return p.kn * dn;
   const double h = 0.5 * dt / meff;
   const double vn = (vn_half + h * p.kn * dn) / (1.0 + h * c);
-  double w = 1.0;
-  if (first_step && vn_half < 0.0) w = 0.5 + std::fmin(dn, -vn_half * dt) / (-vn_half * dt);
+  const double w = (dn_prev <= 0.0) ? 0.5 + dn / (dn - dn_prev) : 1.0;
   return p.kn * dn - w * c * vn;
 }
 
-// Dashpot impulse owed by a contact that ended during the last drift, applied as
-// a normal force (along n, on i) at the first step without overlap (dn <= 0 now).
-// The last contact step credited its whole window; the contact actually lasted
-// dt/2 + tau_off within that window and the present one, tau_off being the time
-// from that step to the separation, so the difference is settled here.
-EXADEM_INLINE double separation_force(const ContactParams &p, double dn, double vn_half, double meff,
-                                      double dt)
+// Dashpot impulse owed by a contact that ended during the last drift (overlap
+// dn_prev > 0 one step back, dn <= 0 now), applied as a normal force (along n,
+// on i). The last contact step credited its whole kick window; the contact
+// lasted dt/2 + tau_off within that window and the present one, tau_off =
+// dt dn_prev / (dn_prev - dn) being the time from that step to the separation,
+// so the difference is settled here.
+EXADEM_INLINE double separation_force(const ContactParams &p, double dn_prev, double dn,
+                                      double vn_half, double meff, double dt)
 {
   const double c = damping_coefficient(p, meff);
-  if (c == 0.0 || vn_half <= 0.0) return 0.0;
-  const double dn_last = dn + vn_half * dt;    // overlap at the last contact step
-  if (dn_last <= 0.0) return 0.0;
-  const double tau_off = std::fmin(dn_last / vn_half, dt);
-  return -(tau_off / dt - 0.5) * c * vn_half;
+  if (c == 0.0) return 0.0;
+  const double tau_off = dn_prev / (dn_prev - dn);    // in units of dt
+  return -(tau_off - 0.5) * c * vn_half;
 }
 
 // Tangential spring force with Coulomb cap (Cundall & Strack 1979).
@@ -169,13 +167,15 @@ struct ContactForce {
   double fn;     // normal force magnitude
 };
 
-EXADEM_INLINE ContactForce contact_force(const ContactParams &p, Vec3 n, double dn, Vec3 vrel,
-                                         double meff, double dt, Vec3 ft_old, bool first_step)
+// dn_prev: overlap one step back, <= 0 at the first step of the contact (only
+// its sign matters afterwards).
+EXADEM_INLINE ContactForce contact_force(const ContactParams &p, Vec3 n, double dn, double dn_prev,
+                                         Vec3 vrel, double meff, double dt, Vec3 ft_old)
 {
   const double vn = dot(vrel, n);
   const Vec3 vt = vrel - vn * n;
   ContactForce c;
-  c.fn = normal_force_vv(p, dn, vn, meff, dt, first_step);
+  c.fn = normal_force_vv(p, dn, dn_prev, vn, meff, dt);
   c.ft = tangential_force(p, n, vt, c.fn, dt, ft_old);
   c.force = c.fn * n + c.ft;
   return c;

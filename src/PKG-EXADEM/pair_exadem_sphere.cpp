@@ -27,11 +27,7 @@ using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
-// History of one contact: the tangential spring force on i, then its phase at
-// the last step evaluated, which the setup evaluation of a continued run needs to
-// reproduce the forces of that step exactly.
-static constexpr int HISTORY_SIZE = 4;
-enum ContactPhase { PHASE_NONE = 0, PHASE_FIRST = 1, PHASE_ON = 2, PHASE_SEPARATED = 3 };
+static constexpr int HISTORY_SIZE = 3;    // tangential spring force on i
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
 static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
@@ -82,7 +78,6 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   // overlapping at the rebuild: a contact that just ended still owes its dashpot
   // settlement (separation_force) at the next step.
   beyond_contact = 1;
-  nondefault_history_transfer = 1;
   ntypes_alloc = 0;
   dt = 0.0;
   freeze_group_bit = 0;
@@ -158,6 +153,13 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
     int *touch = firsttouch[i];
     double *history = firsthistory[i];
 
+    // The contact histories of the next atoms are fetched while this one is worked on.
+    if (ii + 2 < inum) {
+      const double *next = firsthistory[ilist[ii + 2]];
+      __builtin_prefetch(next);
+      __builtin_prefetch(next + 8);
+    }
+
     if ((int) candidates.size() < jnum) candidates.resize(jnum);
     int *cand = candidates.data();
     const int ncand = screen_neighbors(jlist, jnum, touch, x, radius, &x[3 * i], radi, cand);
@@ -172,24 +174,27 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double radj = radius[j];
       const double radsum = radi + radj;
       double *hist = history + HISTORY_SIZE * jj;
-      const int phase = touch[jj] ? static_cast<int>(hist[3]) : PHASE_NONE;
+      const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const Vec3 dv = vi - vj;
+      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
+      const ContactParams &p = prow[type[j]];
 
+      // Positions one step back are x - v dt (the drift of the step), which tells
+      // whether a contact started or ended during that drift.
       if (rsq >= radsum * radsum) {
-        // A contact that ended during the last drift settles its dashpot now
-        // (again at a setup evaluation, which reproduces that step).
-        const bool ended = update_history ? (phase == PHASE_FIRST || phase == PHASE_ON)
-                                          : (phase == PHASE_SEPARATED);
+        const Vec3 del_prev = del - dtstep * dv;
+        const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+        const bool ended = dn_prev > 0.0;
+        // The flag stays up one step after a separation, so that the setup
+        // evaluation of a continued run settles the dashpot as that step did.
         if (update_history) {
           hist[0] = hist[1] = hist[2] = 0.0;
-          hist[3] = ended ? PHASE_SEPARATED : PHASE_NONE;
           touch[jj] = ended;
         }
         if (!ended) continue;
         const double r = std::sqrt(rsq);
         const Vec3 n = (1.0 / r) * del;
-        const double vn = dot(vi - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]}, n);
-        const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
-        const double fc = ExaDEM::separation_force(prow[type[j]], radsum - r, vn, meff, dtstep);
+        const double fc = ExaDEM::separation_force(p, dn_prev, radsum - r, dot(dv, n), meff, dtstep);
         if (fc != 0.0) {
           const Vec3 fij = fc * n;
           fsum = fsum + fij;
@@ -208,26 +213,27 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double r = std::sqrt(rsq);
       const Vec3 n = (1.0 / r) * del;
       const double dn = radsum - r;
-      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
+      // One step back the overlap differs by at most |dv| dt: look only when it may
+      // have been open then.
+      double dn_prev = dn;
+      if (dn * dn < dot(dv, dv) * dtstep * dtstep) {
+        const Vec3 del_prev = del - dtstep * dv;
+        dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+      }
 
       // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
       const double arm_i = radi - 0.5 * dn;
       const double arm_j = radj - 0.5 * dn;
-      const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
-      const Vec3 vrel = (vi - vj) - cross(arm_i * wi + arm_j * wj, n);
+      const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
 
-      const ContactParams &p = prow[type[j]];
-      const bool first_step = update_history ? (phase == PHASE_NONE || phase == PHASE_SEPARATED)
-                                             : (phase == PHASE_FIRST);
-      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, vrel, meff, dtstep,
-                                                     {hist[0], hist[1], hist[2]}, first_step);
+      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, meff, dtstep,
+                                                     {hist[0], hist[1], hist[2]});
       touch[jj] = 1;
       if (update_history) {
         hist[0] = c.ft.x;
         hist[1] = c.ft.y;
         hist[2] = c.ft.z;
-        hist[3] = first_step ? PHASE_FIRST : PHASE_ON;
       } else {
         // setup: the springs as the last step left them
         c.ft = {hist[0], hist[1], hist[2]};
@@ -480,17 +486,6 @@ void PairExaDEMSphere::reset_dt()
 double PairExaDEMSphere::memory_usage()
 {
   return (double) coeffs.size() * sizeof(ContactParams) + Pair::memory_usage();
-}
-
-/* ----------------------------------------------------------------------
-   history of a pair seen from the other atom: the spring force reverses, the
-   phase does not
-------------------------------------------------------------------------- */
-
-void PairExaDEMSphere::transfer_history(double *source, double *target)
-{
-  for (int k = 0; k < 3; k++) target[k] = -source[k];
-  target[3] = source[3];
 }
 
 double PairExaDEMSphere::atom2cut(int i)

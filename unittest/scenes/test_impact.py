@@ -33,7 +33,7 @@ def collide(e, dt, vn=1.0, vt=0.0, kn=KN, kt=None, mu=0.5, damping=None):
     lmp = new_lammps()
     damping = damping or f"restitution {e}"
     kt = kn * 2.0 / 7.0 if kt is None else kt
-    gap = 20 * vn * dt
+    gap = 20.37 * vn * dt    # onset between two steps, as in any real impact
     commands(lmp, f"""
         units lj
         atom_style sphere
