@@ -153,13 +153,6 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
     int *touch = firsttouch[i];
     double *history = firsthistory[i];
 
-    // The contact histories of the next atoms are fetched while this one is worked on.
-    if (ii + 2 < inum) {
-      const double *next = firsthistory[ilist[ii + 2]];
-      __builtin_prefetch(next);
-      __builtin_prefetch(next + 8);
-    }
-
     if ((int) candidates.size() < jnum) candidates.resize(jnum);
     int *cand = candidates.data();
     const int ncand = screen_neighbors(jlist, jnum, touch, x, radius, &x[3 * i], radi, cand);
@@ -210,6 +203,10 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
         continue;
       }
 
+      // also catches positions gone NaN (the comparison above is then false)
+      if (!(rsq > 0.0))
+        error->one(FLERR, "pair exadem/sphere: atoms {} and {} at the same or a NaN position",
+                   atom->tag[i], atom->tag[j]);
       const double r = std::sqrt(rsq);
       const Vec3 n = (1.0 / r) * del;
       const double dn = radsum - r;

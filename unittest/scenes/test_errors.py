@@ -89,3 +89,9 @@ def test_large_timestep_warns_with_collision_time(tmp_path):
     # m = pi/6, meff = pi/12, z(e=0.8) = 0.0709: t_c = pi / sqrt(kn/meff (1 - z^2))
     assert "shortest collision time t_c = 0.0050" in log, log
     assert "WARNING: pair exadem/sphere: timestep 0.001 > t_c/10" in log, log
+
+
+def test_coincident_atoms_are_named():
+    msg = error_of(BOX + "create_atoms 1 single 1 1 1\n"
+                   f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
+    assert msg is not None and "atoms 1 and 3 at the same or a NaN position" in msg, msg
