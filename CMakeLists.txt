@@ -29,26 +29,10 @@ if(EXADEM_KOKKOS)
   set(EXTERNAL_KOKKOS ON CACHE BOOL "" FORCE)
 endif()
 
-# Our styles go into the global style lists before LAMMPS generates its style headers.
-list(APPEND CMAKE_MODULE_PATH ${LAMMPS_ROOT}/cmake/Modules)
-include(StyleHeaderUtils)
-RegisterStyles(${EXADEM_PKG_DIR})
-
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExaDEMPackage.cmake)
+exadem_register_styles(${EXADEM_PKG_DIR})
 add_subdirectory(${LAMMPS_ROOT}/cmake lammps)
-
-file(GLOB EXADEM_SOURCES CONFIGURE_DEPENDS ${EXADEM_PKG_DIR}/[^.]*.cpp)
-target_sources(lammps PRIVATE ${EXADEM_SOURCES})
-# Debug info for the package's own code (profiles and backtraces; no cost at run time).
-set_source_files_properties(${EXADEM_SOURCES} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS -g)
-target_include_directories(lammps PRIVATE ${EXADEM_PKG_DIR})
-
-# List EXADEM among the installed packages (lmp -h, lammps().installed_packages).
-set(pkgs_header ${CMAKE_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
-file(READ ${pkgs_header} pkgs_text)
-if(NOT pkgs_text MATCHES "\"EXADEM\"")
-  string(REPLACE "  NULL\n" "  \"EXADEM\",\n  NULL\n" pkgs_text "${pkgs_text}")
-  file(WRITE ${pkgs_header} "${pkgs_text}")
-endif()
+exadem_add_to_lammps(${EXADEM_PKG_DIR})
 
 # lmp next to liblammps at the top of the build tree.
 set_target_properties(lmp lammps PROPERTIES

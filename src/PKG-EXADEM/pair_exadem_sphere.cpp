@@ -11,7 +11,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_dummy.h"
-#include "fix_neigh_history.h"
+#include "fix_exadem_contact_history.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -39,17 +39,16 @@ static inline double effective_mass(double mi, double mj, bool frozen_i, bool fr
 
 /* ----------------------------------------------------------------------
    Neighbor screening: most neighbor pairs of a granular scene are not in
-   contact, so the pair loop first keeps, branch-free, the neighbors jj of one
-   atom that overlap it or touched it at the previous step (touch[jj] != 0).
+   contact, so the pair loop first keeps, branch-free, the neighbors jj of
+   atom i that overlap it or touched it at the previous step (touch[jj] != 0).
    Returns their count; their indices go to cand.
 ------------------------------------------------------------------------- */
 
-// Neighbors first..jnum-1, appended to cand[n...]; returns the new count.
-static int screen_neighbors_scalar(const int *jlist, int first, int jnum, const int *touch,
-                                   const double *x, const double *radius, const double *xi,
-                                   double radi, int *cand, int n)
+static int screen_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
+                            const double *radius, const double *xi, double radi, int *cand)
 {
-  for (int jj = first; jj < jnum; jj++) {
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
     const double radsum = radi + radius[j];
@@ -57,12 +56,6 @@ static int screen_neighbors_scalar(const int *jlist, int first, int jnum, const 
     n += (dx * dx + dy * dy + dz * dz < radsum * radsum) | (touch[jj] != 0);
   }
   return n;
-}
-
-static int screen_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
-                            const double *radius, const double *xi, double radi, int *cand)
-{
-  return screen_neighbors_scalar(jlist, 0, jnum, touch, x, radius, xi, radi, cand, 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -111,6 +104,7 @@ PairExaDEMSphere::~PairExaDEMSphere()
 void PairExaDEMSphere::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (list->inum == 0) return;    // (an empty rank may have no per-atom arrays)
 
   // The setup force evaluation must not advance the tangential springs.
   const bool update_history = !update->setupflag;
