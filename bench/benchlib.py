@@ -19,14 +19,13 @@ def lammps_root():
 
 
 def run_once(args, cwd, env=None, mpi=1):
-    """Runs lmp once; returns (timesteps per second, max RSS in MB, log text)."""
+    """Runs lmp once; returns (timesteps per second, output text)."""
     cmd = [str(LMP), "-nocite", "-log", "none", "-echo", "none", *args]
     if mpi > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
-    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, env={**os.environ, **(env or {})})
-    out, _ = proc.communicate()
-    _, status, usage = os.wait4(proc.pid, 0) if proc.returncode is None else (0, 0, None)
+    proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, env={**os.environ, **(env or {})})
+    out = proc.stdout
     if proc.returncode != 0:
         sys.exit(f"lmp failed: {' '.join(cmd)}\n{out[-3000:]}")
     m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", out)

@@ -16,7 +16,7 @@ function(exadem_add_to_lammps pkg_dir)
   target_sources(lammps PRIVATE ${sources})
   target_include_directories(lammps PRIVATE ${pkg_dir})
   # Debug info for the package's own code (profiles and backtraces; no cost at run time).
-  set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS -g)
+  set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS "-g;-fno-tree-slp-vectorize")
 
   set(header ${CMAKE_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
   file(READ ${header} text)

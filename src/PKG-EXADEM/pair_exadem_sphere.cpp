@@ -133,23 +133,25 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
 
+  if ((int) candidates.size() < neighbor->oneatom) candidates.resize(neighbor->oneatom);
+  int *cand = candidates.data();
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const Vec3 xi = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    const Vec3 vi = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
-    const double radi = radius[i];
-    const double mi = rmass[i];
-    const bool frozen_i = mask[i] & freeze_bit;
-    const ContactParams *prow = coeff_table + type[i] * stride;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     int *touch = firsttouch[i];
-    double *history = firsthistory[i];
-
-    if ((int) candidates.size() < jnum) candidates.resize(jnum);
-    int *cand = candidates.data();
+    const double radi = radius[i];
     const int ncand = screen_neighbors(jlist, jnum, touch, x, radius, &x[3 * i], radi, cand);
+    if (ncand == 0) continue;
+
+    const Vec3 xi = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    const Vec3 vi = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
+    const double mi = rmass[i];
+    const bool frozen_i = mask[i] & freeze_bit;
+    const ContactParams *prow = coeff_table + type[i] * stride;
+    double *history = firsthistory[i];
 
     Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
 
