@@ -106,8 +106,9 @@ EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double d
 {
   const double c = damping_coefficient(p, meff);
   if (c == 0.0) return p.kn * dn;
-  const double h = 0.5 * dt / meff;
-  const double vn = (vn_half + h * p.kn * dn) / (1.0 + h * c);
+  // vn = vn_half + (dt/2) (kn dn - c vn) / meff, solved for vn
+  const double h = 0.5 * dt;
+  const double vn = (meff * vn_half + h * p.kn * dn) / (meff + h * c);
   const double w = (dn_prev <= 0.0) ? 0.5 + dn / (dn - dn_prev) : 1.0;
   return p.kn * dn - w * c * vn;
 }

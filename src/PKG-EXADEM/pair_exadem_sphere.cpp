@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
@@ -133,18 +134,43 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
 
-  if ((int) candidates.size() < neighbor->oneatom) candidates.resize(neighbor->oneatom);
+  // Atoms are screened one ahead of the one worked on, and the data of the
+  // candidates found are fetched meanwhile (they are scattered in memory).
+  if ((int) candidates.size() < 2 * neighbor->oneatom) candidates.resize(2 * neighbor->oneatom);
   int *cand = candidates.data();
+  int *cand_next = cand + neighbor->oneatom;
 
-  for (int ii = 0; ii < inum; ii++) {
+  auto screen_from = [&](int &ii, int *buf) {
+    for (; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const int *jlist = firstneigh[i];
+      const int n = screen_neighbors(jlist, numneigh[i], firsttouch[i], x, radius, &x[3 * i],
+                                     radius[i], buf);
+      if (n == 0) continue;
+      const double *history = firsthistory[i];
+      for (int k = 0; k < n; k++) {
+        const int j = jlist[buf[k]] & NEIGHMASK;
+        __builtin_prefetch(&v[3 * j]);
+        __builtin_prefetch(&omega[3 * j]);
+        __builtin_prefetch(&f[3 * j], 1);
+        __builtin_prefetch(&torque[3 * j], 1);
+        __builtin_prefetch(&history[HISTORY_SIZE * buf[k]], 1);
+      }
+      return n;
+    }
+    return 0;
+  };
+
+  int ii = 0;
+  int ncand = screen_from(ii, cand);
+  while (ii < inum) {
+    int ii_next = ii + 1;
+    const int ncand_next = screen_from(ii_next, cand_next);
+
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
     int *touch = firsttouch[i];
     const double radi = radius[i];
-    const int ncand = screen_neighbors(jlist, jnum, touch, x, radius, &x[3 * i], radi, cand);
-    if (ncand == 0) continue;
-
     const Vec3 xi = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
     const Vec3 vi = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
     const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
@@ -259,6 +285,10 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
     torque[3 * i] += tsum.x;
     torque[3 * i + 1] += tsum.y;
     torque[3 * i + 2] += tsum.z;
+
+    std::swap(cand, cand_next);
+    ii = ii_next;
+    ncand = ncand_next;
   }
 }
 
