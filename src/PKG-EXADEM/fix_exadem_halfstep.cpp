@@ -73,6 +73,11 @@ void FixExaDEMHalfStep::setup(int)
   have_forces = false;
 }
 
+void FixExaDEMHalfStep::min_setup(int)
+{
+  have_forces = false;    // a minimization moves the atoms: the last forces are stale
+}
+
 void FixExaDEMHalfStep::shift_velocities(double sign)
 {
   const double half_dt = 0.5 * update->dt * sign;

@@ -32,6 +32,7 @@ class FixExaDEMHalfStep : public Fix {
   void post_run() override;
   void setup_pre_force(int) override;
   void setup(int) override;
+  void min_setup(int) override;
 
   double memory_usage() override;
   void grow_arrays(int) override;
