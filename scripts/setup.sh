@@ -103,7 +103,8 @@ fi
 # --- 4. LAMMPS with PKG-EXADEM built in -----------------------------------
 step "building LAMMPS + PKG-EXADEM in $build"
 cfg=(-DLAMMPS_ROOT="$lammps_src" -DEXADEM_KOKKOS="$kokkos"
-     -DPython_EXECUTABLE="$PY" -DCMAKE_BUILD_TYPE=Release)
+     -DPython_EXECUTABLE="$PY" -DCMAKE_BUILD_TYPE=Release
+     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 [ "$kokkos" = on ] && cfg+=(-DKokkos_DIR="$kokkos_prefix/lib/cmake/Kokkos")
 if [ ! -f "$build/build.ninja" ]; then
   cmake -S "$repo" -B "$build" -G Ninja "${cfg[@]}"

@@ -54,7 +54,8 @@ static int screen_neighbors(const int *jlist, int jnum, const int *touch, const 
     const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
     const double radsum = radi + radius[j];
     cand[n] = jj;
-    n += (dx * dx + dy * dy + dz * dz < radsum * radsum) | (touch[jj] != 0);
+    // written so that a NaN distance is kept too, and reported by the caller
+    n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[jj] != 0);
   }
   return n;
 }
@@ -225,8 +226,7 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
         continue;
       }
 
-      // also catches positions gone NaN (the comparison above is then false)
-      if (!(rsq > 0.0))
+      if (!(rsq > 0.0))    // also true for a NaN distance
         error->one(FLERR, "pair exadem/sphere: atoms {} and {} at the same or a NaN position",
                    atom->tag[i], atom->tag[j]);
       const double r = std::sqrt(rsq);

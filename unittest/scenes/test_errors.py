@@ -95,3 +95,15 @@ def test_coincident_atoms_are_named():
     msg = error_of(BOX + "create_atoms 1 single 1 1 1\n"
                    f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
     assert msg is not None and "atoms 1 and 3 at the same or a NaN position" in msg, msg
+
+
+def test_nan_position_is_named():
+    lmp = new_lammps()
+    commands(lmp, BOX + "create_atoms 1 single 1.5 1 1\n"
+             f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
+    ids = lmp.numpy.extract_atom("id")
+    x = lmp.numpy.extract_atom("x")
+    x[list(ids).index(3)][0] = float("nan")    # atom 3, touching atom 1
+    with pytest.raises(Exception, match="NaN position"):
+        lmp.command("run 1 pre no post no")
+    lmp.close()
