@@ -106,9 +106,10 @@ cfg=(-DLAMMPS_ROOT="$lammps_src" -DEXADEM_KOKKOS="$kokkos"
      -DPython_EXECUTABLE="$PY" -DCMAKE_BUILD_TYPE=Release
      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 [ "$kokkos" = on ] && cfg+=(-DKokkos_DIR="$kokkos_prefix/lib/cmake/Kokkos")
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S "$repo" -B "$build" -G Ninja "${cfg[@]}"
-fi
+# configured every time (seconds), so that a changed setting reaches an existing build
+mkdir -p "$build"
+cmake -S "$repo" -B "$build" -G Ninja "${cfg[@]}" > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$jobs"
 
 # --- 5. the LAMMPS Python module, loading our library ---------------------
