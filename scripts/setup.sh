@@ -88,6 +88,8 @@ fi
 
 # --- 3. Kokkos (OpenMP backend) -------------------------------------------
 export CCACHE_DIR=$cache/ccache
+# paths inside the checkout hashed relative to it: clones of the project share the cache
+export CCACHE_BASEDIR=$repo CCACHE_NOHASHDIR=1
 ccache -M 5G >/dev/null
 kokkos_prefix=$cache/kokkos-openmp
 if [ "$kokkos" = on ] && [ ! -f "$kokkos_prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ]; then
