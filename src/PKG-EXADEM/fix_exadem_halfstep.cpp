@@ -21,6 +21,7 @@ FixExaDEMHalfStep::FixExaDEMHalfStep(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 3) error->all(FLERR, "fix EXADEM/HALFSTEP is internal and takes no arguments");
   restart_peratom = 1;
+  create_attribute = 1;    // atoms created between runs start with no last force
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -107,6 +108,11 @@ double FixExaDEMHalfStep::memory_usage()
 void FixExaDEMHalfStep::grow_arrays(int nmax)
 {
   memory->grow(last_force, nmax, NVALUES, "exadem/halfstep:last_force");
+}
+
+void FixExaDEMHalfStep::set_arrays(int i)
+{
+  for (int k = 0; k < NVALUES; k++) last_force[i][k] = 0.0;
 }
 
 void FixExaDEMHalfStep::copy_arrays(int i, int j, int)
