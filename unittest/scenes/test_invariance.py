@@ -5,6 +5,22 @@ import pytest
 
 from conftest import read_dump, run_lmp
 
+PAIR = """
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
+pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20
+"""
+
+# what a continued run sets again
+CONTINUED = "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+RUN = """
+neighbor        0.15 bin
+neigh_modify    every 1 delay 0 check yes
+fix             1 all nve/sphere
+timestep        2e-4
+"""
+
 # A dense granular gas in a periodic box: frequent oblique contacts lasting tens of
 # steps, so tangential springs are loaded whenever the run is split.
 SCENE = """
@@ -23,14 +39,7 @@ set             type 1 type/fraction 2 0.3 4127
 set             type 1 diameter 1.0 density 1.0
 set             type 2 diameter 0.9 density 2.0
 velocity        all create 2.0 8271 loop geom
-pair_style      exadem/sphere
-pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8
-pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
-pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20
-neighbor        0.15 bin
-neigh_modify    every 1 delay 0 check yes
-fix             1 all nve/sphere
-timestep        2e-4
+""" + PAIR + RUN + """
 thermo          100
 {balance}
 """
@@ -83,17 +92,7 @@ def test_restart_continues_like_unsplit_run(serial, tmp_path):
         "run 300\nwrite_restart state.restart\nwrite_data state.data pair ij\n"
     run_lmp(first, work, nprocs=2)
 
-    second = """
-units           lj
-atom_style      sphere
-atom_modify     map array
-comm_modify     vel yes
-read_restart    state.restart
-neighbor        0.15 bin
-neigh_modify    every 1 delay 0 check yes
-fix             1 all nve/sphere
-timestep        2e-4
-""" + DUMP.format(every=300, name="final.dump") + "run 300\n"
+    second = CONTINUED + "read_restart state.restart\n" + RUN + DUMP.format(every=300, name="final.dump") + "run 300\n"
     run_lmp(second, work, nprocs=2)
     restarted = read_dump(work / "final.dump")
     assert max_diff(serial, restarted) < 1e-8
@@ -101,21 +100,7 @@ timestep        2e-4
     nohist = work / "nohist"
     nohist.mkdir()
     (nohist / "state.data").write_bytes((work / "state.data").read_bytes())
-    third = """
-units           lj
-atom_style      sphere
-atom_modify     map array
-comm_modify     vel yes
-read_data       state.data
-pair_style      exadem/sphere
-pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8
-pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
-pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20
-neighbor        0.15 bin
-neigh_modify    every 1 delay 0 check yes
-fix             1 all nve/sphere
-timestep        2e-4
-""" + DUMP.format(every=300, name="final.dump") + "run 300\n"
+    third = CONTINUED + "read_data state.data\n" + PAIR + RUN + DUMP.format(every=300, name="final.dump") + "run 300\n"
     run_lmp(third, nohist, nprocs=2)
     lost = read_dump(nohist / "final.dump")
     assert max_diff(serial, lost) > 1e-6
