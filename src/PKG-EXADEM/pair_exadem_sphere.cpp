@@ -64,11 +64,14 @@ static int screen_neighbors(const int *jlist, int jnum, const int *touch, const 
 
 PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
 {
-  single_enable = 0;
+  single_enable = 1;
+  single_extra = 5;
+  svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 1;
   restartinfo = 1;
+  writedata = 1;
   // Keep the contact flag of every neighbor pair across rebuilds, not only of pairs
   // overlapping at the rebuild: a contact that just ended still owes its dashpot
   // settlement (separation_force) at the next step.
@@ -90,6 +93,7 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
 PairExaDEMSphere::~PairExaDEMSphere()
 {
   if (copymode) return;
+  delete[] svector;
   if (!fix_history)
     modify->delete_fix(history_id + "_DUMMY");
   else
@@ -462,6 +466,69 @@ double PairExaDEMSphere::init_one(int i, int j)
   cut = MAX(cut, maxrad_frozen[i] + maxrad_dynamic[j]);
   cut = MAX(cut, maxrad_dynamic[i] + maxrad_frozen[j]);
   return cut;
+}
+
+/* ----------------------------------------------------------------------
+   one pair for compute pair/local: the normal force as the last step saw it
+   (without the step's velocity corrections) and the tangential spring as stored.
+   svector: fn, ft (x y z, on i), overlap. Returns the elastic energy.
+------------------------------------------------------------------------- */
+
+double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, double,
+                                double, double &fforce)
+{
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum || !(rsq > 0.0)) return 0.0;
+
+  const double r = std::sqrt(rsq);
+  const Vec3 n = (1.0 / r) * Vec3{atom->x[i][0] - atom->x[j][0], atom->x[i][1] - atom->x[j][1],
+                                  atom->x[i][2] - atom->x[j][2]};
+  const double dn = radsum - r;
+  const Vec3 dv = {atom->v[i][0] - atom->v[j][0], atom->v[i][1] - atom->v[j][1],
+                   atom->v[i][2] - atom->v[j][2]};
+  const int *mask = atom->mask;
+  const double meff = effective_mass(atom->rmass[i], atom->rmass[j], mask[i] & freeze_group_bit,
+                                     mask[j] & freeze_group_bit);
+  const ContactParams &p = params(itype, jtype);
+  const double fn = ExaDEM::normal_force(p, dn, dot(dv, n), meff);
+
+  Vec3 ft = {0.0, 0.0, 0.0};
+  const int jnum = list->numneigh[i];
+  const int *jlist = list->firstneigh[i];
+  for (int jj = 0; jj < jnum; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) {
+      const double *h = &fix_history->firstvalue[i][HISTORY_SIZE * jj];
+      ft = {h[0], h[1], h[2]};
+      break;
+    }
+
+  fforce = fn / r;
+  svector[0] = fn;
+  svector[1] = ft.x;
+  svector[2] = ft.y;
+  svector[3] = ft.z;
+  svector[4] = dn;
+  return ExaDEM::elastic_energy(p, dn, ft);
+}
+
+/* ----------------------------------------------------------------------
+   data files (write_data ... pair ij): coefficients in pair_coeff syntax
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      const ContactParams &p = params(i, j);
+      if (p.gamman > 0.0)
+        fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g gamman %.17g\n", i, j, p.kn, p.kt, p.mu,
+                p.gamman);
+      else
+        fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g damp %.17g\n", i, j, p.kn, p.kt, p.mu,
+                p.damp_ratio);
+    }
 }
 
 /* ----------------------------------------------------------------------
