@@ -89,7 +89,7 @@ def test_restart_continues_like_unsplit_run(serial, tmp_path):
     work = tmp_path / "split"
     work.mkdir()
     first = SCENE.format(newton="off", comm_style="brick", balance="") + \
-        "run 300\nwrite_restart state.restart\nwrite_data state.data pair ij\n"
+        "run 300\nwrite_restart state.restart\nwrite_data state.data nocoeff\n"
     run_lmp(first, work, nprocs=2)
 
     second = CONTINUED + "read_restart state.restart\n" + RUN + DUMP.format(every=300, name="final.dump") + "run 300\n"
