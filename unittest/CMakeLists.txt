@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_executable(test_contact_law test_contact_law.cpp)
 target_include_directories(test_contact_law PRIVATE ${EXADEM_PKG_DIR})
