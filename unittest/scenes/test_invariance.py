@@ -104,3 +104,15 @@ def test_restart_continues_like_unsplit_run(serial, tmp_path):
     run_lmp(third, nohist, nprocs=2)
     lost = read_dump(nohist / "final.dump")
     assert max_diff(serial, lost) > 1e-6
+
+
+@pytest.mark.parametrize("split", ["run 300\nrun 300\n", "run 300\nrun 300 pre no\n",
+                                   "run 300\nwrite_restart mid.restart\nrun 300\n"])
+def test_split_runs_match_one_run(serial, tmp_path, split):
+    """Forces at the setup of a continued run are those of the unsplit run."""
+    work = tmp_path / "runs"
+    work.mkdir()
+    script = SCENE.format(newton="off", comm_style="brick", balance="")
+    script += DUMP.format(every=600, name="final.dump") + split
+    run_lmp(script, work, nprocs=1)
+    assert max_diff(serial, read_dump(work / "final.dump")) < 1e-8
