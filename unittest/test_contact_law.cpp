@@ -36,7 +36,7 @@ std::pair<double, double> impact(const ContactParams &p, double meff, double v0,
 {
   const Vec3 n = {0.0, 0.0, 1.0};
   double x = 0.3 * v0 * dt, v = -v0, t = 0.0, f = 0.0;    // x = -overlap
-  double t_in = -1.0, t_out = -1.0;
+  double t_in = -1.0, t_out = -1.0, vn_last = 0.0;
   bool touching = false;
   while (t_out < 0.0 && t < 1e3) {
     v += 0.5 * dt * f / meff;
@@ -45,7 +45,9 @@ std::pair<double, double> impact(const ContactParams &p, double meff, double v0,
     t += dt;
     const double dn = -x, dn_prev = -x_old;
     if (dn > 0.0) {
-      f = contact_force(p, n, dn, dn_prev, {0.0, 0.0, v}, meff, dt, {0.0, 0.0, 0.0}).force.z;
+      const ContactForce c = contact_force(p, n, dn, dn_prev, {0.0, 0.0, v}, vn_last, meff, dt, {0.0, 0.0, 0.0});
+      f = c.force.z;
+      vn_last = c.vn_half;
       if (!touching) t_in = t - dt * x / (x - x_old);
       touching = true;
     } else if (touching) {
@@ -174,8 +176,8 @@ TEST(Contact, SwapSymmetry)
     Vec3 ft0 = {u(gen), u(gen), u(gen)};
     ft0 = ft0 - dot(ft0, n) * n;
     const double dn = 0.01 * (1.0 + u(gen));
-    const ContactForce a = contact_force(p, n, dn, dn, vrel, 0.7, 1e-3, ft0);
-    const ContactForce b = contact_force(p, -n, dn, dn, -vrel, 0.7, 1e-3, -ft0);
+    const ContactForce a = contact_force(p, n, dn, dn, vrel, 0.1, 0.7, 1e-3, ft0);
+    const ContactForce b = contact_force(p, -n, dn, dn, -vrel, 0.1, 0.7, 1e-3, -ft0);
     EXPECT_NEAR(a.force.x, -b.force.x, 1e-12);
     EXPECT_NEAR(a.force.y, -b.force.y, 1e-12);
     EXPECT_NEAR(a.force.z, -b.force.z, 1e-12);
@@ -197,9 +199,9 @@ TEST(Contact, RotationInvariance)
     const Vec3 vrel = {u(gen), u(gen), u(gen)};
     Vec3 ft0 = {u(gen), u(gen), u(gen)};
     ft0 = ft0 - dot(ft0, n) * n;
-    const ContactForce a = contact_force(p, n, 0.02, 0.02, vrel, 0.5, 1e-3, ft0);
+    const ContactForce a = contact_force(p, n, 0.02, 0.02, vrel, 0.1, 0.5, 1e-3, ft0);
     const ContactForce b = contact_force(p, rotate(n, axis, ang), 0.02, 0.02, rotate(vrel, axis, ang),
-                                         0.5, 1e-3, rotate(ft0, axis, ang));
+                                         0.1, 0.5, 1e-3, rotate(ft0, axis, ang));
     const Vec3 ra = rotate(a.force, axis, ang);
     EXPECT_NEAR(ra.x, b.force.x, 1e-10);
     EXPECT_NEAR(ra.y, b.force.y, 1e-10);

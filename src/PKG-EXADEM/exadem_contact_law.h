@@ -89,26 +89,39 @@ EXADEM_INLINE double normal_force(const ContactParams &p, double dn, double vn, 
   return p.kn * dn - damping_coefficient(p, meff) * vn;
 }
 
-// The same force as seen by a velocity-Verlet step of length dt. Such a step
-// hands the force routine velocities half a step behind the positions (vn_half)
-// and turns the force at t into a kick over the window [t - dt/2, t + dt/2]. Two
-// first-order errors of a plain evaluation are removed:
-//  - the dashpot uses the normal velocity at t, predicted from this contact's own
-//    force (implicit in the dashpot);
-//  - the dashpot jumps from zero when a contact starts, so at its first step
-//    (overlap dn_prev <= 0 one step back) it is weighted by the time the contact
-//    spent in this window and in the previous one, which saw no contact:
-//    dt/2 + tau, tau = dt dn / (dn - dn_prev) being the time since the onset.
-//    The end of a contact is settled by separation_force() one step later.
-// The law is unchanged as dt -> 0; restitution and contact time converge at O(dt^2).
-EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double dn_prev,
-                                     double vn_half, double meff, double dt)
+// Velocity-Verlet hands force routines velocities half a step behind the
+// positions (vn_half): a dashpot evaluated with them lags by dt/2, an O(dt) error
+// in restitution and contact time. This is the normal velocity at the step:
+//  - during a contact, extrapolated from the half-step velocities of this step and
+//    of the last one, vn = (3 vn_half - vn_half_last) / 2: it follows the whole
+//    relative acceleration (other contacts, gravity), is exact at rest, and is
+//    stable for c dt / meff < 1 (beyond what the timestep warning allows);
+//  - at the first step (overlap dn_prev <= 0 one step back), predicted from the
+//    contact's own force, implicit in the dashpot.
+EXADEM_INLINE double normal_velocity_vv(const ContactParams &p, double dn, double dn_prev,
+                                        double vn_half, double vn_half_last, double meff,
+                                        double dt)
+{
+  if (dn_prev > 0.0) return 1.5 * vn_half - 0.5 * vn_half_last;
+  const double c = damping_coefficient(p, meff);
+  const double h = 0.5 * dt;
+  // vn = vn_half + (dt/2) (kn dn - c vn) / meff, solved for vn
+  return (meff * vn_half + h * p.kn * dn) / (meff + h * c);
+}
+
+// The normal force as a velocity-Verlet step of length dt should see it, vn being
+// the velocity from normal_velocity_vv(). The step turns the force at t into a
+// kick over the window [t - dt/2, t + dt/2]; the dashpot jumps from zero when a
+// contact starts, so at its first step (dn_prev <= 0) it is weighted by the time
+// the contact spent in this window and in the previous one, which saw no contact:
+// dt/2 + tau, tau = dt dn / (dn - dn_prev) being the time since the onset. The end
+// of a contact is settled by separation_force() one step later. The law is
+// unchanged as dt -> 0; restitution and contact time converge at O(dt^2).
+EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double dn_prev, double vn,
+                                     double meff)
 {
   const double c = damping_coefficient(p, meff);
   if (c == 0.0) return p.kn * dn;
-  // vn = vn_half + (dt/2) (kn dn - c vn) / meff, solved for vn
-  const double h = 0.5 * dt;
-  const double vn = (meff * vn_half + h * p.kn * dn) / (meff + h * c);
   const double w = (dn_prev <= 0.0) ? 0.5 + dn / (dn - dn_prev) : 1.0;
   return p.kn * dn - w * c * vn;
 }
@@ -161,22 +174,26 @@ EXADEM_INLINE Vec3 contact_velocity(Vec3 vi, Vec3 wi, Vec3 arm_i, Vec3 vj, Vec3 
 }
 
 // One contact evaluated within a velocity-Verlet step of length dt (vrel half a
-// step behind the positions): total force on i and the new tangential history.
+// step behind the positions): total force on i and the new history.
 struct ContactForce {
   Vec3 force;    // on i (fn n + ft)
   Vec3 ft;       // tangential spring force, to store as history
-  double fn;     // normal force magnitude
+  double fn;         // normal force magnitude
+  double vn_half;    // normal velocity of this step's drift, to store as history
+  double vn;         // normal velocity the dashpot used, to store as history
 };
 
-// dn_prev: overlap one step back, <= 0 at the first step of the contact (only
-// its sign matters afterwards).
+// dn_prev: overlap one step back, <= 0 at the first step of the contact (only its
+// sign matters afterwards); vn_half_last: the stored vn_half of the last step.
 EXADEM_INLINE ContactForce contact_force(const ContactParams &p, Vec3 n, double dn, double dn_prev,
-                                         Vec3 vrel, double meff, double dt, Vec3 ft_old)
+                                         Vec3 vrel, double vn_half_last, double meff, double dt,
+                                         Vec3 ft_old)
 {
-  const double vn = dot(vrel, n);
-  const Vec3 vt = vrel - vn * n;
   ContactForce c;
-  c.fn = normal_force_vv(p, dn, dn_prev, vn, meff, dt);
+  c.vn_half = dot(vrel, n);
+  const Vec3 vt = vrel - c.vn_half * n;
+  c.vn = normal_velocity_vv(p, dn, dn_prev, c.vn_half, vn_half_last, meff, dt);
+  c.fn = normal_force_vv(p, dn, dn_prev, c.vn, meff);
   c.ft = tangential_force(p, n, vt, c.fn, dt, ft_old);
   c.force = c.fn * n + c.ft;
   return c;

@@ -22,6 +22,7 @@ FixExaDEMHalfStep::FixExaDEMHalfStep(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 3) error->all(FLERR, "fix EXADEM/HALFSTEP is internal and takes no arguments");
   restart_peratom = 1;
   create_attribute = 1;    // atoms created between runs start with no last force
+  maxexchange = NVALUES;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);

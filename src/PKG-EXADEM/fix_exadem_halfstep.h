@@ -2,7 +2,7 @@
    PKG-EXADEM: fix EXADEM/HALFSTEP (internal, created by the exadem pair styles)
 
    Velocity-Verlet hands force routines velocities half a step behind the
-   positions, and the contact law relies on that (normal_force_vv). The setup
+   positions, and the contact law relies on that (normal_velocity_vv). The setup
    force evaluation of a run, however, sees the full-step velocities that the
    previous step left, so a run continued by a second 'run' command or through
    a restart file would start from forces that differ from those of an unsplit

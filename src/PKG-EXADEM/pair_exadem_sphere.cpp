@@ -28,7 +28,10 @@ using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
-static constexpr int HISTORY_SIZE = 3;    // tangential spring force on i
+// History of a contact: the tangential spring force on i, the normal velocity of
+// the last drift (the next step extrapolates from it) and the one the dashpot
+// used (a continued run's setup replays it).
+static constexpr int HISTORY_SIZE = 5;
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
 static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
@@ -76,6 +79,7 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   // overlapping at the rebuild: a contact that just ended still owes its dashpot
   // settlement (separation_force) at the next step.
   beyond_contact = 1;
+  nondefault_history_transfer = 1;
   ntypes_alloc = 0;
   dt = 0.0;
   freeze_group_bit = 0;
@@ -208,7 +212,7 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
         // The flag stays up one step after a separation, so that the setup
         // evaluation of a continued run settles the dashpot as that step did.
         if (update_history) {
-          hist[0] = hist[1] = hist[2] = 0.0;
+          hist[0] = hist[1] = hist[2] = hist[3] = hist[4] = 0.0;
           touch[jj] = ended;
         }
         if (!ended) continue;
@@ -250,15 +254,18 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
       const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
 
-      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, meff, dtstep,
-                                                     {hist[0], hist[1], hist[2]});
+      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, hist[3], meff,
+                                                     dtstep, {hist[0], hist[1], hist[2]});
       touch[jj] = 1;
       if (update_history) {
         hist[0] = c.ft.x;
         hist[1] = c.ft.y;
         hist[2] = c.ft.z;
+        hist[3] = c.vn_half;
+        hist[4] = c.vn;
       } else {
-        // setup: the springs as the last step left them
+        // setup: the contact as the last step left it
+        c.fn = ExaDEM::normal_force_vv(p, dn, dn_prev, hist[4], meff);
         c.ft = {hist[0], hist[1], hist[2]};
         c.force = c.fn * n + c.ft;
       }
@@ -576,6 +583,18 @@ void PairExaDEMSphere::reset_dt()
 double PairExaDEMSphere::memory_usage()
 {
   return (double) coeffs.size() * sizeof(ContactParams) + Pair::memory_usage();
+}
+
+/* ----------------------------------------------------------------------
+   a contact's history seen from the other atom: the spring force reverses, the
+   relative normal velocities do not
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::transfer_history(double *source, double *target)
+{
+  for (int k = 0; k < 3; k++) target[k] = -source[k];
+  target[3] = source[3];
+  target[4] = source[4];
 }
 
 double PairExaDEMSphere::atom2cut(int i)

@@ -39,6 +39,7 @@ class PairExaDEMSphere : public Pair {
   void read_restart(FILE *) override;
   void reset_dt() override;
   double memory_usage() override;
+  void transfer_history(double *, double *) override;
   double atom2cut(int) override;
   double radii2cut(double, double) override;
 

@@ -150,3 +150,37 @@ def test_oblique_impact_sliding_threshold():
     for f, r in measured.items():
         expected = min(f, 1.0)
         assert abs(r - expected) < 1e-3, (f, r, expected)
+
+
+def test_sphere_resting_on_a_frozen_sphere():
+    """Static equilibrium under gravity: kn dn = m g exactly (the dashpot must not bias
+    it), m_eff being m since the lower sphere is frozen."""
+    kn, g = 1e4, 1.0
+    tc = math.pi / math.sqrt(kn / MASS)
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -3 3 -3 3 -3 3
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0 0 {2 * R + 1e-3}
+set atom * diameter {2 * R} density {RHO}
+group base id 1
+group top id 2
+pair_style exadem/sphere
+pair_coeff 1 1 kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.5
+fix 1 top nve/sphere
+fix 2 base freeze
+fix 3 top gravity {g} vector 0 0 -1
+timestep {tc / 50}
+run 6000
+""")
+    x = lmp.numpy.extract_atom("x")
+    ids = list(lmp.numpy.extract_atom("id"))
+    dn = 2 * R - (x[ids.index(2)][2] - x[ids.index(1)][2])
+    lmp.close()
+    assert abs(dn / (MASS * g / kn) - 1) < 1e-6

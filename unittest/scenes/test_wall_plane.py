@@ -1,0 +1,202 @@
+"""fix exadem/wall/plane against closed forms: resting overlap, impacts, moving wall;
+1 vs 2 ranks and restart; bad input."""
+import math
+
+import pytest
+
+from conftest import commands, new_lammps, read_dump, run_lmp
+
+R, RHO = 0.5, 1.0
+MASS = RHO * 4.0 / 3.0 * math.pi * R**3
+
+
+def sphere_on_wall(extra_wall="", z0=R + 1e-3, v=(0, 0, 0), law="kn 1e4 kt 2857.142857142857 mu 0.5 damp 0.5",
+                   gravity=None, dt=None):
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -3 3 -3 3 -1 5
+create_box 1 box
+create_atoms 1 single 0 0 {z0}
+set atom * diameter {2 * R} density {RHO}
+velocity all set {v[0]} {v[1]} {v[2]}
+fix 1 all nve/sphere
+fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 {extra_wall} {law}
+fix_modify wall energy yes
+""")
+    if gravity:
+        lmp.command(f"fix g all gravity {gravity} vector 0 0 -1")
+    lmp.command(f"timestep {dt}")
+    return lmp
+
+
+def test_resting_overlap_is_mg_over_kn():
+    kn, g = 1e4, 1.0
+    tc = math.pi / math.sqrt(kn / MASS)
+    lmp = sphere_on_wall(gravity=g, dt=tc / 50)
+    lmp.command("run 6000")
+    x = lmp.numpy.extract_atom("x")[0]
+    v = lmp.numpy.extract_atom("v")[0]
+    overlap = R - x[2]
+    assert abs(overlap / (MASS * g / kn) - 1) < 1e-6
+    assert max(abs(c) for c in v) < 1e-9
+    # the particle pushes the wall down with its weight
+    assert abs(lmp.numpy.extract_fix("wall", 0, 1, 2) + MASS * g) < 1e-9
+    assert abs(lmp.numpy.extract_fix("wall", 0, 1, 0)) < 1e-12
+    lmp.close()
+
+
+def impact(e, steps_per_tc, vn=1.0, vt=0.0, law=None, wall_v=0.0, kn=1e5):
+    z = 1.0 - 1.0 / math.pi**2 if False else None
+    zeta = -math.log(e) / math.sqrt(math.pi**2 + math.log(e) ** 2) if e < 1 else 0.0
+    tc = math.pi / (math.sqrt(kn / MASS) * math.sqrt(1 - zeta**2))
+    dt = tc / steps_per_tc
+    law = law or f"kn {kn} kt {kn * 2 / 7} mu 0.5 restitution {e}"
+    approach = vn + wall_v
+    lmp = sphere_on_wall(extra_wall=f"velocity 0 0 {wall_v}", z0=R + 20.37 * approach * dt,
+                         v=(vt, 0, -vn), law=law, dt=dt)
+    lmp.command("run 0")
+    t, t_in, t_out, gap_prev = 0.0, None, None, None
+    for _ in range(100000):
+        lmp.command("run 1 pre no post no")
+        t += dt
+        gap = lmp.numpy.extract_atom("x")[0][2] - R - wall_v * t
+        if t_in is None and gap < 0:
+            t_in = t - dt * gap / (gap - gap_prev)
+        elif t_in is not None and gap >= 0:
+            t_out = t - dt * gap / (gap - gap_prev)
+            break
+        gap_prev = gap
+    lmp.command("run 1 pre no post no")
+    v = lmp.numpy.extract_atom("v")[0].copy()
+    w = lmp.numpy.extract_atom("omega")[0].copy()
+    lmp.close()
+    return dict(tc_ratio=(t_out - t_in) / tc, e=(v[2] - wall_v) / approach, v=v, omega=w)
+
+
+@pytest.mark.parametrize("e", [0.9, 0.5])
+def test_normal_impact_restitution_and_contact_time(e):
+    res = impact(e, 50)
+    assert abs(res["tc_ratio"] - 1) < 0.01
+    assert abs(res["e"] / e - 1) < 0.01
+
+
+def test_moving_wall_hits_a_resting_sphere():
+    """A plane moving at 1 hits a sphere at rest: rebound at (1 + e) in the lab frame."""
+    res = impact(0.7, 50, vn=0.0, wall_v=1.0)
+    assert abs(res["e"] / 0.7 - 1) < 0.01
+    assert abs(res["v"][2] - 1.7) < 0.01 * 1.7
+
+
+def test_oblique_impact_on_wall_sticks_below_psi_star():
+    """Sphere on a wall: tangential effective mass (2/7) m, so with kt = (2/7) kn the
+    contact point's slip reverses (no slip) while vt/vn <= mu kn/kt; above, it slides
+    throughout and the spin follows from J_t = mu J_n: omega = 5 J_t / (2 m R)."""
+    mu, kn = 0.3, 1e9
+    psi_star = mu * 3.5
+    for f in (0.5, 2.0):
+        res = impact(1.0, 100, vn=1.0, vt=f * psi_star, kn=kn,
+                     law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0")
+        jn = MASS * (res["v"][2] + 1.0)
+        jt = MASS * (res["v"][0] - f * psi_star)
+        assert abs(abs(jt) / (mu * jn) - min(f, 1.0)) < 2e-3, (f, jt, jn)
+        # the spin is that of the tangential impulse applied at the contact point
+        assert abs(res["omega"][1] - (-jt) * R / (0.4 * MASS * R * R)) < 1e-3 * abs(res["omega"][1])
+
+
+BOX = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+boundary        f f f
+newton          {newton}
+comm_modify     vel yes
+region          box block -0.1 6.1 -0.1 6.1 -0.1 8.1
+create_box      1 box
+lattice         sc 0.5
+region          fill block 0.6 5.4 0.6 5.4 0.6 7 units box
+create_atoms    1 region fill
+set             type 1 diameter 1.0 density 1.0
+velocity        all create 5.0 4243 loop geom
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.7
+neighbor        0.2 bin
+neigh_modify    every 1 delay 0
+fix             1 all nve/sphere
+fix             g all gravity 5.0 vector 0 0 -1
+"""
+WALLS = "".join(f"fix w{k} all exadem/wall/plane point {p} normal {n} kn 2e4 kt 6e3 mu 0.4 damp 0.2\n"
+                for k, (p, n) in enumerate([("0 0 0", "0 0 1"), ("0 0 0", "1 0 0"), ("0 0 0", "0 1 0"),
+                                            ("6 6 8", "0 0 -1"), ("6 6 8", "-1 0 0"), ("6 6 8", "0 -1 0")]))
+DUMP = "dump d all custom {n} final.dump id x y z vx vy vz omegax omegay omegaz\n" \
+       "dump_modify d sort id format float %.16e\n"
+
+
+def final_state(tmp_path, name, nprocs, newton="off", split=False):
+    work = tmp_path / name
+    work.mkdir()
+    head = BOX.format(newton=newton) + WALLS + "timestep 2e-4\n"
+    if not split:
+        run_lmp(head + DUMP.format(n=1000) + "run 1000\n", work, nprocs)
+    else:
+        run_lmp(head + "run 500\nwrite_restart half.restart\n", work, nprocs)
+        run_lmp("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.2 bin\n"
+                "neigh_modify every 1 delay 0\nfix 1 all nve/sphere\n"
+                "fix g all gravity 5.0 vector 0 0 -1\n" + WALLS + "timestep 2e-4\n"
+                + DUMP.format(n=500) + "run 500\n", work, nprocs)
+    return read_dump(work / "final.dump")
+
+
+def test_walled_box_ranks_and_restart(tmp_path):
+    one = final_state(tmp_path, "one", 1)
+    keys = ("x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz")
+    diff = lambda a, b: max(float(abs(a[k] - b[k]).max()) for k in keys)
+    assert min(one["z"]) < 0.6    # the bed reached the floor: walls were in use
+    assert diff(one, final_state(tmp_path, "two", 2)) < 1e-8
+    assert diff(one, final_state(tmp_path, "newton", 2, newton="on")) < 1e-8
+    assert diff(one, final_state(tmp_path, "split", 2, split=True)) < 1e-8
+
+
+def error_of(text):
+    lmp = new_lammps()
+    try:
+        commands(lmp, text)
+    except Exception as err:
+        return str(err)
+    finally:
+        lmp.close()
+    return None
+
+
+ONE = """
+units lj
+atom_style sphere
+region box block -3 3 -3 3 -3 3
+create_box 1 box
+create_atoms 1 single 0 0 1
+"""
+LAW = "kn 1e4 kt 3e3 mu 0.5 damp 0.1"
+
+
+@pytest.mark.parametrize("args, expected", [
+    (f"point 0 0 0 normal 0 0 0 {LAW}", "normal 0 0 0 has zero length"),
+    (f"normal 0 0 1 {LAW}", "missing keyword point"),
+    (f"point 0 0 0 {LAW}", "missing keyword normal"),
+    (f"point 0 0 0 normal 0 0 1 {LAW} sticky 1", "unknown keyword 'sticky'"),
+    ("point 0 0 0 normal 0 0 1 kn 0 kt 3e3 mu 0.5 damp 0.1", "kn must be > 0, got 0"),
+    ("point 0 0 0 normal 0 0 1 kn 1e4 kt 3e3 mu 0.5", "missing keyword damp, restitution or gamman"),
+    (f"point 0 0 normal 0 0 1 {LAW}", "instead of 'normal'"),
+    (f"normal 0 0 1 {LAW} point 0 0", "expects 3 values"),
+])
+def test_bad_wall_arguments_are_named(args, expected):
+    msg = error_of(ONE + f"fix w all exadem/wall/plane {args}\n")
+    assert msg is not None and expected in msg, msg
+
+
+def test_particle_behind_the_wall_is_named():
+    msg = error_of(ONE + f"fix w all exadem/wall/plane point 0 0 2 normal 0 0 1 {LAW}\nrun 0\n")
+    assert msg is not None and "atom 1 is behind the wall" in msg, msg
