@@ -187,8 +187,10 @@ void FixExaDEMWallPlane::post_force(int vflag)
       const double arm = radius[i] - 0.5 * dn;    // center to contact point, along -normal
       const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
       const Vec3 vrel = dv - arm * cross(wi, normal);
-      ExaDEM::ContactForce c =
-          ExaDEM::contact_force(law, normal, dn, dn_prev, vrel, h[3], m, dt, {h[0], h[1], h[2]});
+      // a contact without history (overlapping from the start) has no last velocity
+      const double vn_half_last = h[5] != 0.0 ? h[3] : dot(vrel, normal);
+      ExaDEM::ContactForce c = ExaDEM::contact_force(law, normal, dn, dn_prev, vrel, vn_half_last,
+                                                     m, dt, {h[0], h[1], h[2]});
       if (update_history) {
         h[0] = c.ft.x;
         h[1] = c.ft.y;

@@ -254,7 +254,9 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
       const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
 
-      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, hist[3], meff,
+      // a contact without history (overlapping from the start) has no last velocity
+      const double vn_half_last = touch[jj] ? hist[3] : dot(vrel, n);
+      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff,
                                                      dtstep, {hist[0], hist[1], hist[2]});
       touch[jj] = 1;
       if (update_history) {
