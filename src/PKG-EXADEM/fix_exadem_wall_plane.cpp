@@ -19,7 +19,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using ExaDEM::Vec3;
 
-static constexpr int NHIST = 6;    // tangential spring (3), drift and dashpot velocities, flag
+static constexpr int NHIST = 6;    // spring (3), drift velocity, dashpot force, contact flag
 
 FixExaDEMWallPlane::FixExaDEMWallPlane(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), history(nullptr), energy(0.0), energy_all(0.0), reduced(0)
@@ -171,15 +171,18 @@ void FixExaDEMWallPlane::post_force(int vflag)
     Vec3 force = {0.0, 0.0, 0.0}, tq = {0.0, 0.0, 0.0};
     if (dn <= 0.0) {
       if (h[5] == 0.0) continue;
-      // positions one step back: x - v dt, the plane p - v_wall dt
-      const double dn_prev = radius[i] - dot(xi - dt * Vec3{v[i][0], v[i][1], v[i][2]} - p_prev, normal);
-      const bool ended = dn_prev > 0.0;
+      double fc = h[4];    // setup: the settlement the last step applied
       if (update_history) {
-        h[0] = h[1] = h[2] = h[3] = h[4] = 0.0;
-        h[5] = ended ? 1.0 : 0.0;    // kept one step for a continued run's setup
+        // positions one step back: x - v dt, the plane p - v_wall dt
+        const double dn_prev =
+            radius[i] - dot(xi - dt * Vec3{v[i][0], v[i][1], v[i][2]} - p_prev, normal);
+        const bool ended = dn_prev > 0.0;
+        fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, normal), m, dt) : 0.0;
+        h[0] = h[1] = h[2] = h[3] = 0.0;
+        h[4] = fc;
+        h[5] = ended ? 1.0 : 0.0;    // kept one step, for a continued run's setup to replay
       }
-      if (!ended) continue;
-      force = ExaDEM::separation_force(law, dn_prev, dn, dot(dv, normal), m, dt) * normal;
+      force = fc * normal;
     } else {
       double dn_prev = dn;
       if (dn * dn < dot(dv, dv) * dt * dt)
@@ -196,14 +199,15 @@ void FixExaDEMWallPlane::post_force(int vflag)
         h[1] = c.ft.y;
         h[2] = c.ft.z;
         h[3] = c.vn_half;
-        h[4] = c.vn;
-      } else {
-        // setup: the contact as the last step left it
-        c.fn = ExaDEM::normal_force_vv(law, dn, dn_prev, h[4], m);
+        h[4] = c.fn - law.kn * dn;    // the dashpot's part
+        h[5] = 1.0;
+      } else if (h[5] != 0.0) {
+        // setup: the contact as the last step left it (its velocities are not
+        // half a step back)
+        c.fn = law.kn * dn + h[4];
         c.ft = {h[0], h[1], h[2]};
         c.force = c.fn * normal + c.ft;
       }
-      h[5] = 1.0;
       force = c.force;
       tq = -arm * cross(normal, c.ft);
       energy += ExaDEM::elastic_energy(law, dn, c.ft);

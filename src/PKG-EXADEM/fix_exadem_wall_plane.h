@@ -49,7 +49,7 @@ class FixExaDEMWallPlane : public Fix {
   ExaDEM::ContactParams law;
   ExaDEM::Vec3 origin, normal, wall_velocity;    // plane through origin at time_origin
   bigint time_origin;
-  double **history;        // per atom: spring (3), drift and dashpot velocities, contact flag
+  double **history;        // per atom: spring (3), drift velocity, dashpot force, contact flag
   double energy;           // elastic energy of the contacts
   double wall_load[6];     // force and torque (about the point) the particles exert
   double energy_all, wall_load_all[6];

@@ -29,8 +29,9 @@ using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
 // History of a contact: the tangential spring force on i, the normal velocity of
-// the last drift (the next step extrapolates from it) and the one the dashpot
-// used (a continued run's setup replays it).
+// the last drift (the next step extrapolates from it), and the dashpot force of
+// the last step (or the settlement of a contact that just ended), which the setup
+// of a continued run replays.
 static constexpr int HISTORY_SIZE = 5;
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
@@ -88,7 +89,6 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   // The history fix replaces this placeholder at the first init, keeping its
   // place in the fix list (a fix defined later must see the history updated).
   history_id = "EXADEM_SPHERE_HISTORY" + std::to_string(instance_me);
-  halfstep_id = "EXADEM_SPHERE_HALFSTEP" + std::to_string(instance_me);
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
 }
 
@@ -102,7 +102,6 @@ PairExaDEMSphere::~PairExaDEMSphere()
     modify->delete_fix(history_id + "_DUMMY");
   else
     modify->delete_fix(history_id);
-  if (modify->find_fix(halfstep_id) >= 0) modify->delete_fix(halfstep_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -204,21 +203,25 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const ContactParams &p = prow[type[j]];
 
       // Positions one step back are x - v dt (the drift of the step), which tells
-      // whether a contact started or ended during that drift.
+      // whether a contact started or ended during that drift. A setup evaluation
+      // (the first of a run continued by 'run' or read_restart) replays the last
+      // step from the history instead: its velocities are not half a step back.
       if (rsq >= radsum * radsum) {
-        const Vec3 del_prev = del - dtstep * dv;
-        const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-        const bool ended = dn_prev > 0.0;
-        // The flag stays up one step after a separation, so that the setup
-        // evaluation of a continued run settles the dashpot as that step did.
+        if (!touch[jj]) continue;
+        double fc = hist[4];    // setup: the settlement the last step applied
         if (update_history) {
-          hist[0] = hist[1] = hist[2] = hist[3] = hist[4] = 0.0;
+          const Vec3 del_prev = del - dtstep * dv;
+          const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+          const bool ended = dn_prev > 0.0;
+          fc = ended ? ExaDEM::separation_force(p, dn_prev, radsum - std::sqrt(rsq),
+                                                dot(dv, (1.0 / std::sqrt(rsq)) * del), meff, dtstep)
+                     : 0.0;
+          // the flag stays up one step after a separation, for a setup to replay it
+          hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+          hist[4] = fc;
           touch[jj] = ended;
         }
-        if (!ended) continue;
-        const double r = std::sqrt(rsq);
-        const Vec3 n = (1.0 / r) * del;
-        const double fc = ExaDEM::separation_force(p, dn_prev, radsum - r, dot(dv, n), meff, dtstep);
+        const Vec3 n = (1.0 / std::sqrt(rsq)) * del;
         if (fc != 0.0) {
           const Vec3 fij = fc * n;
           fsum = fsum + fij;
@@ -258,19 +261,19 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double vn_half_last = touch[jj] ? hist[3] : dot(vrel, n);
       ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff,
                                                      dtstep, {hist[0], hist[1], hist[2]});
-      touch[jj] = 1;
       if (update_history) {
         hist[0] = c.ft.x;
         hist[1] = c.ft.y;
         hist[2] = c.ft.z;
         hist[3] = c.vn_half;
-        hist[4] = c.vn;
-      } else {
+        hist[4] = c.fn - p.kn * dn;    // the dashpot's part
+      } else if (touch[jj]) {
         // setup: the contact as the last step left it
-        c.fn = ExaDEM::normal_force_vv(p, dn, dn_prev, hist[4], meff);
+        c.fn = p.kn * dn + hist[4];
         c.ft = {hist[0], hist[1], hist[2]};
         c.force = c.fn * n + c.ft;
       }
+      if (update_history) touch[jj] = 1;
 
       // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
       const Vec3 nxft = cross(n, c.ft);
@@ -394,9 +397,6 @@ void PairExaDEMSphere::init_style()
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
-  // Runs continued by a new 'run' or a restart start from the forces an unsplit
-  // run would see (see fix_exadem_halfstep.h).
-  if (modify->find_fix(halfstep_id) < 0) modify->add_fix(halfstep_id + " all EXADEM/HALFSTEP");
 
   int ifreeze = modify->find_fix_by_style("^freeze");
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
@@ -589,7 +589,7 @@ double PairExaDEMSphere::memory_usage()
 
 /* ----------------------------------------------------------------------
    a contact's history seen from the other atom: the spring force reverses, the
-   relative normal velocities do not
+   relative normal velocity and the normal dashpot force do not
 ------------------------------------------------------------------------- */
 
 void PairExaDEMSphere::transfer_history(double *source, double *target)

@@ -57,7 +57,7 @@ class PairExaDEMSphere : public Pair {
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
-  std::string history_id, halfstep_id;
+  std::string history_id;
 
   void allocate();
   void check_atom_style();
