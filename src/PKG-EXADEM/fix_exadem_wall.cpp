@@ -1,0 +1,293 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: common part of the exadem wall fixes
+------------------------------------------------------------------------- */
+
+#include "fix_exadem_wall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using ExaDEM::Vec3;
+
+static constexpr int NHIST = 6;    // spring (3), drift velocity, dashpot force, contact flag
+
+FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), history(nullptr), energy(0.0), energy_all(0.0), reduced(0)
+{
+  where = fmt::format("fix {} {}", id, style);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "{}: atom_style {} lacks radius/rmass/omega/torque", where,
+               atom->atom_style);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  energy_global_flag = 1;
+  virial_global_flag = virial_peratom_flag = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = NHIST;
+  for (int k = 0; k < 6; k++) wall_load[k] = wall_load_all[k] = 0.0;
+}
+
+// After the subclass has read its arguments (an error before leaves nothing registered).
+void FixExaDEMWall::allocate_history()
+{
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
+}
+
+FixExaDEMWall::~FixExaDEMWall()
+{
+  if (!history) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(history);
+}
+
+int FixExaDEMWall::setmask()
+{
+  return POST_FORCE | MIN_POST_FORCE;
+}
+
+int FixExaDEMWall::parse_law_keyword(int narg, char **arg, int iarg)
+{
+  return ExaDEM::parse_contact_keyword(lmp, where, narg, arg, iarg, spec);
+}
+
+void FixExaDEMWall::finish_law()
+{
+  law = ExaDEM::finish_contact_keywords(lmp, where, spec);
+  allocate_history();
+}
+
+Vec3 FixExaDEMWall::parse_vec3(int narg, char **arg, int iarg)
+{
+  if (iarg + 3 >= narg) error->all(FLERR, "{}: keyword '{}' expects 3 values", where, arg[iarg]);
+  return {utils::numeric(FLERR, arg[iarg + 1], false, lmp),
+          utils::numeric(FLERR, arg[iarg + 2], false, lmp),
+          utils::numeric(FLERR, arg[iarg + 3], false, lmp)};
+}
+
+void FixExaDEMWall::setup(int vflag)
+{
+  check_start_side();
+  post_force(vflag);
+}
+
+void FixExaDEMWall::min_setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   a particle whose center is on the far side of the surface has crossed it (or
+   started there): the wall cannot push it back, so the run stops
+------------------------------------------------------------------------- */
+
+void FixExaDEMWall::check_start_side()
+{
+  tagint who = 0;
+  Vec3 n;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double r = atom->radius[i];
+    const double dn = overlap({atom->x[i][0], atom->x[i][1], atom->x[i][2]}, r, update->ntimestep, n);
+    if (!(dn <= r)) who = MAX(who, atom->tag[i]);
+  }
+  tagint all = 0;
+  MPI_Allreduce(&who, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (all) error->all(FLERR, "{}: atom {} is behind the wall", where, all);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixExaDEMWall::post_force(int vflag)
+{
+  v_init(vflag);
+  energy = 0.0;
+  for (double &w : wall_load) w = 0.0;
+  reduced = 0;
+
+  // A setup evaluation (the first of a run continued by 'run' or read_restart)
+  // replays the last step from the history: its velocities are not half a step back.
+  const bool update_history = !update->setupflag;
+  const double dt = update->dt;
+  const bigint step = update->ntimestep;
+  const Vec3 ref = reference_point(step);
+
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *mask = atom->mask;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *h = history[i];
+    const double r = radius[i];
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    const Vec3 vi = {v[i][0], v[i][1], v[i][2]};
+    Vec3 n;
+    const double dn = overlap(xi, r, step, n);
+    if (dn <= 0.0 && h[5] == 0.0) continue;
+    const double m = rmass[i];    // the wall has infinite mass
+    const double arm = r - 0.5 * std::fmax(dn, 0.0);    // center to contact point, along -n
+    const Vec3 contact = xi - arm * n;
+    const Vec3 dv = vi - surface_velocity(contact, step);
+
+    Vec3 force, tq = {0.0, 0.0, 0.0};
+    if (dn <= 0.0) {
+      double fc = h[4];    // setup: the settlement the last step applied
+      if (update_history) {
+        // one step back: the sphere at x - v dt, the wall as it was
+        Vec3 n_prev;
+        const double dn_prev = overlap(xi - dt * vi, r, step - 1, n_prev);
+        const bool ended = dn_prev > 0.0;
+        fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
+        h[0] = h[1] = h[2] = h[3] = 0.0;
+        h[4] = fc;
+        h[5] = ended ? 1.0 : 0.0;    // kept one step, for a continued run's setup to replay
+      }
+      force = fc * n;
+    } else {
+      double dn_prev = dn;
+      if (dn * dn < dot(dv, dv) * dt * dt) {
+        Vec3 n_prev;
+        dn_prev = overlap(xi - dt * vi, r, step - 1, n_prev);
+      }
+      const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
+      const Vec3 vrel = dv - arm * cross(wi, n);
+      // a contact without history (overlapping from the start) has no last velocity
+      const double vn_half_last = h[5] != 0.0 ? h[3] : dot(vrel, n);
+      ExaDEM::ContactForce c =
+          ExaDEM::contact_force(law, n, dn, dn_prev, vrel, vn_half_last, m, dt, {h[0], h[1], h[2]});
+      if (update_history) {
+        h[0] = c.ft.x;
+        h[1] = c.ft.y;
+        h[2] = c.ft.z;
+        h[3] = c.vn_half;
+        h[4] = c.fn - law.kn * dn;    // the dashpot's part
+        h[5] = 1.0;
+      } else if (h[5] != 0.0) {
+        c.fn = law.kn * dn + h[4];    // setup: the contact as the last step left it
+        c.ft = {h[0], h[1], h[2]};
+        c.force = c.fn * n + c.ft;
+      }
+      force = c.force;
+      tq = -arm * cross(n, c.ft);
+      energy += ExaDEM::elastic_energy(law, dn, c.ft);
+    }
+
+    f[i][0] += force.x;
+    f[i][1] += force.y;
+    f[i][2] += force.z;
+    torque[i][0] += tq.x;
+    torque[i][1] += tq.y;
+    torque[i][2] += tq.z;
+    const Vec3 wt = cross(contact - ref, -force);    // on the wall
+    wall_load[0] -= force.x;
+    wall_load[1] -= force.y;
+    wall_load[2] -= force.z;
+    wall_load[3] += wt.x;
+    wall_load[4] += wt.y;
+    wall_load[5] += wt.z;
+    if (evflag) {
+      const Vec3 del = xi - contact;
+      double vir[6] = {force.x * del.x, force.y * del.y, force.z * del.z,
+                       force.x * del.y, force.x * del.z, force.y * del.z};
+      v_tally(i, vir);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixExaDEMWall::compute_scalar()
+{
+  if (!reduced) {
+    MPI_Allreduce(&energy, &energy_all, 1, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(wall_load, wall_load_all, 6, MPI_DOUBLE, MPI_SUM, world);
+    reduced = 1;
+  }
+  return energy_all;
+}
+
+double FixExaDEMWall::compute_vector(int n)
+{
+  compute_scalar();
+  return wall_load_all[n];
+}
+
+/* ----------------------------------------------------------------------
+   per-atom history
+------------------------------------------------------------------------- */
+
+double FixExaDEMWall::memory_usage()
+{
+  return (double) atom->nmax * NHIST * sizeof(double);
+}
+
+void FixExaDEMWall::grow_arrays(int nmax)
+{
+  memory->grow(history, nmax, NHIST, "exadem/wall:history");
+}
+
+void FixExaDEMWall::copy_arrays(int i, int j, int)
+{
+  for (int k = 0; k < NHIST; k++) history[j][k] = history[i][k];
+}
+
+void FixExaDEMWall::set_arrays(int i)
+{
+  for (int k = 0; k < NHIST; k++) history[i][k] = 0.0;
+}
+
+int FixExaDEMWall::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NHIST; k++) buf[k] = history[i][k];
+  return NHIST;
+}
+
+int FixExaDEMWall::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NHIST; k++) history[nlocal][k] = buf[k];
+  return NHIST;
+}
+
+int FixExaDEMWall::pack_restart(int i, double *buf)
+{
+  buf[0] = NHIST + 1;    // the count first: other fixes skip by it
+  for (int k = 0; k < NHIST; k++) buf[1 + k] = history[i][k];
+  return NHIST + 1;
+}
+
+void FixExaDEMWall::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NHIST; k++) history[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixExaDEMWall::size_restart(int)
+{
+  return NHIST + 1;
+}
+
+int FixExaDEMWall::maxsize_restart()
+{
+  return NHIST + 1;
+}
