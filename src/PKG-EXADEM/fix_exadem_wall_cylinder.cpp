@@ -1,0 +1,96 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: fix exadem/wall/cylinder
+------------------------------------------------------------------------- */
+
+#include "fix_exadem_wall_cylinder.h"
+
+#include "error.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using ExaDEM::Vec3;
+
+FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) :
+    FixExaDEMWall(lmp, narg, arg), radius(0.0), omega(0.0), inside(true)
+{
+  bool has_axis = false, has_center = false, has_radius = false;
+  axis = center = {0.0, 0.0, 0.0};
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "axis") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'axis' expects x, y, z or 3 values", where);
+      if (strcmp(arg[iarg + 1], "x") == 0 || strcmp(arg[iarg + 1], "y") == 0 ||
+          strcmp(arg[iarg + 1], "z") == 0) {
+        axis = {arg[iarg + 1][0] == 'x' ? 1.0 : 0.0, arg[iarg + 1][0] == 'y' ? 1.0 : 0.0,
+                arg[iarg + 1][0] == 'z' ? 1.0 : 0.0};
+        iarg += 2;
+      } else {
+        axis = parse_vec3(narg, arg, iarg);
+        iarg += 4;
+      }
+      has_axis = true;
+    } else if (strcmp(arg[iarg], "center") == 0) {
+      center = parse_vec3(narg, arg, iarg);
+      has_center = true;
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "radius") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'radius' expects a value", where);
+      radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(radius > 0.0)) error->all(FLERR, "{}: radius must be > 0, got {}", where, arg[iarg + 1]);
+      has_radius = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "omega") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'omega' expects a value", where);
+      omega = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "inside") == 0 || strcmp(arg[iarg], "outside") == 0) {
+      inside = arg[iarg][0] == 'i';
+      iarg += 1;
+    } else {
+      const int used = parse_law_keyword(narg, arg, iarg);
+      if (used == 0)
+        error->all(FLERR, "{}: unknown keyword '{}'; expected axis, center, radius, omega, inside, "
+                   "outside or a contact-law keyword", where, arg[iarg]);
+      iarg += used;
+    }
+  }
+  if (!has_axis) error->all(FLERR, "{}: missing keyword axis", where);
+  if (!has_center) error->all(FLERR, "{}: missing keyword center", where);
+  if (!has_radius) error->all(FLERR, "{}: missing keyword radius", where);
+  const double len = std::sqrt(dot(axis, axis));
+  if (!(len > 0.0))
+    error->all(FLERR, "{}: axis {} {} {} has zero length", where, axis.x, axis.y, axis.z);
+  axis = (1.0 / len) * axis;
+  finish_law();
+}
+
+Vec3 FixExaDEMWallCylinder::reference_point(bigint) const
+{
+  return center;
+}
+
+// Inside: the sphere reaches out to distance rho + r from the axis; outside, in to rho - r.
+double FixExaDEMWallCylinder::overlap(const Vec3 &x, double r, bigint, Vec3 &n) const
+{
+  const Vec3 d = x - center;
+  const Vec3 perp = d - dot(d, axis) * axis;
+  const double rho = std::sqrt(dot(perp, perp));
+  if (!(rho > 0.0)) {    // on the axis: no defined normal
+    n = {0.0, 0.0, 0.0};
+    return inside ? r - radius : INFINITY;
+  }
+  const Vec3 out = (1.0 / rho) * perp;
+  if (inside) {
+    n = -out;
+    return rho + r - radius;
+  }
+  n = out;
+  return radius + r - rho;
+}
+
+Vec3 FixExaDEMWallCylinder::surface_velocity(const Vec3 &q, bigint) const
+{
+  return cross(omega * axis, q - center);
+}

@@ -1,0 +1,41 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: fix exadem/wall/cylinder
+
+   An infinite circular cylinder, possibly spinning about its axis (a rotating
+   drum), in contact with spheres inside or outside it through the package's
+   contact law (fix_exadem_wall.h). The surface velocity omega x r enters the
+   tangential force.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(exadem/wall/cylinder,FixExaDEMWallCylinder);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_EXADEM_WALL_CYLINDER_H
+#define LMP_FIX_EXADEM_WALL_CYLINDER_H
+
+#include "fix_exadem_wall.h"
+
+namespace LAMMPS_NS {
+
+class FixExaDEMWallCylinder : public FixExaDEMWall {
+ public:
+  FixExaDEMWallCylinder(class LAMMPS *, int, char **);
+
+ protected:
+  double overlap(const ExaDEM::Vec3 &, double, bigint, ExaDEM::Vec3 &) const override;
+  ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
+  ExaDEM::Vec3 reference_point(bigint) const override;
+
+ private:
+  ExaDEM::Vec3 axis, center;    // unit axis through center
+  double radius, omega;         // spin about axis (right-handed)
+  bool inside;                  // particles inside the cylinder (a drum)
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
