@@ -32,6 +32,18 @@ def commands(instance, text):
             instance.command(line)
 
 
+def error_of(text):
+    """The LAMMPS error message a block of input lines ends with, or None."""
+    instance = new_lammps()
+    try:
+        commands(instance, text)
+    except Exception as err:    # LAMMPS raises with its error message
+        return str(err)
+    finally:
+        instance.close()
+    return None
+
+
 def run_lmp(script_text, workdir, nprocs=1, extra=()):
     """Run an input through the lmp binary (under mpirun when nprocs > 1)."""
     workdir = pathlib.Path(workdir)

@@ -1,7 +1,7 @@
 """Bad input to pair exadem/sphere gets a LAMMPS error that names the argument."""
 import pytest
 
-from conftest import commands, new_lammps
+from conftest import commands, error_of, new_lammps
 
 BOX = """
 units lj
@@ -15,17 +15,6 @@ fix 1 all nve/sphere
 """
 
 GOOD = "kn 1e5 kt 3e4 mu 0.5 restitution 0.8"
-
-
-def error_of(text):
-    lmp = new_lammps()
-    try:
-        commands(lmp, text)
-    except Exception as err:    # LAMMPS raises with its error message
-        return str(err)
-    finally:
-        lmp.close()
-    return None
 
 
 @pytest.mark.parametrize("coeffs, expected", [

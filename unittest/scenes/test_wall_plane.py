@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from conftest import commands, new_lammps, read_dump, run_lmp
+from conftest import commands, error_of, new_lammps, read_dump, run_lmp
 
 R, RHO = 0.5, 1.0
 MASS = RHO * 4.0 / 3.0 * math.pi * R**3
@@ -159,17 +159,6 @@ def test_walled_box_ranks_and_restart(tmp_path):
     assert diff(one, final_state(tmp_path, "two", 2)) < 1e-8
     assert diff(one, final_state(tmp_path, "newton", 2, newton="on")) < 1e-8
     assert diff(one, final_state(tmp_path, "split", 2, split=True)) < 1e-8
-
-
-def error_of(text):
-    lmp = new_lammps()
-    try:
-        commands(lmp, text)
-    except Exception as err:
-        return str(err)
-    finally:
-        lmp.close()
-    return None
 
 
 ONE = """
