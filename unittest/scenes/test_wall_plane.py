@@ -189,3 +189,60 @@ def test_bad_wall_arguments_are_named(args, expected):
 def test_particle_behind_the_wall_is_named():
     msg = error_of(ONE + f"fix w all exadem/wall/plane point 0 0 2 normal 0 0 1 {LAW}\nrun 0\n")
     assert msg is not None and "atom 1 is behind the wall" in msg, msg
+
+
+def incline_acceleration(theta_deg, mu, g=1.0, kn=1e6):
+    """Sphere on the plane z = 0 under gravity tilted by theta: mean downslope
+    acceleration between t = 1 and t = 2 (after the tangential spring has loaded)."""
+    th = math.radians(theta_deg)
+    tc = math.pi / math.sqrt(kn / MASS)
+    dt = tc / 50
+    z0 = R - MASS * g * math.cos(th) / kn
+    lmp = sphere_on_wall(z0=z0, law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0.5", dt=dt)
+    lmp.command(f"fix g all gravity {g} vector {math.sin(th)} 0 {-math.cos(th)}")
+    lmp.command(f"run {int(round(1.0 / dt))}")
+    v1 = lmp.numpy.extract_atom("v")[0][0]
+    lmp.command(f"run {int(round(1.0 / dt))}")
+    v2 = lmp.numpy.extract_atom("v")[0][0]
+    lmp.close()
+    return (v2 - v1) / (int(round(1.0 / dt)) * dt), math.sin(th), math.cos(th)
+
+
+@pytest.mark.parametrize("theta, mu", [(20, 0.3), (40, 0.2)])
+def test_incline_rolls_or_slides_as_predicted(theta, mu):
+    """Rolling without slip, a = (5/7) g sin(theta), while tan(theta) <= (7/2) mu;
+    sliding, a = g (sin(theta) - mu cos(theta)), above."""
+    a, s, c = incline_acceleration(theta, mu)
+    rolls = s / c <= 3.5 * mu
+    expected = 5.0 / 7.0 * s if rolls else s - mu * c
+    assert (theta, rolls) in ((20, True), (40, False))
+    assert abs(a / expected - 1) < 5e-3, (a, expected)
+
+
+def test_spinning_sphere_reaches_rolling_at_the_analytic_time():
+    """Released spinning at w0 with no speed: friction mu m g accelerates it until
+    v = w R, reached at t* = (2/7) w0 R / (mu g) with v* = (2/7) w0 R."""
+    mu, g, w0, kn = 0.4, 1.0, 2.0, 1e6
+    tc = math.pi / math.sqrt(kn / MASS)
+    dt = tc / 50
+    lmp = sphere_on_wall(z0=R - MASS * g / kn, law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0.5",
+                         gravity=g, dt=dt)
+    lmp.command(f"set atom 1 omega 0 {w0} 0")    # spin about +y: the contact point moves -x
+    t_star = 2.0 / 7.0 * w0 * R / (mu * g)
+    lmp.command(f"run {int(round(1.5 * t_star / dt))}")
+    v = lmp.numpy.extract_atom("v")[0][0]
+    w = lmp.numpy.extract_atom("omega")[0][1]
+    lmp.close()
+    assert abs(v / (2.0 / 7.0 * w0 * R) - 1) < 5e-3
+    # rolling: the contact point at rest, but for the elastic oscillation the tangential
+    # spring is left with when slip stops (amplitude mu g / omega_t, omega_t^2 = 3.5 kt / m)
+    assert abs(v - w * R) < 2.0 * mu * g / math.sqrt(3.5 * (kn * 2 / 7) / MASS)
+    # halfway to t*, still sliding: v = mu g t exactly
+    lmp = sphere_on_wall(z0=R - MASS * g / kn, law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0.5",
+                         gravity=g, dt=dt)
+    lmp.command(f"set atom 1 omega 0 {w0} 0")
+    n_half = int(round(0.5 * t_star / dt))
+    lmp.command(f"run {n_half}")
+    v_half = lmp.numpy.extract_atom("v")[0][0]
+    lmp.close()
+    assert abs(v_half / (mu * g * n_half * dt) - 1) < 5e-3
