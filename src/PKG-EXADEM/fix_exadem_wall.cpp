@@ -99,6 +99,7 @@ void FixExaDEMWall::min_setup(int vflag)
 
 void FixExaDEMWall::check_start_side()
 {
+  move_to(update->ntimestep);
   tagint who = 0;
   Vec3 n;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -126,6 +127,7 @@ void FixExaDEMWall::post_force(int vflag)
   const bool update_history = !update->setupflag;
   const double dt = update->dt;
   const bigint step = update->ntimestep;
+  move_to(step);
   const Vec3 ref = reference_point(step);
 
   double **x = atom->x, **v = atom->v, **f = atom->f;

@@ -52,6 +52,9 @@ class FixExaDEMWall : public Fix {
   virtual ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &q, bigint step) const = 0;
   // Point the torque on the wall is taken about.
   virtual ExaDEM::Vec3 reference_point(bigint step) const = 0;
+  // A moving wall brings itself to timestep step (called before each evaluation:
+  // overlap() is then asked about step and step - 1).
+  virtual void move_to(bigint) {}
 
   // For the subclass's argument loop: a contact-law keyword at arg[iarg] is parsed
   // and its word count returned (0 if it is none); finish_law() after the loop and

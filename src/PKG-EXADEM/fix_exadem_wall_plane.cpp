@@ -6,7 +6,9 @@
 
 #include "comm.h"
 #include "error.h"
+#include "input.h"
 #include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -18,11 +20,12 @@ FixExaDEMWallPlane::FixExaDEMWallPlane(LAMMPS *lmp, int narg, char **arg) :
     FixExaDEMWall(lmp, narg, arg)
 {
   bool has_point = false, has_normal = false;
-  origin = normal = wall_velocity = {0.0, 0.0, 0.0};
+  point = normal = velocity = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; k++) velocity_ivar[k] = -1;
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "point") == 0) {
-      origin = parse_vec3(narg, arg, iarg);
+      point = parse_vec3(narg, arg, iarg);
       has_point = true;
       iarg += 4;
     } else if (strcmp(arg[iarg], "normal") == 0) {
@@ -30,7 +33,18 @@ FixExaDEMWallPlane::FixExaDEMWallPlane(LAMMPS *lmp, int narg, char **arg) :
       has_normal = true;
       iarg += 4;
     } else if (strcmp(arg[iarg], "velocity") == 0) {
-      wall_velocity = parse_vec3(narg, arg, iarg);
+      // each component a number or v_name (an equal-style variable, evaluated each step)
+      if (iarg + 3 >= narg) error->all(FLERR, "{}: keyword 'velocity' expects 3 values", where);
+      double c[3];
+      for (int k = 0; k < 3; k++) {
+        const char *word = arg[iarg + 1 + k];
+        c[k] = 0.0;
+        if (strncmp(word, "v_", 2) == 0)
+          velocity_var[k] = word + 2;
+        else
+          c[k] = utils::numeric(FLERR, word, false, lmp);
+      }
+      velocity = {c[0], c[1], c[2]};
       iarg += 4;
     } else {
       const int used = parse_law_keyword(narg, arg, iarg);
@@ -46,14 +60,54 @@ FixExaDEMWallPlane::FixExaDEMWallPlane(LAMMPS *lmp, int narg, char **arg) :
   if (!(len > 0.0))
     error->all(FLERR, "{}: normal {} {} {} has zero length", where, normal.x, normal.y, normal.z);
   normal = (1.0 / len) * normal;
-  time_origin = update->ntimestep;
+  point_step = update->ntimestep;
+  next_velocity = velocity;
+  started = false;
   restart_global = 1;
   finish_law();
 }
 
+void FixExaDEMWallPlane::init()
+{
+  for (int k = 0; k < 3; k++) {
+    if (velocity_var[k].empty()) continue;
+    velocity_ivar[k] = input->variable->find(velocity_var[k].c_str());
+    if (velocity_ivar[k] < 0)
+      error->all(FLERR, "{}: velocity variable {} does not exist", where, velocity_var[k]);
+    if (!input->variable->equalstyle(velocity_ivar[k]))
+      error->all(FLERR, "{}: velocity variable {} is not equal-style", where, velocity_var[k]);
+  }
+}
+
+// The velocity given for the present time (variables evaluated now).
+Vec3 FixExaDEMWallPlane::velocity_now()
+{
+  double c[3] = {velocity.x, velocity.y, velocity.z};
+  for (int k = 0; k < 3; k++)
+    if (velocity_ivar[k] >= 0) c[k] = input->variable->compute_equal(velocity_ivar[k]);
+  return {c[0], c[1], c[2]};
+}
+
+// A drift moves the plane with the mean of its velocities at the drift's start and
+// end (exact for a velocity linear in time); the particles meet it with that
+// velocity during the step.
+void FixExaDEMWallPlane::move_to(bigint step)
+{
+  if (!started) {
+    velocity = next_velocity = velocity_now();
+    started = true;
+  }
+  if (step == point_step) return;
+  const Vec3 v_end = velocity_now();
+  velocity = 0.5 * (next_velocity + v_end);
+  point = point + ((double) (step - point_step) * update->dt) * velocity;
+  point_step = step;
+  next_velocity = v_end;
+}
+
 Vec3 FixExaDEMWallPlane::reference_point(bigint step) const
 {
-  return origin + ((double) (step - time_origin) * update->dt) * wall_velocity;
+  return point + ((double) (step - point_step) * update->dt) * velocity;
 }
 
 double FixExaDEMWallPlane::overlap(const Vec3 &x, double r, bigint step, Vec3 &n) const
@@ -64,7 +118,7 @@ double FixExaDEMWallPlane::overlap(const Vec3 &x, double r, bigint step, Vec3 &n
 
 Vec3 FixExaDEMWallPlane::surface_velocity(const Vec3 &, bigint) const
 {
-  return wall_velocity;
+  return velocity;
 }
 
 /* ----------------------------------------------------------------------
@@ -75,16 +129,20 @@ Vec3 FixExaDEMWallPlane::surface_velocity(const Vec3 &, bigint) const
 void FixExaDEMWallPlane::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const Vec3 p = reference_point(update->ntimestep);
-  double list[4] = {p.x, p.y, p.z, (double) update->ntimestep};
-  int size = 4 * sizeof(double);
+  double list[10] = {point.x,    point.y,         point.z,         (double) point_step,
+                     velocity.x, velocity.y,      velocity.z,      next_velocity.x,
+                     next_velocity.y, next_velocity.z};
+  int size = 10 * sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 4, fp);
+  fwrite(list, sizeof(double), 10, fp);
 }
 
 void FixExaDEMWallPlane::restart(char *buf)
 {
   const double *list = (const double *) buf;
-  origin = {list[0], list[1], list[2]};
-  time_origin = (bigint) list[3];
+  point = {list[0], list[1], list[2]};
+  point_step = (bigint) list[3];
+  velocity = {list[4], list[5], list[6]};
+  next_velocity = {list[7], list[8], list[9]};
+  started = true;
 }

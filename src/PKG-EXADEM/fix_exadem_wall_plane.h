@@ -1,8 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    PKG-EXADEM: fix exadem/wall/plane
 
-   An infinite plane, fixed or translating at constant velocity, in contact
-   with spheres through the package's contact law (fix_exadem_wall.h).
+   An infinite plane, fixed or translating (constant velocity or equal-style
+   variables), in contact with spheres through the package's contact law
+   (fix_exadem_wall.h).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -21,6 +22,7 @@ namespace LAMMPS_NS {
 class FixExaDEMWallPlane : public FixExaDEMWall {
  public:
   FixExaDEMWallPlane(class LAMMPS *, int, char **);
+  void init() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
 
@@ -28,10 +30,18 @@ class FixExaDEMWallPlane : public FixExaDEMWall {
   double overlap(const ExaDEM::Vec3 &, double, bigint, ExaDEM::Vec3 &) const override;
   ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
   ExaDEM::Vec3 reference_point(bigint) const override;
+  void move_to(bigint) override;
 
  private:
-  ExaDEM::Vec3 origin, normal, wall_velocity;    // the plane passes origin at time_origin
-  bigint time_origin;
+  ExaDEM::Vec3 point, normal;    // the plane passes point at timestep point_step
+  bigint point_step;
+  ExaDEM::Vec3 velocity;         // of the plane during the drift that ends at point_step
+  ExaDEM::Vec3 next_velocity;    // the velocity given at point_step
+  bool started;
+  std::string velocity_var[3];   // equal-style variable names, empty for constants
+  int velocity_ivar[3];
+
+  ExaDEM::Vec3 velocity_now();
 };
 
 }    // namespace LAMMPS_NS

@@ -246,3 +246,53 @@ def test_spinning_sphere_reaches_rolling_at_the_analytic_time():
     v_half = lmp.numpy.extract_atom("v")[0][0]
     lmp.close()
     assert abs(v_half / (mu * g * n_half * dt) - 1) < 5e-3
+
+
+def test_plane_velocity_from_variables():
+    """velocity v_ variables: a constant one moves the plane as the number does, and a
+    plane accelerating upwards at a carries a resting sphere with overlap m (g + a)/kn."""
+    kn, g, acc = 1e5, 1.0, 2.0
+    tc = math.pi / math.sqrt(kn / MASS)
+    law = f"kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.5"
+    runs = []
+    for vel in ("velocity 0 0 0.3", "velocity 0 0 v_vz"):
+        lmp = sphere_on_wall(extra_wall=vel, z0=R - MASS * g / kn, law=law, gravity=g, dt=tc / 50)
+        lmp.command("variable vz equal 0.3")
+        lmp.command("run 3000")
+        runs.append(lmp.numpy.extract_atom("x")[0].copy())
+        lmp.close()
+    assert abs(runs[0][2] - runs[1][2]) < 1e-12
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -3 3 -3 3 -1 50
+create_box 1 box
+create_atoms 1 single 0 0 {R - MASS * g / kn}
+set atom * diameter {2 * R} density {RHO}
+variable vz equal {acc}*time
+fix 1 all nve/sphere
+fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 velocity 0 0 v_vz {law}
+fix g all gravity {g} vector 0 0 -1
+timestep {tc / 50}
+run 20000
+""")
+    t = 20000 * tc / 50
+    z = lmp.numpy.extract_atom("x")[0][2]
+    lmp.close()
+    plane = 0.5 * acc * t * t
+    overlap = R - (z - plane)
+    assert abs(overlap / (MASS * (g + acc) / kn) - 1) < 0.01
+
+
+def test_missing_velocity_variable_is_named():
+    msg = error_of(ONE + f"fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 velocity 0 0 v_up {LAW}\n"
+                   "run 0\n")
+    assert msg is not None and "velocity variable up does not exist" in msg, msg
+    msg = error_of(ONE + "variable up atom z\n"
+                   f"fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 velocity 0 0 v_up {LAW}\n"
+                   "run 0\n")
+    assert msg is not None and "velocity variable up is not equal-style" in msg, msg
