@@ -88,7 +88,11 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
 
   // The history fix replaces this placeholder at the first init, keeping its
   // place in the fix list (a fix defined later must see the history updated).
-  history_id = "EXADEM_SPHERE_HISTORY" + std::to_string(instance_me);
+  // An ID that a restart file written by the same input matches, whatever else
+  // the process ran before (the first exadem/sphere of this LAMMPS gets no suffix).
+  history_id = "EXADEM_SPHERE_HISTORY";
+  for (int k = 1; modify->find_fix(history_id) >= 0 || modify->find_fix(history_id + "_DUMMY") >= 0; k++)
+    history_id = "EXADEM_SPHERE_HISTORY" + std::to_string(k);
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
 }
 

@@ -116,3 +116,20 @@ def test_split_runs_match_one_run(serial, tmp_path, split):
     script += DUMP.format(every=600, name="final.dump") + split
     run_lmp(script, work, nprocs=1)
     assert max_diff(serial, read_dump(work / "final.dump")) < 1e-8
+
+
+def test_restart_read_by_a_second_instance_of_the_same_process(tmp_path, monkeypatch):
+    """The Python API: a second LAMMPS in the process reads the restart and sees the
+    contact history the first one wrote (setup forces equal the first one's replay)."""
+    from conftest import atoms_array, commands, new_lammps
+    monkeypatch.chdir(tmp_path)
+    first = new_lammps()
+    commands(first, SCENE.format(newton="off", comm_style="brick", balance="") +
+             "run 300\nwrite_restart state.restart\nrun 0\n")
+    f_first = atoms_array(first, "f")
+    first.close()
+    second = new_lammps()
+    commands(second, CONTINUED + "read_restart state.restart\n" + RUN + "run 0\n")
+    f_second = atoms_array(second, "f")
+    second.close()
+    assert np.abs(f_first - f_second).max() < 1e-9 * np.abs(f_first).max()
