@@ -4,6 +4,7 @@
 
 #include "exadem_coeffs.h"
 
+#include "atom.h"
 #include "error.h"
 #include "lammps.h"
 #include "utils.h"
@@ -100,6 +101,14 @@ ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int 
     iarg += used;
   }
   return finish_contact_keywords(lmp, where, spec);
+}
+
+void require_sphere_atoms(LAMMPS *lmp, const std::string &where)
+{
+  const Atom *atom = lmp->atom;
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    lmp->error->all(FLERR, "{}: atom_style {} lacks radius/rmass/omega/torque; use atom_style "
+                    "sphere", where, atom->atom_style);
 }
 
 }    // namespace ExaDEM

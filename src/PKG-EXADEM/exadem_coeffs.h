@@ -40,6 +40,10 @@ ContactParams finish_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string 
 ContactParams parse_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg,
                                      char **arg);
 
+// Stops with an error naming the command when the atom style lacks what a
+// rotating sphere needs (radius, rmass, omega, torque).
+void require_sphere_atoms(LAMMPS_NS::LAMMPS *lmp, const std::string &where);
+
 }    // namespace ExaDEM
 
 #endif

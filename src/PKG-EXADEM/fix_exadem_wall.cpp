@@ -22,9 +22,7 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), history(nullptr), energy(0.0), energy_all(0.0), reduced(0)
 {
   where = fmt::format("fix {} {}", id, style);
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "{}: atom_style {} lacks radius/rmass/omega/torque", where,
-               atom->atom_style);
+  ExaDEM::require_sphere_atoms(lmp, where);
 
   scalar_flag = 1;
   vector_flag = 1;

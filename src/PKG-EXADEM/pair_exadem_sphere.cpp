@@ -343,9 +343,7 @@ void PairExaDEMSphere::settings(int narg, char **arg)
 
 void PairExaDEMSphere::check_atom_style()
 {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "pair exadem/sphere: atom_style {} lacks radius/rmass/omega/torque; use "
-               "atom_style sphere", atom->atom_style);
+  ExaDEM::require_sphere_atoms(lmp, "pair exadem/sphere");
 }
 
 /* ----------------------------------------------------------------------

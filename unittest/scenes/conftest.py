@@ -72,6 +72,14 @@ def read_dump(path):
     return {c: data[:, k] for k, c in enumerate(cols)}
 
 
+STATE = ("xu", "yu", "zu", "vx", "vy", "vz", "omegax", "omegay", "omegaz")
+
+
+def max_diff(a, b, keys=STATE):
+    """Largest difference between two read_dump() frames over the given columns."""
+    return max(float(np.max(np.abs(a[k] - b[k]))) for k in keys)
+
+
 def atoms_array(instance, name, n=3):
     """Per-atom array of the local atoms as a numpy copy, indexed by atom id - 1."""
     nlocal = instance.extract_global("nlocal")

@@ -3,7 +3,7 @@ continuous run (contact history included), against a run that loses the history.
 import numpy as np
 import pytest
 
-from conftest import read_dump, run_lmp
+from conftest import max_diff, read_dump, run_lmp
 
 PAIR = """
 pair_style      exadem/sphere
@@ -55,10 +55,6 @@ def trajectories(tmp_path, name, nprocs=1, newton="off", comm_style="brick", bal
     script += DUMP.format(every=600, name="final.dump") + "run 600\n"
     run_lmp(script, work, nprocs)
     return read_dump(work / "final.dump")
-
-
-def max_diff(a, b, keys=("xu", "yu", "zu", "vx", "vy", "vz", "omegax", "omegay", "omegaz")):
-    return max(float(np.max(np.abs(a[k] - b[k]))) for k in keys)
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import commands, error_of, new_lammps, read_dump, run_lmp
+from conftest import commands, error_of, max_diff, new_lammps, read_dump, run_lmp
 
 R, RHO = 0.5, 1.0
 MASS = RHO * 4.0 / 3.0 * math.pi * R**3
@@ -111,13 +111,11 @@ def drum_state(tmp_path, name, nprocs, newton="off", split=False):
 
 
 def test_drum_ranks_and_restart(tmp_path):
-    keys = ("xu", "yu", "zu", "vx", "vy", "vz", "omegax", "omegay", "omegaz")
-    diff = lambda a, b: max(float(np.max(np.abs(a[k] - b[k]))) for k in keys)
     one = drum_state(tmp_path, "one", 1)
     assert np.max(np.hypot(one["xu"], one["zu"])) > 4.2 - 0.5 - 0.01    # the bed is on the wall
-    assert diff(one, drum_state(tmp_path, "two", 2)) < 1e-8
-    assert diff(one, drum_state(tmp_path, "newton", 2, newton="on")) < 1e-8
-    assert diff(one, drum_state(tmp_path, "split", 2, split=True)) < 1e-8
+    assert max_diff(one, drum_state(tmp_path, "two", 2)) < 1e-8
+    assert max_diff(one, drum_state(tmp_path, "newton", 2, newton="on")) < 1e-8
+    assert max_diff(one, drum_state(tmp_path, "split", 2, split=True)) < 1e-8
 
 
 ONE = """

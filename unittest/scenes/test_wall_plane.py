@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from conftest import commands, error_of, new_lammps, read_dump, run_lmp
+from conftest import commands, error_of, max_diff, new_lammps, read_dump, run_lmp
 
 R, RHO = 0.5, 1.0
 MASS = RHO * 4.0 / 3.0 * math.pi * R**3
@@ -132,7 +132,7 @@ fix             g all gravity 5.0 vector 0 0 -1
 WALLS = "".join(f"fix w{k} all exadem/wall/plane point {p} normal {n} kn 2e4 kt 6e3 mu 0.4 damp 0.2\n"
                 for k, (p, n) in enumerate([("0 0 0", "0 0 1"), ("0 0 0", "1 0 0"), ("0 0 0", "0 1 0"),
                                             ("6 6 8", "0 0 -1"), ("6 6 8", "-1 0 0"), ("6 6 8", "0 -1 0")]))
-DUMP = "dump d all custom {n} final.dump id x y z vx vy vz omegax omegay omegaz\n" \
+DUMP = "dump d all custom {n} final.dump id xu yu zu vx vy vz omegax omegay omegaz\n" \
        "dump_modify d sort id format float %.16e\n"
 
 
@@ -153,12 +153,10 @@ def final_state(tmp_path, name, nprocs, newton="off", split=False):
 
 def test_walled_box_ranks_and_restart(tmp_path):
     one = final_state(tmp_path, "one", 1)
-    keys = ("x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz")
-    diff = lambda a, b: max(float(abs(a[k] - b[k]).max()) for k in keys)
-    assert min(one["z"]) < 0.6    # the bed reached the floor: walls were in use
-    assert diff(one, final_state(tmp_path, "two", 2)) < 1e-8
-    assert diff(one, final_state(tmp_path, "newton", 2, newton="on")) < 1e-8
-    assert diff(one, final_state(tmp_path, "split", 2, split=True)) < 1e-8
+    assert min(one["zu"]) < 0.6    # the bed reached the floor: walls were in use
+    assert max_diff(one, final_state(tmp_path, "two", 2)) < 1e-8
+    assert max_diff(one, final_state(tmp_path, "newton", 2, newton="on")) < 1e-8
+    assert max_diff(one, final_state(tmp_path, "split", 2, split=True)) < 1e-8
 
 
 ONE = """
@@ -296,3 +294,9 @@ def test_missing_velocity_variable_is_named():
                    f"fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 velocity 0 0 v_up {LAW}\n"
                    "run 0\n")
     assert msg is not None and "velocity variable up is not equal-style" in msg, msg
+
+
+def test_wall_needs_rotating_spheres():
+    msg = error_of("units lj\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+                   f"fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 {LAW}\n")
+    assert msg is not None and "atom_style atomic lacks radius/rmass/omega/torque" in msg, msg
