@@ -224,3 +224,80 @@ TEST(Contact, ContactPointVelocity)
   EXPECT_DOUBLE_EQ(v.y, 0.0);
   EXPECT_DOUBLE_EQ(v.z, 0.0);
 }
+
+TEST(Cohesion, StaticForceContinuousAndLinear)
+{
+  ContactParams p = law(1000.0, 0.0, 0.5, 0.0);
+  p.fc = 2.0;
+  p.dncut = 0.01;
+  // ExaDEM's linear cohesion: -fc at contact, zero at dncut, spring less fc in contact
+  EXPECT_DOUBLE_EQ(static_normal_force(p, 0.0), -2.0);
+  EXPECT_NEAR(static_normal_force(p, 1e-12), -2.0, 1e-8);
+  EXPECT_DOUBLE_EQ(static_normal_force(p, -0.005), -1.0);
+  EXPECT_NEAR(static_normal_force(p, -0.01 + 1e-12), 0.0, 1e-8);
+  EXPECT_EQ(static_normal_force(p, -0.02), 0.0);
+  EXPECT_DOUBLE_EQ(static_normal_force(p, 0.004), 4.0 - 2.0);
+  // equilibrium overlap at rest: kn dn = fc
+  EXPECT_NEAR(static_normal_force(p, p.fc / p.kn), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(interaction_overlap(p), -0.01);
+  p.fc = 0.0;
+  EXPECT_EQ(interaction_overlap(p), 0.0);
+  EXPECT_EQ(static_normal_force(p, -0.005), 0.0);
+}
+
+TEST(Cohesion, EnergyIsThePotentialOfTheForce)
+{
+  ContactParams p = law(1000.0, 0.0, 0.5, 0.0);
+  p.fc = 2.0;
+  p.dncut = 0.01;
+  const Vec3 zero = {0.0, 0.0, 0.0};
+  EXPECT_NEAR(elastic_energy(p, -0.01, zero), 0.0, 1e-15);
+  EXPECT_NEAR(elastic_energy(p, -0.5, zero), 0.0, 1e-15);
+  EXPECT_NEAR(elastic_energy(p, 0.0, zero), -0.5 * p.fc * p.dncut, 1e-15);
+  // dU/d(dn) = force, on both sides of the contact
+  for (double dn : {-0.009, -0.005, -0.001, 0.001, 0.002, 0.01}) {
+    const double h = 1e-7;
+    const double dudn = (elastic_energy(p, dn + h, zero) - elastic_energy(p, dn - h, zero)) / (2 * h);
+    EXPECT_NEAR(dudn, static_normal_force(p, dn), 1e-6) << "dn = " << dn;
+  }
+}
+
+TEST(Cohesion, FrictionCapUsesLoadPlusCohesion)
+{
+  ContactParams p = law(1000.0, 1e6, 0.5, 0.0);
+  p.fc = 2.0;
+  p.dncut = 0.01;
+  const Vec3 n = {0.0, 0.0, 1.0};
+  // in contact at the equilibrium overlap the net normal force is zero, the cap mu fc
+  const Vec3 ft = tangential_force(p, n, {1.0, 0.0, 0.0}, 0.0, 1.0, {0.0, 0.0, 0.0});
+  EXPECT_NEAR(norm(ft), 0.5 * 2.0, 1e-12);
+  // a tension larger than fc transmits no friction
+  const Vec3 none = tangential_force(p, n, {1.0, 0.0, 0.0}, -3.0, 1.0, {0.0, 0.0, 0.0});
+  EXPECT_EQ(norm(none), 0.0);
+}
+
+TEST(Rolling, SpringThenCap)
+{
+  ContactParams p = law(1000.0, 0.0, 0.5, 0.0);
+  p.kr = 10.0;
+  p.mur = 0.1;
+  const Vec3 n = {0.0, 0.0, 1.0};
+  const double dt = 1e-3, reff = 0.5, fn = 100.0;
+  // relative rolling about x: the moment on i opposes it, kr times the angle
+  Vec3 m = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 10; k++) m = rolling_moment(p, n, {0.2, 0.0, 0.0}, fn, reff, dt, m);
+  EXPECT_NEAR(m.x, -10.0 * 0.2 * 10 * dt, 1e-12);
+  EXPECT_NEAR(m.y, 0.0, 1e-15);
+  // the twist about the normal is not resisted
+  const Vec3 twist = rolling_moment(p, n, {0.0, 0.0, 5.0}, fn, reff, dt, {0.0, 0.0, 0.0});
+  EXPECT_EQ(norm(twist), 0.0);
+  // the cap: mur reff (fn + fc)
+  const Vec3 big = rolling_moment(p, n, {0.0, 1e6, 0.0}, fn, reff, dt, {0.0, 0.0, 0.0});
+  EXPECT_NEAR(norm(big), 0.1 * 0.5 * 100.0, 1e-12);
+  EXPECT_LT(big.y, 0.0);
+  // a moment kept from the last step is brought back onto the tangent plane
+  const Vec3 kept = rolling_moment(p, n, {0.0, 0.0, 0.0}, fn, reff, dt, {0.1, 0.0, 0.3});
+  EXPECT_NEAR(kept.z, 0.0, 1e-15);
+  EXPECT_NEAR(kept.x, 0.1, 1e-15);
+  EXPECT_NEAR(rolling_energy(p, kept), 0.5 * 0.01 / 10.0, 1e-15);
+}

@@ -70,8 +70,23 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
     spec.damping = key;
     return 2;
   }
-  if (key == "cohesion" || key == "rolling")
-    error->all(FLERR, "{}: keyword '{}' is not supported yet", where, key);
+  if (key == "cohesion" || key == "rolling") {
+    if (iarg + 2 >= narg) error->all(FLERR, "{}: keyword '{}' expects 2 values", where, key);
+    const double a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    const double b = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    if (key == "cohesion") {
+      if (!(a >= 0.0)) error->all(FLERR, "{}: cohesion force FC must be >= 0, got {}", where, arg[iarg + 1]);
+      if (!(b > 0.0)) error->all(FLERR, "{}: cohesion distance DNCUT must be > 0, got {}", where, arg[iarg + 2]);
+      p.fc = a;
+      p.dncut = b;
+    } else {
+      if (!(a >= 0.0)) error->all(FLERR, "{}: rolling stiffness KR must be >= 0, got {}", where, arg[iarg + 1]);
+      if (!(b >= 0.0)) error->all(FLERR, "{}: rolling friction MUR must be >= 0, got {}", where, arg[iarg + 2]);
+      p.kr = a;
+      p.mur = b;
+    }
+    return 3;
+  }
   return 0;
 }
 

@@ -46,6 +46,10 @@ struct ContactParams {
   double mu = 0.0;          // Coulomb friction coefficient
   double damp_ratio = 0.0;  // normal damping as a fraction of critical: c = 2 Z sqrt(kn meff)
   double gamman = 0.0;      // normal damping per unit mass: c = meff gamman
+  double fc = 0.0;          // cohesive force at contact (0: no cohesion)
+  double dncut = 0.0;       // separation at which the cohesive force has fallen to zero
+  double kr = 0.0;          // rolling spring stiffness, moment per radian (0: no rolling resistance)
+  double mur = 0.0;         // rolling friction: moment cap mur R_eff F_n
 };
 
 // Damping ratio of the linear spring-dashpot whose coefficient of restitution is e,
@@ -83,10 +87,28 @@ EXADEM_INLINE double collision_time(const ContactParams &p, double meff)
 }
 
 // Normal force magnitude (positive: repulsive): Hooke spring plus viscous dashpot,
-// F = kn dn - c vn  (Cundall & Strack 1979). vn = dot(vrel, n) < 0 while approaching.
+// F = kn dn - c vn  (Cundall & Strack 1979), less the cohesive force fc if any.
+// vn = dot(vrel, n) < 0 while approaching.
 EXADEM_INLINE double normal_force(const ContactParams &p, double dn, double vn, double meff)
 {
-  return p.kn * dn - damping_coefficient(p, meff) * vn;
+  return p.kn * dn - damping_coefficient(p, meff) * vn - p.fc;
+}
+
+// The part of the normal force fixed by the overlap alone (no dashpot), for any dn:
+// in contact the spring less the cohesion, kn dn - fc; apart, ExaDEM's linear
+// cohesive attraction, from fc at contact to zero at the separation dncut,
+// -fc (1 + dn / dncut) for -dncut < dn <= 0. Continuous at dn = 0.
+EXADEM_INLINE double static_normal_force(const ContactParams &p, double dn)
+{
+  if (dn > 0.0) return p.kn * dn - p.fc;
+  if (dn > -p.dncut) return -p.fc * (1.0 + dn / p.dncut);
+  return 0.0;
+}
+
+// Overlap below which a pair interacts: 0 without cohesion, -dncut with it.
+EXADEM_INLINE double interaction_overlap(const ContactParams &p)
+{
+  return p.fc > 0.0 ? -p.dncut : 0.0;
 }
 
 // Velocity-Verlet hands force routines velocities half a step behind the
@@ -121,9 +143,9 @@ EXADEM_INLINE double normal_force_vv(const ContactParams &p, double dn, double d
                                      double meff)
 {
   const double c = damping_coefficient(p, meff);
-  if (c == 0.0) return p.kn * dn;
+  if (c == 0.0) return p.kn * dn - p.fc;
   const double w = (dn_prev <= 0.0) ? 0.5 + dn / (dn - dn_prev) : 1.0;
-  return p.kn * dn - w * c * vn;
+  return p.kn * dn - w * c * vn - p.fc;
 }
 
 // Dashpot impulse owed by a contact that ended during the last drift (overlap
@@ -144,26 +166,62 @@ EXADEM_INLINE double separation_force(const ContactParams &p, double dn_prev, do
 // Tangential spring force with Coulomb cap (Cundall & Strack 1979).
 // ft is the spring force on i kept from the previous step: it is first brought
 // back onto the current tangent plane, then loaded by the tangential velocity
-// vt over dt, then capped at mu fn (gross sliding); a contact in tension (the
-// dashpot pulling at the end of an impact) transmits no friction. Returns the
-// new force; the caller stores it as the contact's history.
+// vt over dt, then capped at mu times the normal load (gross sliding). The load
+// is the normal force plus the cohesive force, fn + fc (ExaDEM's choice: a
+// cohesive contact resists sliding as if pressed by fc); a contact whose load is
+// negative (the dashpot pulling at the end of an impact) transmits no friction.
+// Returns the new force; the caller stores it as the contact's history.
 EXADEM_INLINE Vec3 tangential_force(const ContactParams &p, Vec3 n, Vec3 vt, double fn,
                                     double dt, Vec3 ft)
 {
   ft = ft - dot(ft, n) * n;
   ft = ft - (p.kt * dt) * vt;
-  const double cap = fn > 0.0 ? p.mu * fn : 0.0;
+  const double load = fn + p.fc;
+  const double cap = load > 0.0 ? p.mu * load : 0.0;
   const double ftsq = dot(ft, ft);
   if (ftsq > cap * cap) ft = (cap / std::sqrt(ftsq)) * ft;
   return ft;
 }
 
-// Elastic energy stored in a contact: normal and tangential springs.
+// Rolling resistance: a rolling spring (elastic-plastic spring-dashpot model
+// without its dashpot, Ai et al. 2011; ExaDEM's rolling moment). m is the moment
+// on i kept from the previous step; it is brought back onto the tangent plane,
+// loaded by the relative rolling velocity (the tangential part of w_i - w_j;
+// the twist about n is left free) over dt, and capped at mur R_eff times the
+// normal load fn + fc. Returns the new moment on i (j receives its opposite).
+EXADEM_INLINE Vec3 rolling_moment(const ContactParams &p, Vec3 n, Vec3 wrel, double fn,
+                                  double reff, double dt, Vec3 m)
+{
+  m = m - dot(m, n) * n;
+  const Vec3 wroll = wrel - dot(wrel, n) * n;
+  m = m - (p.kr * dt) * wroll;
+  const double load = fn + p.fc;
+  const double cap = load > 0.0 ? p.mur * reff * load : 0.0;
+  const double msq = dot(m, m);
+  if (msq > cap * cap) m = (cap / std::sqrt(msq)) * m;
+  return m;
+}
+
+// Elastic energy stored in a contact: normal and tangential springs and the
+// cohesive potential, whose zero is at the separation dncut (the integral of
+// static_normal_force over the overlap, from -dncut).
 EXADEM_INLINE double elastic_energy(const ContactParams &p, double dn, Vec3 ft)
 {
-  double e = 0.5 * p.kn * dn * dn;
+  double e = 0.0;
+  if (dn > 0.0) e = 0.5 * p.kn * dn * dn;
+  if (p.fc > 0.0) {
+    const double d = dn > 0.0 ? 0.0 : (dn > -p.dncut ? dn : -p.dncut);    // cohesive zone's part
+    e -= p.fc * (d + 0.5 * d * d / p.dncut + 0.5 * p.dncut);
+    if (dn > 0.0) e -= p.fc * dn;
+  }
   if (p.kt > 0.0) e += 0.5 * dot(ft, ft) / p.kt;
   return e;
+}
+
+// Energy of the rolling spring.
+EXADEM_INLINE double rolling_energy(const ContactParams &p, Vec3 m)
+{
+  return p.kr > 0.0 ? 0.5 * dot(m, m) / p.kr : 0.0;
 }
 
 // Relative velocity at the contact point of two spheres (or of any two bodies

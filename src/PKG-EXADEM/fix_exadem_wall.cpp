@@ -16,10 +16,13 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using ExaDEM::Vec3;
 
-static constexpr int NHIST = 6;    // spring (3), drift velocity, dashpot force, contact flag
+// values of one contact's history
+static constexpr int HIST_BASE = 6;       // spring (3), drift velocity, dashpot force, contact flag
+static constexpr int HIST_ROLLING = 9;    // and the rolling moment (3)
 
 FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), history(nullptr), energy(0.0), energy_all(0.0), reduced(0)
+    Fix(lmp, narg, arg), history(nullptr), nhist(HIST_BASE), nvalues(HIST_BASE), energy(0.0),
+    energy_all(0.0), reduced(0)
 {
   where = fmt::format("fix {} {}", id, style);
   ExaDEM::require_sphere_atoms(lmp, where);
@@ -34,13 +37,15 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
   virial_global_flag = virial_peratom_flag = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  maxexchange = NHIST;
   for (int k = 0; k < 6; k++) wall_load[k] = wall_load_all[k] = 0.0;
 }
 
 // After the subclass has read its arguments (an error before leaves nothing registered).
 void FixExaDEMWall::allocate_history()
 {
+  nhist = law.kr > 0.0 ? HIST_ROLLING : HIST_BASE;
+  nvalues = nsurfaces() * nhist;
+  maxexchange = nvalues;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -103,8 +108,11 @@ void FixExaDEMWall::check_start_side()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double r = atom->radius[i];
-    const double dn = overlap({atom->x[i][0], atom->x[i][1], atom->x[i][2]}, r, update->ntimestep, n);
-    if (!(dn <= r)) who = MAX(who, atom->tag[i]);
+    for (int s = 0; s < nsurfaces(); s++) {
+      const double dn = overlap({atom->x[i][0], atom->x[i][1], atom->x[i][2]}, r,
+                                update->ntimestep, s, n);
+      if (!(dn <= r)) who = MAX(who, atom->tag[i]);
+    }
   }
   tagint all = 0;
   MPI_Allreduce(&who, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
@@ -123,92 +131,117 @@ void FixExaDEMWall::post_force(int vflag)
   // A setup evaluation (the first of a run continued by 'run' or read_restart)
   // replays the last step from the history: its velocities are not half a step back.
   const bool update_history = !update->setupflag;
+  move_to(update->ntimestep);
+  const Vec3 ref = reference_point(update->ntimestep);
+  const int *mask = atom->mask;
+  const int nsurf = nsurfaces();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int s = 0; s < nsurf; s++) surface_contact(i, s, update_history, ref);
+}
+
+/* ----------------------------------------------------------------------
+   atom i and surface s: the law, with infinite mass and radius on the wall's side
+------------------------------------------------------------------------- */
+
+void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec3 &ref)
+{
+  double *h = history[i] + s * nhist;
   const double dt = update->dt;
   const bigint step = update->ntimestep;
-  move_to(step);
-  const Vec3 ref = reference_point(step);
+  const double r = atom->radius[i];
+  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  Vec3 n;
+  const double dn = overlap(xi, r, step, s, n);
+  const bool in_reach = dn > ExaDEM::interaction_overlap(law);
+  if (!in_reach && h[5] == 0.0) return;
 
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  double **omega = atom->omega, **torque = atom->torque;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int *mask = atom->mask;
+  const double m = atom->rmass[i];    // the wall has infinite mass
+  const double arm = r - 0.5 * std::fmax(dn, 0.0);    // center to contact point, along -n
+  const Vec3 contact = xi - arm * n;
+  const Vec3 dv = vi - surface_velocity(contact, step);
 
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double *h = history[i];
-    const double r = radius[i];
-    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-    const Vec3 vi = {v[i][0], v[i][1], v[i][2]};
-    Vec3 n;
-    const double dn = overlap(xi, r, step, n);
-    if (dn <= 0.0 && h[5] == 0.0) continue;
-    const double m = rmass[i];    // the wall has infinite mass
-    const double arm = r - 0.5 * std::fmax(dn, 0.0);    // center to contact point, along -n
-    const Vec3 contact = xi - arm * n;
-    const Vec3 dv = vi - surface_velocity(contact, step);
-
-    Vec3 force, tq = {0.0, 0.0, 0.0};
-    if (dn <= 0.0) {
-      double fc = h[4];    // setup: the settlement the last step applied
-      if (update_history) {
-        // one step back: the sphere at x - v dt, the wall as it was
-        Vec3 n_prev;
-        const double dn_prev = overlap(xi - dt * vi, r, step - 1, n_prev);
-        const bool ended = dn_prev > 0.0;
-        fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
-        h[0] = h[1] = h[2] = h[3] = 0.0;
-        h[4] = fc;
-        h[5] = ended ? 1.0 : 0.0;    // kept one step, for a continued run's setup to replay
-      }
-      force = fc * n;
-    } else {
-      double dn_prev = dn;
-      if (dn * dn < dot(dv, dv) * dt * dt) {
-        Vec3 n_prev;
-        dn_prev = overlap(xi - dt * vi, r, step - 1, n_prev);
-      }
-      const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
-      const Vec3 vrel = dv - arm * cross(wi, n);
-      // a contact without history (overlapping from the start) has no last velocity
-      const double vn_half_last = h[5] != 0.0 ? h[3] : dot(vrel, n);
-      ExaDEM::ContactForce c =
-          ExaDEM::contact_force(law, n, dn, dn_prev, vrel, vn_half_last, m, dt, {h[0], h[1], h[2]});
-      if (update_history) {
-        h[0] = c.ft.x;
-        h[1] = c.ft.y;
-        h[2] = c.ft.z;
-        h[3] = c.vn_half;
-        h[4] = c.fn - law.kn * dn;    // the dashpot's part
-        h[5] = 1.0;
-      } else if (h[5] != 0.0) {
-        c.fn = law.kn * dn + h[4];    // setup: the contact as the last step left it
-        c.ft = {h[0], h[1], h[2]};
-        c.force = c.fn * n + c.ft;
-      }
-      force = c.force;
-      tq = -arm * cross(n, c.ft);
-      energy += ExaDEM::elastic_energy(law, dn, c.ft);
+  Vec3 force, tq = {0.0, 0.0, 0.0};
+  Vec3 couple = {0.0, 0.0, 0.0};    // the rolling moment on the atom
+  if (dn <= 0.0) {
+    // apart: the cohesive attraction if within reach, and the settlement of an
+    // overlap that ended during the last drift
+    double fc = h[4];    // setup: the settlement the last step applied
+    if (update_history) {
+      // one step back: the sphere at x - v dt, the wall as it was
+      Vec3 n_prev;
+      const double dn_prev = overlap(xi - dt * vi, r, step - 1, s, n_prev);
+      const bool ended = dn_prev > 0.0;
+      fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
+      for (int k = 0; k < nhist; k++) h[k] = 0.0;
+      h[4] = fc;
+      // kept one step after a separation, for a continued run's setup to replay it
+      h[5] = (ended || in_reach) ? 1.0 : 0.0;
     }
-
-    f[i][0] += force.x;
-    f[i][1] += force.y;
-    f[i][2] += force.z;
-    torque[i][0] += tq.x;
-    torque[i][1] += tq.y;
-    torque[i][2] += tq.z;
-    const Vec3 wt = cross(contact - ref, -force);    // on the wall
-    wall_load[0] -= force.x;
-    wall_load[1] -= force.y;
-    wall_load[2] -= force.z;
-    wall_load[3] += wt.x;
-    wall_load[4] += wt.y;
-    wall_load[5] += wt.z;
-    if (evflag) {
-      const Vec3 del = xi - contact;
-      double vir[6] = {force.x * del.x, force.y * del.y, force.z * del.z,
-                       force.x * del.y, force.x * del.z, force.y * del.z};
-      v_tally(i, vir);
+    force = (ExaDEM::static_normal_force(law, dn) + fc) * n;
+    if (in_reach) energy += ExaDEM::elastic_energy(law, dn, {0.0, 0.0, 0.0});
+  } else {
+    double dn_prev = dn;
+    if (dn * dn < dot(dv, dv) * dt * dt) {
+      Vec3 n_prev;
+      dn_prev = overlap(xi - dt * vi, r, step - 1, s, n_prev);
     }
+    const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
+    const Vec3 vrel = dv - arm * cross(wi, n);
+    const bool touched = h[5] != 0.0;
+    // a contact without history (overlapping from the start) has no last velocity
+    const double vn_half_last = touched ? h[3] : dot(vrel, n);
+    ExaDEM::ContactForce c =
+        ExaDEM::contact_force(law, n, dn, dn_prev, vrel, vn_half_last, m, dt, {h[0], h[1], h[2]});
+    const bool replay = !update_history && touched;
+    if (update_history) {
+      h[0] = c.ft.x;
+      h[1] = c.ft.y;
+      h[2] = c.ft.z;
+      h[3] = c.vn_half;
+      h[4] = c.fn - ExaDEM::static_normal_force(law, dn);    // the dashpot's part
+      h[5] = 1.0;
+    } else if (replay) {
+      c.fn = ExaDEM::static_normal_force(law, dn) + h[4];    // setup: as the last step left it
+      c.ft = {h[0], h[1], h[2]};
+      c.force = c.fn * n + c.ft;
+    }
+    force = c.force;
+    tq = -arm * cross(n, c.ft);
+    energy += ExaDEM::elastic_energy(law, dn, c.ft);
+    if (nhist == HIST_ROLLING) {
+      couple = {h[6], h[7], h[8]};
+      if (!replay) couple = ExaDEM::rolling_moment(law, n, wi - wall_omega(), c.fn, r, dt, couple);
+      if (update_history) {
+        h[6] = couple.x;
+        h[7] = couple.y;
+        h[8] = couple.z;
+      }
+      tq = tq + couple;
+      energy += ExaDEM::rolling_energy(law, couple);
+    }
+  }
+
+  double **f = atom->f, **torque = atom->torque;
+  f[i][0] += force.x;
+  f[i][1] += force.y;
+  f[i][2] += force.z;
+  torque[i][0] += tq.x;
+  torque[i][1] += tq.y;
+  torque[i][2] += tq.z;
+  const Vec3 wt = cross(contact - ref, -force) - couple;    // on the wall
+  wall_load[0] -= force.x;
+  wall_load[1] -= force.y;
+  wall_load[2] -= force.z;
+  wall_load[3] += wt.x;
+  wall_load[4] += wt.y;
+  wall_load[5] += wt.z;
+  if (evflag) {
+    const Vec3 del = xi - contact;
+    double vir[6] = {force.x * del.x, force.y * del.y, force.z * del.z,
+                     force.x * del.y, force.x * del.z, force.y * del.z};
+    v_tally(i, vir);
   }
 }
 
@@ -236,41 +269,41 @@ double FixExaDEMWall::compute_vector(int n)
 
 double FixExaDEMWall::memory_usage()
 {
-  return (double) atom->nmax * NHIST * sizeof(double);
+  return (double) atom->nmax * nvalues * sizeof(double);
 }
 
 void FixExaDEMWall::grow_arrays(int nmax)
 {
-  memory->grow(history, nmax, NHIST, "exadem/wall:history");
+  memory->grow(history, nmax, nvalues, "exadem/wall:history");
 }
 
 void FixExaDEMWall::copy_arrays(int i, int j, int)
 {
-  for (int k = 0; k < NHIST; k++) history[j][k] = history[i][k];
+  for (int k = 0; k < nvalues; k++) history[j][k] = history[i][k];
 }
 
 void FixExaDEMWall::set_arrays(int i)
 {
-  for (int k = 0; k < NHIST; k++) history[i][k] = 0.0;
+  for (int k = 0; k < nvalues; k++) history[i][k] = 0.0;
 }
 
 int FixExaDEMWall::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NHIST; k++) buf[k] = history[i][k];
-  return NHIST;
+  for (int k = 0; k < nvalues; k++) buf[k] = history[i][k];
+  return nvalues;
 }
 
 int FixExaDEMWall::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NHIST; k++) history[nlocal][k] = buf[k];
-  return NHIST;
+  for (int k = 0; k < nvalues; k++) history[nlocal][k] = buf[k];
+  return nvalues;
 }
 
 int FixExaDEMWall::pack_restart(int i, double *buf)
 {
-  buf[0] = NHIST + 1;    // the count first: other fixes skip by it
-  for (int k = 0; k < NHIST; k++) buf[1 + k] = history[i][k];
-  return NHIST + 1;
+  buf[0] = nvalues + 1;    // the count first: other fixes skip by it
+  for (int k = 0; k < nvalues; k++) buf[1 + k] = history[i][k];
+  return nvalues + 1;
 }
 
 void FixExaDEMWall::unpack_restart(int nlocal, int nth)
@@ -278,16 +311,19 @@ void FixExaDEMWall::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m]) != nvalues + 1)
+    error->one(FLERR, "{}: the restart file's wall history has {} values per atom, this wall {}"
+               " (other surfaces or rolling)", where, static_cast<int>(extra[nlocal][m]) - 1, nvalues);
   m++;
-  for (int k = 0; k < NHIST; k++) history[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < nvalues; k++) history[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixExaDEMWall::size_restart(int)
 {
-  return NHIST + 1;
+  return nvalues + 1;
 }
 
 int FixExaDEMWall::maxsize_restart()
 {
-  return NHIST + 1;
+  return nvalues + 1;
 }

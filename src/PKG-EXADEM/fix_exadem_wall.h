@@ -2,10 +2,12 @@
    PKG-EXADEM: common part of the exadem wall fixes (not a style itself)
 
    A rigid wall of infinite mass in contact with the spheres of the group
-   through the package's contact law. A subclass gives the geometry (overlap and
-   normal of a sphere, velocity of the surface, torque reference point); this
-   class evaluates the law, keeps the tangential history per atom (migrating
-   with it and stored in restart files), and reports energy, load and virial.
+   through the package's contact law. A subclass gives the geometry: one or
+   more surfaces (a drum's mantle and end caps), the overlap and normal of a
+   sphere with each, the velocity and angular velocity of the wall, the torque
+   reference point. This class evaluates the law, keeps the contact history per
+   atom and surface (migrating with the atom and stored in restart files), and
+   reports energy, load and virial.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_EXADEM_WALL_H
@@ -44,12 +46,16 @@ class FixExaDEMWall : public Fix {
   std::string where;    // "fix ID style", for messages
   ExaDEM::ContactParams law;
 
-  // Overlap of a sphere (center x, radius r) with the wall at timestep step, and
-  // the unit normal from the wall towards the sphere. <= 0 when apart.
-  virtual double overlap(const ExaDEM::Vec3 &x, double r, bigint step,
+  // Number of surfaces of the wall, each a contact of its own.
+  virtual int nsurfaces() const { return 1; }
+  // Overlap of a sphere (center x, radius r) with surface s of the wall at timestep
+  // step, and the unit normal from the wall towards the sphere. <= 0 when apart.
+  virtual double overlap(const ExaDEM::Vec3 &x, double r, bigint step, int s,
                          ExaDEM::Vec3 &normal) const = 0;
   // Velocity of the wall's material at point q.
   virtual ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &q, bigint step) const = 0;
+  // Angular velocity of the wall (the rolling resistance acts on the relative one).
+  virtual ExaDEM::Vec3 wall_omega() const { return {0.0, 0.0, 0.0}; }
   // Point the torque on the wall is taken about.
   virtual ExaDEM::Vec3 reference_point(bigint step) const = 0;
   // A moving wall brings itself to timestep step (called before each evaluation:
@@ -65,13 +71,18 @@ class FixExaDEMWall : public Fix {
 
  private:
   ExaDEM::ContactSpec spec;
-  double **history;    // per atom: spring (3), drift velocity, dashpot force, contact flag
+  // per atom and surface: spring (3), drift velocity, dashpot force, contact flag,
+  // and with rolling resistance the rolling moment (3)
+  double **history;
+  int nhist;      // values per contact
+  int nvalues;    // per atom: nsurfaces() nhist
   double energy, wall_load[6];
   double energy_all, wall_load_all[6];
   int reduced;
 
   void check_start_side();
   void allocate_history();
+  void surface_contact(int i, int s, bool update_history, const ExaDEM::Vec3 &ref);
 };
 
 }    // namespace LAMMPS_NS

@@ -13,7 +13,8 @@ using namespace LAMMPS_NS;
 using ExaDEM::Vec3;
 
 FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) :
-    FixExaDEMWall(lmp, narg, arg), radius(0.0), omega(0.0), inside(true)
+    FixExaDEMWall(lmp, narg, arg), radius(0.0), omega(0.0), inside(true), has_caps(false),
+    cap_lo(0.0), cap_hi(0.0)
 {
   bool has_axis = false, has_center = false, has_radius = false;
   axis = center = {0.0, 0.0, 0.0};
@@ -45,20 +46,30 @@ FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) 
       if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'omega' expects a value", where);
       omega = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "caps") == 0) {
+      if (iarg + 2 >= narg) error->all(FLERR, "{}: keyword 'caps' expects 2 values (LO HI)", where);
+      cap_lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      cap_hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(cap_lo < cap_hi))
+        error->all(FLERR, "{}: caps LO HI must have LO < HI, got {} {}", where, arg[iarg + 1],
+                   arg[iarg + 2]);
+      has_caps = true;
+      iarg += 3;
     } else if (strcmp(arg[iarg], "inside") == 0 || strcmp(arg[iarg], "outside") == 0) {
       inside = arg[iarg][0] == 'i';
       iarg += 1;
     } else {
       const int used = parse_law_keyword(narg, arg, iarg);
       if (used == 0)
-        error->all(FLERR, "{}: unknown keyword '{}'; expected axis, center, radius, omega, inside, "
-                   "outside or a contact-law keyword", where, arg[iarg]);
+        error->all(FLERR, "{}: unknown keyword '{}'; expected axis, center, radius, omega, caps, "
+                   "inside, outside or a law keyword", where, arg[iarg]);
       iarg += used;
     }
   }
   if (!has_axis) error->all(FLERR, "{}: missing keyword axis", where);
   if (!has_center) error->all(FLERR, "{}: missing keyword center", where);
   if (!has_radius) error->all(FLERR, "{}: missing keyword radius", where);
+  if (has_caps && !inside) error->all(FLERR, "{}: caps require inside (a closed drum)", where);
   const double len = std::sqrt(dot(axis, axis));
   if (!(len > 0.0))
     error->all(FLERR, "{}: axis {} {} {} has zero length", where, axis.x, axis.y, axis.z);
@@ -71,11 +82,23 @@ Vec3 FixExaDEMWallCylinder::reference_point(bigint) const
   return center;
 }
 
-// Inside: the sphere reaches out to distance rho + r from the axis; outside, in to rho - r.
-double FixExaDEMWallCylinder::overlap(const Vec3 &x, double r, bigint, Vec3 &n) const
+// Surface 0, the mantle. Inside: the sphere reaches out to distance rho + r from
+// the axis; outside, in to rho - r. Surfaces 1 and 2, the caps: planes across the
+// axis at cap_lo and cap_hi, facing into the drum (spheres inside the drum are
+// within the caps' disks).
+double FixExaDEMWallCylinder::overlap(const Vec3 &x, double r, bigint, int s, Vec3 &n) const
 {
   const Vec3 d = x - center;
-  const Vec3 perp = d - dot(d, axis) * axis;
+  const double along = dot(d, axis);
+  if (s == 1) {
+    n = axis;
+    return r - (along - cap_lo);
+  }
+  if (s == 2) {
+    n = -axis;
+    return r - (cap_hi - along);
+  }
+  const Vec3 perp = d - along * axis;
   const double rho = std::sqrt(dot(perp, perp));
   if (!(rho > 0.0)) {    // on the axis: no defined normal
     n = {0.0, 0.0, 0.0};
@@ -88,6 +111,11 @@ double FixExaDEMWallCylinder::overlap(const Vec3 &x, double r, bigint, Vec3 &n) 
   }
   n = out;
   return radius + r - rho;
+}
+
+Vec3 FixExaDEMWallCylinder::wall_omega() const
+{
+  return omega * axis;
 }
 
 Vec3 FixExaDEMWallCylinder::surface_velocity(const Vec3 &q, bigint) const

@@ -25,14 +25,18 @@ class FixExaDEMWallCylinder : public FixExaDEMWall {
   FixExaDEMWallCylinder(class LAMMPS *, int, char **);
 
  protected:
-  double overlap(const ExaDEM::Vec3 &, double, bigint, ExaDEM::Vec3 &) const override;
+  int nsurfaces() const override { return has_caps ? 3 : 1; }
+  double overlap(const ExaDEM::Vec3 &, double, bigint, int, ExaDEM::Vec3 &) const override;
   ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
+  ExaDEM::Vec3 wall_omega() const override;
   ExaDEM::Vec3 reference_point(bigint) const override;
 
  private:
   ExaDEM::Vec3 axis, center;    // unit axis through center
   double radius, omega;         // spin about axis (right-handed)
   bool inside;                  // particles inside the cylinder (a drum)
+  bool has_caps;                // flat end plates, rotating with the mantle (surfaces 1, 2)
+  double cap_lo, cap_hi;        // their positions along the axis, from center
 };
 
 }    // namespace LAMMPS_NS

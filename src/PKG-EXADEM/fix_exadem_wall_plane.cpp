@@ -110,7 +110,7 @@ Vec3 FixExaDEMWallPlane::reference_point(bigint step) const
   return point + ((double) (step - point_step) * update->dt) * velocity;
 }
 
-double FixExaDEMWallPlane::overlap(const Vec3 &x, double r, bigint step, Vec3 &n) const
+double FixExaDEMWallPlane::overlap(const Vec3 &x, double r, bigint step, int, Vec3 &n) const
 {
   n = normal;
   return r - dot(x - reference_point(step), normal);

@@ -27,7 +27,7 @@ class FixExaDEMWallPlane : public FixExaDEMWall {
   void restart(char *) override;
 
  protected:
-  double overlap(const ExaDEM::Vec3 &, double, bigint, ExaDEM::Vec3 &) const override;
+  double overlap(const ExaDEM::Vec3 &, double, bigint, int, ExaDEM::Vec3 &) const override;
   ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
   ExaDEM::Vec3 reference_point(bigint) const override;
   void move_to(bigint) override;

@@ -28,11 +28,13 @@ using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
-// History of a contact: the tangential spring force on i, the normal velocity of
-// the last drift (the next step extrapolates from it), and the dashpot force of
-// the last step (or the settlement of a contact that just ended), which the setup
-// of a continued run replays.
-static constexpr int HISTORY_SIZE = 5;
+// History of a contact: the tangential spring force on i (3 values), the normal
+// velocity of the last drift (the next step extrapolates from it), and the dashpot
+// force of the last step (or the settlement of a contact that just ended), which
+// the setup of a continued run replays; with rolling resistance in the coefficient
+// set, the rolling moment on i follows (3 values).
+static constexpr int HISTORY_BASE = 5;
+static constexpr int HISTORY_ROLLING = 8;
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
 static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
@@ -45,18 +47,21 @@ static inline double effective_mass(double mi, double mj, bool frozen_i, bool fr
 /* ----------------------------------------------------------------------
    Neighbor screening: most neighbor pairs of a granular scene are not in
    contact, so the pair loop first keeps, branch-free, the neighbors jj of
-   atom i that overlap it or touched it at the previous step (touch[jj] != 0).
-   Returns their count; their indices go to cand.
+   atom i that are within reach (overlapping, or closer than the largest
+   cohesion distance 'reach') or interacted at the previous step (touch[jj]
+   != 0). Returns their count; their indices go to cand.
 ------------------------------------------------------------------------- */
 
+template <bool COHESION>
 static int screen_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
-                            const double *radius, const double *xi, double radi, int *cand)
+                            const double *radius, const double *xi, double radi, double reach,
+                            int *cand)
 {
   int n = 0;
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
-    const double radsum = radi + radius[j];
+    const double radsum = COHESION ? radi + radius[j] + reach : radi + radius[j];
     cand[n] = jj;
     // written so that a NaN distance is kept too, and reported by the caller
     n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[jj] != 0);
@@ -70,6 +75,10 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
 {
   single_enable = 1;
   single_extra = 5;
+  with_cohesion = with_rolling = false;
+  max_cohesion_distance = 0.0;
+  nhistory = HISTORY_BASE;
+  restart_nhistory = 0;
   svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
@@ -119,7 +128,23 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (list->inum == 0) return;    // (an empty rank may have no per-atom arrays)
 
-  // The setup force evaluation must not advance the tangential springs.
+  // A scene pays only for the parts of the law its coefficients use.
+  if (with_cohesion) {
+    if (with_rolling)
+      eval<true, true>();
+    else
+      eval<true, false>();
+  } else {
+    if (with_rolling)
+      eval<false, true>();
+    else
+      eval<false, false>();
+  }
+}
+
+template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
+{
+  // The setup force evaluation must not advance the springs.
   const bool update_history = !update->setupflag;
 
   // Per-atom arrays are contiguous blocks: index them flat (one load less per access).
@@ -138,6 +163,8 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   const int stride = ntypes_alloc + 1;
   const ContactParams *coeff_table = coeffs.data();
   const double dtstep = dt;
+  const double reach = max_cohesion_distance;
+  const int nhist = nhistory;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -156,8 +183,8 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
     for (; ii < inum; ii++) {
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
-      const int n = screen_neighbors(jlist, numneigh[i], firsttouch[i], x, radius, &x[3 * i],
-                                     radius[i], buf);
+      const int n = screen_neighbors<COHESION>(jlist, numneigh[i], firsttouch[i], x, radius,
+                                               &x[3 * i], radius[i], reach, buf);
       if (n == 0) continue;
       const double *history = firsthistory[i];
       for (int k = 0; k < n; k++) {
@@ -166,7 +193,7 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
         __builtin_prefetch(&omega[3 * j]);
         __builtin_prefetch(&f[3 * j], 1);
         __builtin_prefetch(&torque[3 * j], 1);
-        __builtin_prefetch(&history[HISTORY_SIZE * buf[k]], 1);
+        __builtin_prefetch(&history[nhist * buf[k]], 1);
       }
       return n;
     }
@@ -193,6 +220,19 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
 
     Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
 
+    // force fij along n on i (opposite on j), energy and virial
+    auto apply_normal = [&](int j, Vec3 fij, Vec3 del, double evdwl) {
+      fsum = fsum + fij;
+      if (newton_pair || j < nlocal) {
+        f[3 * j] -= fij.x;
+        f[3 * j + 1] -= fij.y;
+        f[3 * j + 2] -= fij.z;
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij.x, fij.y, fij.z, del.x, del.y,
+                     del.z);
+    };
+
     for (int k = 0; k < ncand; k++) {
       const int jj = cand[k];
       const int j = jlist[jj] & NEIGHMASK;
@@ -200,17 +240,18 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double rsq = dot(del, del);
       const double radj = radius[j];
       const double radsum = radi + radj;
-      double *hist = history + HISTORY_SIZE * jj;
+      double *hist = history + nhist * jj;
       const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 dv = vi - vj;
       const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
       const ContactParams &p = prow[type[j]];
+      const double range = COHESION ? radsum - ExaDEM::interaction_overlap(p) : radsum;
 
       // Positions one step back are x - v dt (the drift of the step), which tells
       // whether a contact started or ended during that drift. A setup evaluation
       // (the first of a run continued by 'run' or read_restart) replays the last
       // step from the history instead: its velocities are not half a step back.
-      if (rsq >= radsum * radsum) {
+      if (rsq >= range * range) {
         if (!touch[jj]) continue;
         double fc = hist[4];    // setup: the settlement the last step applied
         if (update_history) {
@@ -221,23 +262,11 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
                                                 dot(dv, (1.0 / std::sqrt(rsq)) * del), meff, dtstep)
                      : 0.0;
           // the flag stays up one step after a separation, for a setup to replay it
-          hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+          for (int m = 0; m < nhist; m++) hist[m] = 0.0;
           hist[4] = fc;
           touch[jj] = ended;
         }
-        const Vec3 n = (1.0 / std::sqrt(rsq)) * del;
-        if (fc != 0.0) {
-          const Vec3 fij = fc * n;
-          fsum = fsum + fij;
-          if (newton_pair || j < nlocal) {
-            f[3 * j] -= fij.x;
-            f[3 * j + 1] -= fij.y;
-            f[3 * j + 2] -= fij.z;
-          }
-          if (evflag)
-            ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij.x, fij.y, fij.z, del.x, del.y,
-                         del.z);
-        }
+        if (fc != 0.0) apply_normal(j, (fc / std::sqrt(rsq)) * del, del, 0.0);
         continue;
       }
 
@@ -247,6 +276,25 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double r = std::sqrt(rsq);
       const Vec3 n = (1.0 / r) * del;
       const double dn = radsum - r;
+
+      if (COHESION && dn <= 0.0) {
+        // apart, within the cohesion distance: the attraction, and the settlement
+        // of an overlap that ended during the last drift
+        double fsettle = hist[4];
+        if (update_history) {
+          const Vec3 del_prev = del - dtstep * dv;
+          const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+          fsettle = dn_prev > 0.0 ? ExaDEM::separation_force(p, dn_prev, dn, dot(dv, n), meff, dtstep)
+                                  : 0.0;
+          for (int m = 0; m < nhist; m++) hist[m] = 0.0;
+          hist[4] = fsettle;
+          touch[jj] = 1;
+        }
+        const double evdwl = eflag_either ? ExaDEM::elastic_energy(p, dn, {0.0, 0.0, 0.0}) : 0.0;
+        apply_normal(j, (ExaDEM::static_normal_force(p, dn) + fsettle) * n, del, evdwl);
+        continue;
+      }
+
       // One step back the overlap differs by at most |dv| dt: look only when it may
       // have been open then.
       double dn_prev = dn;
@@ -265,35 +313,53 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
       const double vn_half_last = touch[jj] ? hist[3] : dot(vrel, n);
       ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff,
                                                      dtstep, {hist[0], hist[1], hist[2]});
+      const bool replay = !update_history && touch[jj];
       if (update_history) {
         hist[0] = c.ft.x;
         hist[1] = c.ft.y;
         hist[2] = c.ft.z;
         hist[3] = c.vn_half;
-        hist[4] = c.fn - p.kn * dn;    // the dashpot's part
-      } else if (touch[jj]) {
+        hist[4] = c.fn - ExaDEM::static_normal_force(p, dn);    // the dashpot's part
+      } else if (replay) {
         // setup: the contact as the last step left it
-        c.fn = p.kn * dn + hist[4];
+        c.fn = ExaDEM::static_normal_force(p, dn) + hist[4];
         c.ft = {hist[0], hist[1], hist[2]};
         c.force = c.fn * n + c.ft;
+      }
+
+      Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
+      if (ROLLING && p.kr > 0.0) {
+        mroll = {hist[5], hist[6], hist[7]};
+        if (!replay)
+          mroll = ExaDEM::rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dtstep, mroll);
+        if (update_history) {
+          hist[5] = mroll.x;
+          hist[6] = mroll.y;
+          hist[7] = mroll.z;
+        }
       }
       if (update_history) touch[jj] = 1;
 
       // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
       const Vec3 nxft = cross(n, c.ft);
+      const Vec3 tj = ROLLING ? arm_j * nxft + mroll : arm_j * nxft;
       fsum = fsum + c.force;
-      tsum = tsum - arm_i * nxft;
+      tsum = ROLLING ? tsum - arm_i * nxft + mroll : tsum - arm_i * nxft;
       if (newton_pair || j < nlocal) {
         f[3 * j] -= c.force.x;
         f[3 * j + 1] -= c.force.y;
         f[3 * j + 2] -= c.force.z;
-        torque[3 * j] -= arm_j * nxft.x;
-        torque[3 * j + 1] -= arm_j * nxft.y;
-        torque[3 * j + 2] -= arm_j * nxft.z;
+        torque[3 * j] -= tj.x;
+        torque[3 * j + 1] -= tj.y;
+        torque[3 * j + 2] -= tj.z;
       }
 
       if (evflag) {
-        const double evdwl = eflag ? ExaDEM::elastic_energy(p, dn, c.ft) : 0.0;
+        double evdwl = 0.0;
+        if (eflag_either) {
+          evdwl = ExaDEM::elastic_energy(p, dn, c.ft);
+          if (ROLLING) evdwl += ExaDEM::rolling_energy(p, mroll);
+        }
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, c.force.x, c.force.y, c.force.z,
                      del.x, del.y, del.z);
       }
@@ -348,6 +414,7 @@ void PairExaDEMSphere::check_atom_style()
 
 /* ----------------------------------------------------------------------
    pair_coeff I J kn K kt K mu M (damp Z | restitution E | gamman G)
+              [cohesion FC DNCUT] [rolling KR MUR]
 ------------------------------------------------------------------------- */
 
 void PairExaDEMSphere::coeff(int narg, char **arg)
@@ -387,14 +454,37 @@ void PairExaDEMSphere::init_style()
       if (!coeff_given[i * (ntypes_alloc + 1) + j])
         error->all(FLERR, "pair_style exadem/sphere: missing pair_coeff for atom types {} {}", i, j);
 
+  with_cohesion = with_rolling = false;
+  max_cohesion_distance = 0.0;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const ContactParams &p = params(i, j);
+      if (p.fc > 0.0) {
+        with_cohesion = true;
+        max_cohesion_distance = MAX(max_cohesion_distance, p.dncut);
+      }
+      if (p.kr > 0.0) with_rolling = true;
+    }
+  const int nhist = with_rolling ? HISTORY_ROLLING : HISTORY_BASE;
+  if (fix_history && nhistory != nhist)    // (nhistory: the size the history fix has)
+    error->all(FLERR, "pair_style exadem/sphere: rolling resistance turned {} after the first run;"
+               " define it from the start", with_rolling ? "on" : "off");
+  if (restart_nhistory && restart_nhistory != nhist)
+    error->all(FLERR, "pair_style exadem/sphere: the restart file has rolling {}; pair_coeff must "
+               "keep it", restart_nhistory == HISTORY_ROLLING ? "on" : "off");
+  nhistory = nhist;
+
+  // Neighbor pairs are listed within the sum of their radii plus the skin; a
+  // cohesive pair interacts further out, so with cohesion the list is built on the
+  // type-pair cutoff instead (largest radii plus dncut, see init_one) plus the skin.
   int irequest = neighbor->request(this, instance_me);
-  neighbor->requests[irequest]->size = 1;
+  neighbor->requests[irequest]->size = with_cohesion ? 0 : 1;
   neighbor->requests[irequest]->history = 1;
 
   dt = update->dt;
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("{} all EXADEM/HISTORY {}", history_id, HISTORY_SIZE);
+    auto cmd = fmt::format("{} all EXADEM/HISTORY {}", history_id, nhistory);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
@@ -476,7 +566,7 @@ double PairExaDEMSphere::init_one(int i, int j)
   double cut = maxrad_dynamic[i] + maxrad_dynamic[j];
   cut = MAX(cut, maxrad_frozen[i] + maxrad_dynamic[j]);
   cut = MAX(cut, maxrad_dynamic[i] + maxrad_frozen[j]);
-  return cut;
+  return cut - ExaDEM::interaction_overlap(params(i, j));
 }
 
 /* ----------------------------------------------------------------------
@@ -490,8 +580,10 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
 {
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   fforce = 0.0;
+  const ContactParams &p = params(itype, jtype);
   const double radsum = atom->radius[i] + atom->radius[j];
-  if (rsq >= radsum * radsum || !(rsq > 0.0)) return 0.0;
+  const double range = radsum - ExaDEM::interaction_overlap(p);
+  if (rsq >= range * range || !(rsq > 0.0)) return 0.0;
 
   const double r = std::sqrt(rsq);
   const Vec3 n = (1.0 / r) * Vec3{atom->x[i][0] - atom->x[j][0], atom->x[i][1] - atom->x[j][1],
@@ -502,15 +594,15 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
   const int *mask = atom->mask;
   const double meff = effective_mass(atom->rmass[i], atom->rmass[j], mask[i] & freeze_group_bit,
                                      mask[j] & freeze_group_bit);
-  const ContactParams &p = params(itype, jtype);
-  const double fn = ExaDEM::normal_force(p, dn, dot(dv, n), meff);
+  const double fn = dn > 0.0 ? ExaDEM::normal_force(p, dn, dot(dv, n), meff)
+                             : ExaDEM::static_normal_force(p, dn);
 
   Vec3 ft = {0.0, 0.0, 0.0};
   const int jnum = list->numneigh[i];
   const int *jlist = list->firstneigh[i];
-  for (int jj = 0; jj < jnum; jj++)
+  for (int jj = 0; jj < jnum && dn > 0.0; jj++)
     if ((jlist[jj] & NEIGHMASK) == j) {
-      const double *h = &fix_history->firstvalue[i][HISTORY_SIZE * jj];
+      const double *h = &fix_history->firstvalue[i][nhistory * jj];
       ft = {h[0], h[1], h[2]};
       break;
     }
@@ -533,12 +625,14 @@ void PairExaDEMSphere::write_data_all(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       const ContactParams &p = params(i, j);
+      fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g", i, j, p.kn, p.kt, p.mu);
       if (p.gamman > 0.0)
-        fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g gamman %.17g\n", i, j, p.kn, p.kt, p.mu,
-                p.gamman);
+        fprintf(fp, " gamman %.17g", p.gamman);
       else
-        fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g damp %.17g\n", i, j, p.kn, p.kt, p.mu,
-                p.damp_ratio);
+        fprintf(fp, " damp %.17g", p.damp_ratio);
+      if (p.fc > 0.0) fprintf(fp, " cohesion %.17g %.17g", p.fc, p.dncut);
+      if (p.kr > 0.0) fprintf(fp, " rolling %.17g %.17g", p.kr, p.mur);
+      fprintf(fp, "\n");
     }
 }
 
@@ -548,6 +642,8 @@ void PairExaDEMSphere::write_data_all(FILE *fp)
 
 void PairExaDEMSphere::write_restart(FILE *fp)
 {
+  // the history layout the restart's neighbor history is written with
+  fwrite(&nhistory, sizeof(int), 1, fp);
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -560,6 +656,8 @@ void PairExaDEMSphere::write_restart(FILE *fp)
 void PairExaDEMSphere::read_restart(FILE *fp)
 {
   allocate();
+  if (comm->me == 0) utils::sfread(FLERR, &restart_nhistory, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&restart_nhistory, 1, MPI_INT, 0, world);
   const int ntypes = atom->ntypes;
   const int n = ntypes_alloc + 1;
   for (int i = 1; i <= ntypes; i++)
@@ -590,8 +688,9 @@ double PairExaDEMSphere::memory_usage()
 }
 
 /* ----------------------------------------------------------------------
-   a contact's history seen from the other atom: the spring force reverses, the
-   relative normal velocity and the normal dashpot force do not
+   a contact's history seen from the other atom: the spring force and the
+   rolling moment reverse, the relative normal velocity and the normal dashpot
+   force do not
 ------------------------------------------------------------------------- */
 
 void PairExaDEMSphere::transfer_history(double *source, double *target)
@@ -599,6 +698,7 @@ void PairExaDEMSphere::transfer_history(double *source, double *target)
   for (int k = 0; k < 3; k++) target[k] = -source[k];
   target[3] = source[3];
   target[4] = source[4];
+  for (int k = HISTORY_BASE; k < nhistory; k++) target[k] = -source[k];
 }
 
 double PairExaDEMSphere::atom2cut(int i)

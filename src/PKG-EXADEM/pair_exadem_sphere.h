@@ -3,9 +3,9 @@
 
    Spheres (atom_style sphere) interacting through the ExaDEM contact law
    (exadem_contact_law.h): Hooke normal spring with viscous damping, tangential
-   spring with Coulomb cap. Coefficients per type pair. Tangential history is
-   kept by fix neigh/history, so it follows neighbor rebuilds, migration
-   between ranks and restart files.
+   spring with Coulomb cap, optional linear cohesion and rolling resistance.
+   Coefficients per type pair. Contact history is kept by fix neigh/history,
+   so it follows neighbor rebuilds, migration between ranks and restart files.
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS
@@ -54,11 +54,16 @@ class PairExaDEMSphere : public Pair {
   std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
   std::vector<double> maxrad_dynamic, maxrad_frozen;
   std::vector<int> candidates;    // neighbors of one atom that may be in contact
+  bool with_cohesion, with_rolling;    // some type pair has cohesion / rolling resistance
+  double max_cohesion_distance;        // largest dncut of the cohesive pairs
+  int nhistory;                        // values per contact history
+  int restart_nhistory;                // as the restart file read had it (0: none read)
 
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   std::string history_id;
 
+  template <bool COHESION, bool ROLLING> void eval();
   void allocate();
   void check_atom_style();
   void report_collision_time();

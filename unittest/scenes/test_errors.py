@@ -35,8 +35,11 @@ GOOD = "kn 1e5 kt 3e4 mu 0.5 restitution 0.8"
     ("kn 1e5 kt 3e4 mu 0.5 damp 0.1 stiffness 3", "unknown keyword 'stiffness'"),
     ("kn 1e5 kt 3e4 mu 0.5 damp", "keyword 'damp' expects a value"),
     ("kn abc kt 3e4 mu 0.5 damp 0.1", "abc"),
-    (GOOD + " cohesion 1 0.1", "keyword 'cohesion' is not supported yet"),
-    (GOOD + " rolling 1 0.1", "keyword 'rolling' is not supported yet"),
+    (GOOD + " cohesion 1", "keyword 'cohesion' expects 2 values"),
+    (GOOD + " cohesion -1 0.1", "cohesion force FC must be >= 0, got -1"),
+    (GOOD + " cohesion 1 0", "cohesion distance DNCUT must be > 0, got 0"),
+    (GOOD + " rolling -1 0.1", "rolling stiffness KR must be >= 0, got -1"),
+    (GOOD + " rolling 1 -0.1", "rolling friction MUR must be >= 0, got -0.1"),
 ])
 def test_bad_coefficients_are_named(coeffs, expected):
     msg = error_of(BOX + f"pair_style exadem/sphere\npair_coeff 1 1 {coeffs}\n")

@@ -73,49 +73,64 @@ SCENE = """
 units           lj
 atom_style      sphere
 atom_modify     map array
-boundary        f p f
+boundary        f {yb} f
 newton          {newton}
 comm_modify     vel yes
-region          box block -4.5 4.5 0 3 -4.5 4.5
+region          box block -4.5 4.5 {ylo} {yhi} -4.5 4.5
 create_box      1 box
 lattice         sc 0.6
-region          fill cylinder y 0 0 3.6 0 3 units box
+region          fill cylinder y 0 0 3.6 {fill} units box
 create_atoms    1 region fill
 set             type 1 diameter 1.0 density 1.0
 velocity        all create 3.0 5821 loop geom
 pair_style      exadem/sphere
-pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5 {law}
 neighbor        0.2 bin
 neigh_modify    every 1 delay 0
 """
 RUN = """
 fix             1 all nve/sphere
 fix             g all gravity 10.0 vector 0 0 -1
-fix             drum all exadem/wall/cylinder axis y center 0 0 0 radius 4.2 omega 1.0 kn 2e4 kt 6e3 mu 0.6 damp 0.3
+fix             drum all exadem/wall/cylinder axis y center 0 0 0 radius 4.2 omega 1.0 kn 2e4 kt 6e3 mu 0.6 damp 0.3 {wall}
 timestep        2e-4
 """
 DUMP = "dump d all custom {n} final.dump id xu yu zu vx vy vz omegax omegay omegaz\n" \
        "dump_modify d sort id format float %.16e\n"
 
 
-def drum_state(tmp_path, name, nprocs, newton="off", split=False):
+# a periodic slice of a drum, or a closed one (end caps) with cohesion and rolling
+# resistance between the spheres and with the walls
+VARIANTS = {
+    "slice": dict(yb="p", ylo=0, yhi=3, fill="0 3", law="", wall=""),
+    "closed": dict(yb="f", ylo=-1, yhi=4, fill="0.6 2.4", law="cohesion 20 0.05 rolling 20 0.2",
+                   wall="caps 0 3 cohesion 10 0.05 rolling 20 0.2"),
+}
+
+
+def drum_state(tmp_path, name, nprocs, variant, newton="off", split=False):
     work = tmp_path / name
     work.mkdir()
+    scene = SCENE.format(newton=newton, **variant)
+    run = RUN.format(**variant)
     if not split:
-        run_lmp(SCENE.format(newton=newton) + RUN + DUMP.format(n=1500) + "run 1500\n", work, nprocs)
+        run_lmp(scene + run + DUMP.format(n=1500) + "run 1500\n", work, nprocs)
     else:
-        run_lmp(SCENE.format(newton=newton) + RUN + "run 700\nwrite_restart half.restart\n", work, nprocs)
+        run_lmp(scene + run + "run 700\nwrite_restart half.restart\n", work, nprocs)
         run_lmp("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.2 bin\n"
-                "neigh_modify every 1 delay 0\n" + RUN + DUMP.format(n=100) + "run 800\n", work, nprocs)
+                "neigh_modify every 1 delay 0\n" + run + DUMP.format(n=100) + "run 800\n", work, nprocs)
     return read_dump(work / "final.dump")
 
 
-def test_drum_ranks_and_restart(tmp_path):
-    one = drum_state(tmp_path, "one", 1)
+@pytest.mark.parametrize("name", VARIANTS)
+def test_drum_ranks_and_restart(tmp_path, name):
+    variant = VARIANTS[name]
+    one = drum_state(tmp_path, "one", 1, variant)
     assert np.max(np.hypot(one["xu"], one["zu"])) > 4.2 - 0.5 - 0.01    # the bed is on the wall
-    assert max_diff(one, drum_state(tmp_path, "two", 2)) < 1e-8
-    assert max_diff(one, drum_state(tmp_path, "newton", 2, newton="on")) < 1e-8
-    assert max_diff(one, drum_state(tmp_path, "split", 2, split=True)) < 1e-8
+    if name == "closed":    # and on the caps
+        assert one["yu"].min() < 0.5 + 0.01 and one["yu"].max() > 3 - 0.5 - 0.01
+    assert max_diff(one, drum_state(tmp_path, "two", 2, variant)) < 1e-8
+    assert max_diff(one, drum_state(tmp_path, "newton", 2, variant, newton="on")) < 1e-8
+    assert max_diff(one, drum_state(tmp_path, "split", 2, variant, split=True)) < 1e-8
 
 
 ONE = """
@@ -136,6 +151,9 @@ LAW = "kn 1e4 kt 3e3 mu 0.5 damp 0.1"
     (f"axis z radius 3 {LAW}", "missing keyword center"),
     (f"axis z center 0 0 0 {LAW}", "missing keyword radius"),
     (f"axis z center 0 0 0 radius 3 {LAW} spin 2", "unknown keyword 'spin'"),
+    (f"axis z center 0 0 0 radius 3 caps 1 -1 {LAW}", "caps LO HI must have LO < HI, got 1 -1"),
+    (f"axis z center 0 0 0 radius 3 caps 1 {LAW}", "instead of 'kn'"),
+    (f"axis z center 0 0 0 radius 3 outside caps -1 1 {LAW}", "caps require inside"),
     ("axis z center 0 0 0 radius 3 kn 1e4 kt 3e3 damp 0.1", "missing keyword mu"),
 ])
 def test_bad_cylinder_arguments_are_named(args, expected):
@@ -147,4 +165,6 @@ def test_particle_outside_the_drum_is_named():
     msg = error_of(ONE + f"fix d all exadem/wall/cylinder axis x center 0 0 0 radius 0.5 {LAW}\nrun 0\n")
     assert msg is not None and "atom 1 is behind the wall" in msg, msg
     msg = error_of(ONE + f"fix d all exadem/wall/cylinder axis x center 0 0 0 radius 2 outside {LAW}\nrun 0\n")
+    assert msg is not None and "atom 1 is behind the wall" in msg, msg
+    msg = error_of(ONE + f"fix d all exadem/wall/cylinder axis z center 0 0 0 radius 3 caps -1 0.8 {LAW}\nrun 0\n")
     assert msg is not None and "atom 1 is behind the wall" in msg, msg

@@ -189,14 +189,14 @@ def test_particle_behind_the_wall_is_named():
     assert msg is not None and "atom 1 is behind the wall" in msg, msg
 
 
-def incline_acceleration(theta_deg, mu, g=1.0, kn=1e6):
+def incline_acceleration(theta_deg, mu, g=1.0, kn=1e6, extra_law=""):
     """Sphere on the plane z = 0 under gravity tilted by theta: mean downslope
     acceleration between t = 1 and t = 2 (after the tangential spring has loaded)."""
     th = math.radians(theta_deg)
     tc = math.pi / math.sqrt(kn / MASS)
     dt = tc / 50
     z0 = R - MASS * g * math.cos(th) / kn
-    lmp = sphere_on_wall(z0=z0, law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0.5", dt=dt)
+    lmp = sphere_on_wall(z0=z0, law=f"kn {kn} kt {kn * 2 / 7} mu {mu} damp 0.5 {extra_law}", dt=dt)
     lmp.command(f"fix g all gravity {g} vector {math.sin(th)} 0 {-math.cos(th)}")
     lmp.command(f"run {int(round(1.0 / dt))}")
     v1 = lmp.numpy.extract_atom("v")[0][0]
@@ -215,6 +215,53 @@ def test_incline_rolls_or_slides_as_predicted(theta, mu):
     expected = 5.0 / 7.0 * s if rolls else s - mu * c
     assert (theta, rolls) in ((20, True), (40, False))
     assert abs(a / expected - 1) < 5e-3, (a, expected)
+
+
+@pytest.mark.parametrize("theta", [10, 25])
+def test_rolling_resistance_holds_below_its_angle(theta):
+    """Rolling resistance mur: the rolling moment balances the friction torque while
+    tan(theta) <= mur (at rest); above, the sphere rolls against the capped moment
+    mur R N, a = (5/7) g (sin(theta) - mur cos(theta))."""
+    mur, kn = 0.3, 1e6
+    kr = kn * 2 / 7 * R**2
+    a, s, c = incline_acceleration(theta, 0.8, kn=kn, extra_law=f"rolling {kr} {mur}")
+    if s / c <= mur:
+        # at rest but for the undamped oscillation of the springs
+        assert abs(a) < 1e-3 * 5.0 / 7.0 * s, a
+    else:
+        expected = 5.0 / 7.0 * (s - mur * c)
+        assert abs(a / expected - 1) < 5e-3, (a, expected)
+
+
+def test_cohesive_wall_holds_a_sphere_upside_down():
+    """A cohesive ceiling (normal -z, gravity -z): the sphere hangs at overlap
+    (fc - m g) / kn while m g < fc, and falls when m g > fc."""
+    kn, g, dncut = 1e4, 1.0, 0.05
+    tc = math.pi / math.sqrt(kn / MASS)
+    for fc, holds in ((1.2 * MASS * g, True), (0.8 * MASS * g, False)):
+        lmp = new_lammps()
+        commands(lmp, f"""
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -3 3 -3 3 -100 1
+create_box 1 box
+create_atoms 1 single 0 0 {-R}
+set atom * diameter {2 * R} density {RHO}
+fix 1 all nve/sphere
+fix wall all exadem/wall/plane point 0 0 0 normal 0 0 -1 kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.7 cohesion {fc} {dncut}
+fix g all gravity {g} vector 0 0 -1
+timestep {tc / 50}
+run 20000
+""")
+        z = lmp.numpy.extract_atom("x")[0][2]
+        lmp.close()
+        if holds:
+            assert abs((z + R) / ((fc - MASS * g) / kn) - 1) < 1e-6, z
+        else:
+            assert z < -R - 1.0, z
 
 
 def test_spinning_sphere_reaches_rolling_at_the_analytic_time():
