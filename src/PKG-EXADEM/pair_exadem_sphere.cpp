@@ -617,6 +617,64 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
 }
 
 /* ----------------------------------------------------------------------
+   the contact network for compute exadem/contacts: id_i id_j, overlap, normal
+   force, tangential force on i (3), contact point (3), normal from j to i (3).
+   The forces are those of the last step (the positions have not moved since),
+   from the history as a setup replays them; a pair that separated during the
+   last step is listed while its dashpot settlement acts.
+------------------------------------------------------------------------- */
+
+int PairExaDEMSphere::contacts(int groupbit, double **rows) const
+{
+  if (!list || !fix_history) return 0;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask, *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  int count = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    const int *touch = fix_history->firstflag[i];
+    const double *history = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit)) continue;
+      // with newton off a pair with a ghost is listed on both ranks: keep one
+      if (!force->newton_pair && j >= nlocal && tag[j] < tag[i]) continue;
+      const ContactParams &p = params(type[i], type[j]);
+      const Vec3 del = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double r = std::sqrt(dot(del, del));
+      const double dn = radius[i] + radius[j] - r;
+      const double *h = history + nhistory * jj;
+      const bool kept = touch[jj] != 0;
+      // in reach, or just apart with the dashpot's settlement still to apply
+      if (!(r > 0.0) || !(dn > ExaDEM::interaction_overlap(p) || (kept && h[4] != 0.0))) continue;
+      if (rows) {
+        const Vec3 n = (1.0 / r) * del;
+        const Vec3 point = Vec3{x[i][0], x[i][1], x[i][2]} - (radius[i] - 0.5 * dn) * n;
+        double *row = rows[count];
+        row[0] = tag[i];
+        row[1] = tag[j];
+        row[2] = dn;
+        row[3] = ExaDEM::static_normal_force(p, dn) + (kept ? h[4] : 0.0);
+        for (int k = 0; k < 3; k++) row[4 + k] = (kept && dn > 0.0) ? h[k] : 0.0;
+        row[7] = point.x;
+        row[8] = point.y;
+        row[9] = point.z;
+        row[10] = n.x;
+        row[11] = n.y;
+        row[12] = n.z;
+      }
+      count++;
+    }
+  }
+  return count;
+}
+
+/* ----------------------------------------------------------------------
    data files (write_data ... pair ij): coefficients in pair_coeff syntax
 ------------------------------------------------------------------------- */
 

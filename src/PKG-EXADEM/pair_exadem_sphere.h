@@ -43,6 +43,12 @@ class PairExaDEMSphere : public Pair {
   double atom2cut(int) override;
   double radii2cut(double, double) override;
 
+  // The interacting pairs with both atoms in the group, each once over all ranks,
+  // as the last step evaluated them; rows of CONTACT_COLUMNS values (see the
+  // package README, compute exadem/contacts) go to rows when given. Returns the count.
+  static constexpr int CONTACT_COLUMNS = 13;
+  int contacts(int groupbit, double **rows) const;
+
   // Coefficients of type pair (i,j), 1-based types.
   const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
 

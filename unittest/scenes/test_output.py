@@ -74,3 +74,85 @@ run 0
     fc = c.numpy.extract_atom("f").copy()
     c.close()
     assert np.array_equal(fa, fc)
+
+
+CONTACT_SCENE = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+boundary        p p p
+newton          {newton}
+comm_modify     vel yes
+region          box block 0 8 0 8 0 8
+create_box      2 box
+lattice         sc 0.84
+create_atoms    1 box
+set             type 1 type/fraction 2 0.3 4127
+set             type 1 diameter 1.0 density 1.0
+set             type 2 diameter 0.9 density 2.0
+velocity        all create 2.0 8271 loop geom
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8 cohesion 30 0.05
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
+pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20 cohesion 10 0.1
+neighbor        0.15 bin
+fix             1 all nve/sphere
+timestep        2e-4
+compute         c all exadem/contacts
+"""
+
+
+def contact_rows(lmp):
+    return lmp.numpy.extract_compute("c", 2, 2).copy()
+
+
+def test_contacts_add_up_to_the_pair_forces_and_torques():
+    """The contact network of compute exadem/contacts, summed per atom (fn n + ft on
+    the first atom, its opposite on the second), gives the forces and torques the
+    pair style applied at the last step: no other force acts."""
+    lmp = new_lammps()
+    commands(lmp, CONTACT_SCENE.format(newton="off") + "run 300\n")
+    rows = contact_rows(lmp)
+    x = lmp.numpy.extract_atom("x").copy()
+    f = lmp.numpy.extract_atom("f").copy()
+    torque = lmp.numpy.extract_atom("torque").copy()
+    ids = lmp.numpy.extract_atom("id").copy()
+    lmp.close()
+    index = {int(t): k for k, t in enumerate(ids)}
+    fsum, tsum = np.zeros_like(f), np.zeros_like(torque)
+    kinds = {"overlap": 0, "cohesive gap": 0}
+    for row in rows:
+        i, j = index[int(row[0])], index[int(row[1])]
+        dn, fn, ft, point, n = row[2], row[3], row[4:7], row[7:10], row[10:13]
+        kinds["overlap" if dn > 0 else "cohesive gap"] += 1
+        force = fn * n + ft
+        fsum[i] += force
+        fsum[j] -= force
+        d = x[i] - x[j]
+        xj = x[i] - (d - 8.0 * np.round(d / 8.0))    # the image of j in contact with i
+        tsum[i] += np.cross(point - x[i], ft)
+        tsum[j] -= np.cross(point - xj, ft)
+        assert abs(np.linalg.norm(n) - 1) < 1e-12
+    assert kinds["overlap"] > 50 and kinds["cohesive gap"] > 5, kinds
+    scale = np.abs(f).max()
+    assert np.abs(fsum - f).max() < 1e-10 * scale
+    assert np.abs(tsum - torque).max() < 1e-10 * np.abs(torque).max()
+
+
+def test_contact_count_on_two_ranks(tmp_path):
+    """Each contact once over the ranks, with newton off (pairs with ghosts are listed
+    on both ranks) and on."""
+    from conftest import run_lmp
+    counts = {}
+    for name, nprocs, newton in (("one", 1, "off"), ("two", 2, "off"), ("two_on", 2, "on")):
+        work = tmp_path / name
+        work.mkdir()
+        run_lmp(CONTACT_SCENE.format(newton=newton) +
+                "dump d all local 300 contacts.dump c_c[1] c_c[2] c_c[3] c_c[4]\nrun 300\n", work, nprocs)
+        lines = (work / "contacts.dump").read_text().splitlines()
+        start = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES"))
+        counts[name] = sorted((min(int(float(a)), int(float(b))), max(int(float(a)), int(float(b))),
+                               round(float(fn), 6))
+                              for a, b, _, fn in (l.split() for l in lines[start + 1:]))
+    assert len(counts["one"]) > 50
+    assert counts["two"] == counts["one"] and counts["two_on"] == counts["one"]
