@@ -525,18 +525,26 @@ void PairExaDEMSphere::init_style()
 void PairExaDEMSphere::report_collision_time()
 {
   const int ntypes = atom->ntypes;
-  std::vector<double> local(ntypes + 1, INFINITY), mmin(ntypes + 1, INFINITY);
-  for (int i = 0; i < atom->nlocal; i++)
-    local[atom->type[i]] = MIN(local[atom->type[i]], atom->rmass[i]);
-  MPI_Allreduce(&local[1], &mmin[1], ntypes, MPI_DOUBLE, MPI_MIN, world);
+  // per type: the lightest mass and the smallest moment of inertia (2/5 m r^2)
+  std::vector<double> local(2 * (ntypes + 1), INFINITY), least(2 * (ntypes + 1), INFINITY);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    const double m = atom->rmass[i], r = atom->radius[i];
+    local[2 * t] = MIN(local[2 * t], m);
+    local[2 * t + 1] = MIN(local[2 * t + 1], 0.4 * m * r * r);
+  }
+  MPI_Allreduce(local.data(), least.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
 
-  double tc = INFINITY;
-  int ti = 0, tj = 0;
+  // the collision time, and with rolling resistance the half period of the rolling
+  // spring, pi sqrt(I_eff / kr): the timestep must resolve both
+  double tc = INFINITY, troll = INFINITY;
+  int ti = 0, tj = 0, ri = 0, rj = 0;
+  auto reduced = [](double a, double b) { return a * b / (a + b); };
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
-      if (!std::isfinite(mmin[i]) || !std::isfinite(mmin[j])) continue;
-      const double meff = mmin[i] * mmin[j] / (mmin[i] + mmin[j]);
-      ContactParams p = params(i, j);
+      if (!std::isfinite(least[2 * i]) || !std::isfinite(least[2 * j])) continue;
+      const double meff = reduced(least[2 * i], least[2 * j]);
+      const ContactParams p = params(i, j);
       double t = ExaDEM::collision_time(p, meff);
       // At or beyond critical damping the contact never ends; the undamped
       // period still sets the integration limit.
@@ -546,16 +554,31 @@ void PairExaDEMSphere::report_collision_time()
         ti = i;
         tj = j;
       }
+      if (p.kr > 0.0) {
+        const double tr = M_PI * std::sqrt(reduced(least[2 * i + 1], least[2 * j + 1]) / p.kr);
+        if (tr < troll) {
+          troll = tr;
+          ri = i;
+          rj = j;
+        }
+      }
     }
-  if (!std::isfinite(tc)) return;
-
-  const double steps = tc / update->dt;
-  if (comm->me == 0)
+  if (comm->me != 0) return;
+  const double dt = update->dt;
+  if (std::isfinite(tc)) {
     utils::logmesg(lmp, "pair exadem/sphere: shortest collision time t_c = {:.6g} (types {} {}),"
-                   " timestep = t_c/{:.4g}\n", tc, ti, tj, steps);
-  if (steps < 10.0 && comm->me == 0)
-    error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_c/10 = {:.6g} (collision time "
-                   "t_c = {:.6g}): contacts are poorly resolved", update->dt, tc / 10.0, tc);
+                   " timestep = t_c/{:.4g}\n", tc, ti, tj, tc / dt);
+    if (tc / dt < 10.0)
+      error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_c/10 = {:.6g} (collision time "
+                     "t_c = {:.6g}): contacts are poorly resolved", dt, tc / 10.0, tc);
+  }
+  if (std::isfinite(troll)) {
+    utils::logmesg(lmp, "pair exadem/sphere: shortest rolling-spring half period t_r = {:.6g} "
+                   "(types {} {}), timestep = t_r/{:.4g}\n", troll, ri, rj, troll / dt);
+    if (troll / dt < 10.0)
+      error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_r/10 = {:.6g} (rolling spring "
+                     "t_r = {:.6g}): lower kr or the timestep", dt, troll / 10.0, troll);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

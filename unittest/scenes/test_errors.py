@@ -99,3 +99,13 @@ def test_nan_position_is_named():
     with pytest.raises(Exception, match="NaN position"):
         lmp.command("run 1 pre no post no")
     lmp.close()
+
+
+def test_stiff_rolling_spring_warns_with_its_period(tmp_path):
+    from conftest import run_lmp
+    log = run_lmp(BOX + f"pair_style exadem/sphere\npair_coeff * * {GOOD} rolling 1e6 0.1\n"
+                  "set type * diameter 1.0 density 1.0\ntimestep 0.0001\nrun 0\n", tmp_path)
+    # I = 2/5 m r^2 = pi/60, I_eff = pi/120: t_r = pi sqrt(I_eff / kr) = 5.08e-4
+    assert "rolling-spring half period t_r = 0.000508" in log, log
+    assert "WARNING: pair exadem/sphere: timestep 0.0001 > t_r/10" in log, log
+    assert "> t_c/10" not in log
