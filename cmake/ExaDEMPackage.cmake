@@ -15,6 +15,9 @@ function(exadem_add_to_lammps pkg_dir)
   file(GLOB sources CONFIGURE_DEPENDS ${pkg_dir}/[^.]*.cpp)
   target_sources(lammps PRIVATE ${sources})
   target_include_directories(lammps PRIVATE ${pkg_dir})
+  # Eigen (header only) for shape preprocessing: principal axes
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  target_link_libraries(lammps PRIVATE Eigen3::Eigen)
   # Debug info for the package's own code (profiles and backtraces; no cost at run time).
   set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS "-g;-fno-tree-slp-vectorize")
 

@@ -1,0 +1,95 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: sphero-polyhedral shapes.
+
+   A shape is a convex polyhedron (its core) swept by a sphere of radius r, the
+   Minkowski radius; a single vertex is a sphere, two vertices and an edge a
+   spherocylinder. Geometry in flat arrays (vertices, edge index pairs, faces in
+   offset form) in the body frame, which is the principal frame of the rounded
+   body with its mass center at the origin. Mass properties are those of the
+   rounded body.
+
+   Shapes are read from Rockable/ExaDEM .shp files (exadem_shape_io.cpp) or
+   generated (regular solids, boxes, spheres).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_SHAPE_H
+#define LMP_EXADEM_SHAPE_H
+
+#include "exadem_contact_law.h"
+
+#include <string>
+#include <vector>
+
+namespace ExaDEM {
+
+// Oriented bounding box of the rounded body, in the body frame.
+struct OBB {
+  Vec3 center = {0.0, 0.0, 0.0};
+  Vec3 e1 = {1.0, 0.0, 0.0}, e2 = {0.0, 1.0, 0.0}, e3 = {0.0, 0.0, 1.0};
+  Vec3 extent = {0.0, 0.0, 0.0};    // half lengths along e1 e2 e3
+};
+
+struct Shape {
+  std::string name;
+  double radius = 0.0;              // Minkowski radius
+  std::vector<Vec3> vertices;       // body frame
+  std::vector<int> edges;           // vertex index pairs: 2 per edge
+  std::vector<int> face_offsets;    // face k: face_vertices[face_offsets[k] .. face_offsets[k+1])
+  std::vector<int> face_vertices;   // counter-clockwise seen from outside
+
+  double volume = 0.0;                          // of the rounded body
+  Vec3 inertia_per_mass = {0.0, 0.0, 0.0};     // principal moments / mass, body axes
+  OBB obb;
+  double bounding_radius = 0.0;                 // max |vertex| + radius
+
+  // .shp fields kept for writing back (not used by the dynamics)
+  bool precomputed = false;                     // preCompDone y: mass properties as given
+  Vec3 position = {0.0, 0.0, 0.0};              // mass center in the file's frame
+  double orientation[4] = {1.0, 0.0, 0.0, 0.0};   // principal axes in the file's frame
+  int obb_tree_level = 0, mc_nstep = 0;
+  bool has_obb_tree_level = false, has_mc_nstep = false;
+
+  int nvertices() const { return (int) vertices.size(); }
+  int nedges() const { return (int) edges.size() / 2; }
+  int nfaces() const { return face_offsets.empty() ? 0 : (int) face_offsets.size() - 1; }
+  int face_size(int k) const { return face_offsets[k + 1] - face_offsets[k]; }
+  const int *face(int k) const { return face_vertices.data() + face_offsets[k]; }
+  void add_face(const std::vector<int> &ids);
+};
+
+// Mass properties of a rounded body about the origin of its vertex frame.
+struct MassMoments {
+  double m0 = 0.0;                                       // volume
+  Vec3 m1 = {0.0, 0.0, 0.0};                             // first moment
+  double m2[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};   // int x x^T
+};
+
+// Checks the shape (indices, faces closed, convex core, consistent orientation,
+// every face edge listed) and returns an empty string, or what is wrong.
+std::string check_shape(const Shape &s);
+
+// Exact moments of the rounded body of a convex shape with faces (turned outward,
+// as finish_shape() leaves them), a sphere or a spherocylinder: core + face
+// prisms + edge wedges + vertex sectors.
+// Returns false for shapes without faces beyond those (sticks, crosses).
+bool rounded_moments(const Shape &s, MassMoments &out);
+
+// Moments by deterministic numerical integration (any shape, faces or not):
+// midpoint rule on an n^3 grid over the bounding box of the rounded body.
+MassMoments sampled_moments(const Shape &s, int n);
+
+// Completes a shape: without precomputed values, computes volume and inertia,
+// moves the vertices to the principal frame of the rounded body (mass center at
+// the origin; position and orientation record the move), and the OBB; always
+// the bounding radius. Returns an empty string or an error.
+std::string finish_shape(Shape &s);
+
+// Generated shapes (edge length a, centered, faces outward): "tetrahedron",
+// "cube", "octahedron", "dodecahedron", "icosahedron"; box(lx, ly, lz); sphere.
+bool regular_solid(const std::string &kind, double a, double radius, Shape &s);
+Shape box_shape(double lx, double ly, double lz, double radius);
+Shape sphere_shape(double radius);
+
+}    // namespace ExaDEM
+
+#endif
