@@ -1,0 +1,143 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: atom_style polyhedron
+------------------------------------------------------------------------- */
+
+#include "atom_vec_polyhedron.h"
+
+#include "fix_exadem_shapes.h"
+
+#include "atom.h"
+#include "error.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp), quat(nullptr)
+{
+  mass_type = PER_ATOM;
+  molecular = Atom::ATOMIC;
+  atom->radius_flag = atom->rmass_flag = atom->omega_flag = atom->angmom_flag = 1;
+  atom->torque_flag = 1;
+
+  // The orientation is not one of LAMMPS's own per-atom arrays (in this version):
+  // register it, reusing the entry a previous polyhedron style left.
+  bool known = false;
+  for (int k = 0; k < atom->nperatom; k++)
+    if (strcmp(atom->peratom[k].name, "quat") == 0) {
+      atom->peratom[k].address = &quat;
+      known = true;
+    }
+  if (!known) atom->add_peratom("quat", &quat, Atom::DOUBLE, 4);
+
+  // ghosts carry the orientation every step (contacts depend on it)
+  fields_grow = (char *) "radius rmass omega angmom torque quat";
+  fields_copy = (char *) "radius rmass omega angmom quat";
+  fields_comm = (char *) "quat";
+  fields_comm_vel = (char *) "quat omega angmom";
+  fields_reverse = (char *) "torque";
+  fields_border = (char *) "radius rmass quat";
+  fields_border_vel = (char *) "radius rmass quat omega angmom";
+  fields_exchange = (char *) "radius rmass omega angmom quat";
+  fields_restart = (char *) "radius rmass omega angmom quat";
+  fields_create = (char *) "radius rmass omega angmom quat";
+  fields_data_atom = (char *) "id type rmass x quat";
+  fields_data_vel = (char *) "id v angmom";
+}
+
+void AtomVecPolyhedron::process_args(int narg, char **arg)
+{
+  if (narg > 0) error->all(FLERR, "atom_style polyhedron takes no arguments, got '{}'", arg[0]);
+  setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   every atom's type must have a shape; the bounding radius follows it (after
+   read_data or read_restart, and when a type's shape was changed)
+------------------------------------------------------------------------- */
+
+void AtomVecPolyhedron::init()
+{
+  AtomVec::init();
+  FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, true);
+  int missing = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
+    if (!s)
+      missing = atom->type[i];
+    else
+      radius[i] = s->bounding_radius;
+  }
+  int any = 0;
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "atom_style polyhedron: atom type {} has no shape; give it one with "
+               "exadem/shape", any);
+}
+
+void AtomVecPolyhedron::grow_pointers()
+{
+  radius = atom->radius;
+  rmass = atom->rmass;
+  omega = atom->omega;
+  angmom = atom->angmom;
+}
+
+/* ----------------------------------------------------------------------
+   a new atom: unit orientation, at rest, mass and radius from its type's shape
+   when it has one
+------------------------------------------------------------------------- */
+
+void AtomVecPolyhedron::create_atom_post(int ilocal)
+{
+  quat[ilocal][0] = 1.0;
+  quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
+  radius[ilocal] = 0.5;
+  rmass[ilocal] = 1.0;
+  FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, false);
+  if (shapes) shapes->set_atom(ilocal, shapes->density_of_type(atom->type[ilocal]));
+}
+
+// a data file's orientation, normalized; its mass must be positive
+void AtomVecPolyhedron::data_atom_post(int ilocal)
+{
+  if (!(rmass[ilocal] > 0.0))
+    error->one(FLERR, "read_data Atoms for atom_style polyhedron: atom {} has mass {} (expected > 0)",
+               atom->tag[ilocal], rmass[ilocal]);
+  double *q = quat[ilocal];
+  const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(len > 0.0))
+    error->one(FLERR, "read_data Atoms for atom_style polyhedron: atom {} has a zero quaternion",
+               atom->tag[ilocal]);
+  for (int k = 0; k < 4; k++) q[k] /= len;
+  radius[ilocal] = 0.5;    // set from the shape at init
+  omega[ilocal][0] = omega[ilocal][1] = omega[ilocal][2] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   compute property/atom: qw qi qj qk (orientation), shape (index in the
+   order shapes were defined, from 1)
+------------------------------------------------------------------------- */
+
+int AtomVecPolyhedron::property_atom(char *name)
+{
+  static const char *names[] = {"qw", "qi", "qj", "qk", "shape"};
+  for (int k = 0; k < 5; k++)
+    if (strcmp(name, names[k]) == 0) return k;
+  return -1;
+}
+
+void AtomVecPolyhedron::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  const int *mask = atom->mask;
+  FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, false);
+  for (int i = 0, n = 0; i < atom->nlocal; i++, n += nvalues) {
+    if (!(mask[i] & groupbit))
+      buf[n] = 0.0;
+    else if (index < 4)
+      buf[n] = quat[i][index];
+    else
+      buf[n] = shapes ? shapes->shape_index(atom->type[i]) + 1 : 0;
+  }
+}

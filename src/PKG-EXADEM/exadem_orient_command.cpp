@@ -1,0 +1,61 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: command exadem/orient
+------------------------------------------------------------------------- */
+
+#include "exadem_orient_command.h"
+
+#include "atom_vec_polyhedron.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "random_park.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+void ExaDEMOrientCommand::command(int narg, char **arg)
+{
+  if (!domain->box_exist) error->all(FLERR, "exadem/orient: no atoms yet (define the box first)");
+  auto *avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  if (!avec) error->all(FLERR, "exadem/orient: requires atom_style polyhedron, not {}", atom->atom_style);
+  if (narg < 2) error->all(FLERR, "exadem/orient: expected GROUP (random SEED | quat W X Y Z)");
+  const int igroup = group->find(arg[0]);
+  if (igroup < 0) error->all(FLERR, "exadem/orient: no group '{}'", arg[0]);
+  const int groupbit = group->bitmask[igroup];
+  double **quat = avec->quat;
+
+  if (strcmp(arg[1], "random") == 0) {
+    if (narg != 3) error->all(FLERR, "exadem/orient: 'random' expects a seed");
+    const int seed = utils::inumeric(FLERR, arg[2], false, lmp);
+    if (seed <= 0) error->all(FLERR, "exadem/orient: the seed must be > 0, got {}", arg[2]);
+    // uniform on the rotations (Shoemake 1992), the same for an atom whatever
+    // the number of ranks: the generator is reset from the seed and the position
+    RanPark random(lmp, seed);
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      random.reset(seed, atom->x[i]);
+      const double u1 = random.uniform(), u2 = 2.0 * M_PI * random.uniform(),
+                   u3 = 2.0 * M_PI * random.uniform();
+      const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+      quat[i][0] = b * std::cos(u3);
+      quat[i][1] = a * std::sin(u2);
+      quat[i][2] = a * std::cos(u2);
+      quat[i][3] = b * std::sin(u3);
+    }
+  } else if (strcmp(arg[1], "quat") == 0) {
+    if (narg != 6) error->all(FLERR, "exadem/orient: 'quat' expects W X Y Z");
+    double q[4];
+    for (int k = 0; k < 4; k++) q[k] = utils::numeric(FLERR, arg[2 + k], false, lmp);
+    const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(len > 0.0)) error->all(FLERR, "exadem/orient: the quaternion is zero");
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit)
+        for (int k = 0; k < 4; k++) quat[i][k] = q[k] / len;
+  } else {
+    error->all(FLERR, "exadem/orient: unknown keyword '{}'; expected random or quat", arg[1]);
+  }
+}

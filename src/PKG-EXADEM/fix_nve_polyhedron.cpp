@@ -1,0 +1,126 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: fix nve/polyhedron
+------------------------------------------------------------------------- */
+
+#include "fix_nve_polyhedron.h"
+
+#include "atom_vec_polyhedron.h"
+#include "fix_exadem_shapes.h"
+
+#include "atom.h"
+#include "error.h"
+#include "force.h"
+#include "math_extra.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixNVEPolyhedron::FixNVEPolyhedron(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), avec(nullptr), shapes(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "fix {} nve/polyhedron takes no arguments, got '{}'", id, arg[3]);
+  if (!atom->style_match("polyhedron"))
+    error->all(FLERR, "fix {} nve/polyhedron requires atom_style polyhedron, not {}", id,
+               atom->atom_style);
+  time_integrate = 1;
+}
+
+int FixNVEPolyhedron::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+void FixNVEPolyhedron::init()
+{
+  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  shapes = FixExaDEMShapes::of(lmp, true);
+  reset_dt();
+  // the angular velocity the setup forces see follows the (given) momentum
+  update_omega();
+}
+
+void FixNVEPolyhedron::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+// principal moments of inertia of atom i (mass times the shape's I/m)
+void FixNVEPolyhedron::principal_moments(int i, double *moments) const
+{
+  const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
+  moments[0] = atom->rmass[i] * s->inertia_per_mass.x;
+  moments[1] = atom->rmass[i] * s->inertia_per_mass.y;
+  moments[2] = atom->rmass[i] * s->inertia_per_mass.z;
+}
+
+void FixNVEPolyhedron::update_omega()
+{
+  double moments[3];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    principal_moments(i, moments);
+    MathExtra::mq_to_omega(atom->angmom[i], avec->quat[i], moments, atom->omega[i]);
+  }
+}
+
+void FixNVEPolyhedron::initial_integrate(int)
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **angmom = atom->angmom, **torque = atom->torque, **omega = atom->omega;
+  double **quat = avec->quat;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const double dtq = 0.5 * dtv;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      v[i][k] += dtfm * f[i][k];
+      x[i][k] += dtv * v[i][k];
+      angmom[i][k] += dtf * torque[i][k];
+    }
+
+    // the free rotation over dt: body-frame momentum as the conjugate quaternion
+    // momentum p = 2 q (0, L_body), split into rotations about the principal axes
+    double moments[3], rot[3][3], lbody[3], p[4];
+    principal_moments(i, moments);
+    double *q = quat[i];
+    MathExtra::quat_to_mat(q, rot);
+    MathExtra::transpose_matvec(rot, angmom[i], lbody);
+    MathExtra::quatvec(q, lbody, p);
+    for (int k = 0; k < 4; k++) p[k] *= 2.0;
+    MathExtra::no_squish_rotate(3, p, q, moments, dtq);
+    MathExtra::no_squish_rotate(2, p, q, moments, dtq);
+    MathExtra::no_squish_rotate(1, p, q, moments, dtv);
+    MathExtra::no_squish_rotate(2, p, q, moments, dtq);
+    MathExtra::no_squish_rotate(3, p, q, moments, dtq);
+    MathExtra::qnormalize(q);
+    MathExtra::invquatvec(q, p, lbody);
+    MathExtra::quat_to_mat(q, rot);
+    MathExtra::matvec(rot, lbody, angmom[i]);
+    for (int k = 0; k < 3; k++) angmom[i][k] *= 0.5;
+    MathExtra::mq_to_omega(angmom[i], q, moments, omega[i]);
+  }
+}
+
+void FixNVEPolyhedron::final_integrate()
+{
+  double **v = atom->v, **f = atom->f;
+  double **angmom = atom->angmom, **torque = atom->torque;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      v[i][k] += dtfm * f[i][k];
+      angmom[i][k] += dtf * torque[i][k];
+    }
+  }
+  update_omega();
+}

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: fix nve/polyhedron
+
+   Velocity Verlet for rigid bodies of atom_style polyhedron: translation as
+   fix nve, rotation by the NO_SQUISH splitting (Miller et al., J. Chem. Phys.
+   116, 8649, 2002) of the free rotor in the body (principal) frame, with unit
+   quaternions and the angular momentum kicked by the torque. Second order,
+   symplectic, time reversible. The angular velocity follows the momentum.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(nve/polyhedron,FixNVEPolyhedron);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_NVE_POLYHEDRON_H
+#define LMP_FIX_NVE_POLYHEDRON_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixNVEPolyhedron : public Fix {
+ public:
+  FixNVEPolyhedron(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+
+ private:
+  double dtv, dtf;
+  class AtomVecPolyhedron *avec;
+  class FixExaDEMShapes *shapes;
+  void principal_moments(int i, double *moments) const;
+  void update_omega();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
