@@ -108,7 +108,7 @@ void ExaDEMShapeCommand::command(int narg, char **arg)
       if (!pick && (name.empty() || one.name == name)) pick = &one;
     }
     if (name.empty() && shapes.size() > 1)
-      error->all(FLERR, "exadem/shape: {} holds {} shapes ({}): choose one with 'name'", file,
+      error->all(FLERR, "exadem/shape: {} holds {} shapes; choose one with 'name': {}", file,
                  shapes.size(), names);
     if (!pick) error->all(FLERR, "exadem/shape: no shape '{}' in {} (it has: {})", name, file, names);
     s = *pick;

@@ -86,7 +86,9 @@ void FixNVEPolyhedron::initial_integrate(int)
     }
 
     // the free rotation over dt: body-frame momentum as the conjugate quaternion
-    // momentum p = 2 q (0, L_body), split into rotations about the principal axes
+    // momentum p = 2 q (0, L_body), split into rotations about the principal axes.
+    // The space-frame angular momentum is constant in a free rotation: it is kept
+    // as it is (exactly), only the orientation moves.
     double moments[3], rot[3][3], lbody[3], p[4];
     principal_moments(i, moments);
     double *q = quat[i];
@@ -100,10 +102,6 @@ void FixNVEPolyhedron::initial_integrate(int)
     MathExtra::no_squish_rotate(2, p, q, moments, dtq);
     MathExtra::no_squish_rotate(3, p, q, moments, dtq);
     MathExtra::qnormalize(q);
-    MathExtra::invquatvec(q, p, lbody);
-    MathExtra::quat_to_mat(q, rot);
-    MathExtra::matvec(rot, lbody, angmom[i]);
-    for (int k = 0; k < 3; k++) angmom[i][k] *= 0.5;
     MathExtra::mq_to_omega(angmom[i], q, moments, omega[i]);
   }
 }
