@@ -1,0 +1,205 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: dump exadem/vtk
+------------------------------------------------------------------------- */
+
+#include "dump_exadem_vtk.h"
+
+#include "atom_vec_polyhedron.h"
+#include "fix_exadem_shapes.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "group.h"
+#include "math_extra.h"
+#include "update.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+using ExaDEM::Vec3;
+
+// per particle sent to rank 0: id type x(3) quat(4) v(3) omega(3)
+static constexpr int RECORD = 15;
+
+DumpExaDEMVTK::DumpExaDEMVTK(LAMMPS *lmp, int narg, char **arg) :
+    Dump(lmp, narg, arg), resolution(2), avec(nullptr), shapes(nullptr)
+{
+  if (narg < 5) error->all(FLERR, "dump exadem/vtk: expected N and FILE.pvd");
+  series = arg[4];
+  if (series.size() < 5 || series.substr(series.size() - 4) != ".pvd")
+    error->all(FLERR, "dump {} exadem/vtk: the file must end in .pvd, got '{}'", id, series);
+  stem = series.substr(0, series.size() - 4);
+  for (int iarg = 5; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "resolution") != 0 || iarg + 1 >= narg)
+      error->all(FLERR, "dump {} exadem/vtk: unknown keyword '{}'; expected resolution R", id, arg[iarg]);
+    resolution = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    if (resolution < 1)
+      error->all(FLERR, "dump {} exadem/vtk: resolution must be >= 1, got {}", id, arg[iarg + 1]);
+  }
+  if (comm->me == 0) read_series();
+}
+
+void DumpExaDEMVTK::init_style()
+{
+  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  if (!avec) error->all(FLERR, "dump {} exadem/vtk requires atom_style polyhedron", id);
+  shapes = FixExaDEMShapes::of(lmp, true);
+  meshes.clear();
+  for (const ExaDEM::Shape &s : shapes->all()) meshes.push_back(ExaDEM::surface_mesh(s, resolution));
+}
+
+/* ----------------------------------------------------------------------
+   a series already there (a run continued from a restart file): keep its
+   snapshots, those of later steps are overwritten
+------------------------------------------------------------------------- */
+
+void DumpExaDEMVTK::read_series()
+{
+  std::ifstream in(series);
+  for (std::string line; std::getline(in, line);) {
+    const size_t at = line.find("<DataSet");
+    if (at == std::string::npos) continue;
+    const size_t file = line.find("file=\"");
+    const size_t us = line.rfind('_');
+    if (file == std::string::npos || us == std::string::npos) continue;
+    entries.push_back(line.substr(at));
+    entry_steps.push_back(std::atoll(line.c_str() + us + 1));
+  }
+}
+
+void DumpExaDEMVTK::write()
+{
+  const bigint step = update->ntimestep;
+  if (delay_flag && step < delaystep) return;
+
+  // gather the particles on rank 0
+  std::vector<double> mine;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **quat = avec->quat;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double rec[RECORD] = {(double) atom->tag[i], (double) atom->type[i], x[i][0], x[i][1], x[i][2],
+                                quat[i][0], quat[i][1], quat[i][2], quat[i][3], v[i][0], v[i][1],
+                                v[i][2], omega[i][0], omega[i][1], omega[i][2]};
+    mine.insert(mine.end(), rec, rec + RECORD);
+  }
+  const int count = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+    all.resize(displs.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
+  if (comm->me != 0) return;
+
+  const std::string name = fmt::format("{}_{}.vtp", stem, step);
+  write_snapshot(name, all, (int) all.size() / RECORD);
+
+  // the series: earlier snapshots kept, this one added
+  while (!entry_steps.empty() && entry_steps.back() >= step) {
+    entries.pop_back();
+    entry_steps.pop_back();
+  }
+  const size_t slash = name.rfind('/');
+  entries.push_back(fmt::format("<DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>",
+                                update->atime + (step - update->atimestep) * update->dt,
+                                slash == std::string::npos ? name : name.substr(slash + 1)));
+  entry_steps.push_back(step);
+  const std::string tmp = series + ".tmp";
+  FILE *fp = fopen(tmp.c_str(), "w");
+  if (!fp) error->one(FLERR, "dump {} exadem/vtk: cannot write {}", id, tmp);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
+  for (const std::string &e : entries) fprintf(fp, "  %s\n", e.c_str());
+  fprintf(fp, "</Collection>\n</VTKFile>\n");
+  fclose(fp);
+  if (rename(tmp.c_str(), series.c_str()) != 0)
+    error->one(FLERR, "dump {} exadem/vtk: cannot replace {}", id, series);
+}
+
+/* ----------------------------------------------------------------------
+   one snapshot: each particle's mesh moved to its place
+------------------------------------------------------------------------- */
+
+void DumpExaDEMVTK::write_snapshot(const std::string &path, const std::vector<double> &all, int n)
+{
+  std::vector<const ExaDEM::SurfaceMesh *> mesh(n);
+  bigint npoints = 0, npolys = 0, nindices = 0;
+  for (int p = 0; p < n; p++) {
+    const int k = shapes->shape_index((int) all[p * RECORD + 1]);
+    if (k < 0) error->one(FLERR, "dump {} exadem/vtk: atom type without a shape", id);
+    mesh[p] = &meshes[k];
+    npoints += mesh[p]->points.size();
+    npolys += mesh[p]->npolygons();
+    nindices += mesh[p]->indices.size();
+  }
+
+  FILE *fp = fopen(path.c_str(), "w");
+  if (!fp) error->one(FLERR, "dump {} exadem/vtk: cannot write {}", id, path);
+  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+          "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\"" BIGINT_FORMAT
+          "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\""
+          BIGINT_FORMAT "\">\n", npoints, npolys);
+
+  fprintf(fp, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (int p = 0; p < n; p++) {
+    const double *rec = &all[p * RECORD];
+    double rot[3][3];
+    MathExtra::quat_to_mat(rec + 5, rot);
+    for (const Vec3 &b : mesh[p]->points) {
+      double body[3] = {b.x, b.y, b.z}, space[3];
+      MathExtra::matvec(rot, body, space);
+      fprintf(fp, "%.9g %.9g %.9g\n", rec[2] + space[0], rec[3] + space[1], rec[4] + space[2]);
+    }
+  }
+  fprintf(fp, "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+          "format=\"ascii\">\n");
+  bigint base = 0;
+  for (int p = 0; p < n; p++) {
+    for (int i : mesh[p]->indices) fprintf(fp, BIGINT_FORMAT " ", base + i);
+    fprintf(fp, "\n");
+    base += mesh[p]->points.size();
+  }
+  fprintf(fp, "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  base = 0;
+  for (int p = 0; p < n; p++) {
+    const ExaDEM::SurfaceMesh &m = *mesh[p];
+    for (int k = 1; k <= m.npolygons(); k++) fprintf(fp, BIGINT_FORMAT " ", base + m.offsets[k]);
+    fprintf(fp, "\n");
+    base += m.indices.size();
+  }
+  fprintf(fp, "</DataArray>\n</Polys>\n<CellData Scalars=\"type\" Vectors=\"velocity\">\n");
+
+  auto cell_array = [&](const char *name, const char *type, int first, int ncomp) {
+    fprintf(fp, "<DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"ascii\">\n",
+            type, name, ncomp);
+    for (int p = 0; p < n; p++) {
+      const double *rec = &all[p * RECORD];
+      for (int k = 0; k < mesh[p]->npolygons(); k++) {
+        for (int c = 0; c < ncomp; c++) {
+          if (first < 0)    // the shape index, from 1
+            fprintf(fp, "%d ", shapes->shape_index((int) rec[1]) + 1);
+          else if (type[0] == 'I')
+            fprintf(fp, "%.0f ", rec[first + c]);
+          else
+            fprintf(fp, "%.9g ", rec[first + c]);
+        }
+      }
+      fprintf(fp, "\n");
+    }
+    fprintf(fp, "</DataArray>\n");
+  };
+  cell_array("id", "Int64", 0, 1);
+  cell_array("type", "Int32", 1, 1);
+  cell_array("shape", "Int32", -1, 1);
+  cell_array("velocity", "Float64", 9, 3);
+  cell_array("omega", "Float64", 12, 3);
+  fprintf(fp, "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n");
+  if (fclose(fp) != 0) error->one(FLERR, "dump {} exadem/vtk: writing {} failed", id, path);
+}

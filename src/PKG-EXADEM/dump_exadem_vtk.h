@@ -1,0 +1,58 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: dump exadem/vtk
+
+   dump ID group exadem/vtk N FILE.pvd [resolution R]
+
+   The particles of atom_style polyhedron drawn as their real rounded surfaces
+   for ParaView: one VTK XML PolyData file per snapshot (FILE_STEP.vtp, beside
+   FILE.pvd) and the .pvd time series listing them, rewritten after each
+   snapshot so that it stays valid if the run stops. Cell data per polygon: id,
+   type, shape, velocity, omega. Rank 0 writes; every rank sends its atoms.
+------------------------------------------------------------------------- */
+
+#ifdef DUMP_CLASS
+// clang-format off
+DumpStyle(exadem/vtk,DumpExaDEMVTK);
+// clang-format on
+#else
+
+#ifndef LMP_DUMP_EXADEM_VTK_H
+#define LMP_DUMP_EXADEM_VTK_H
+
+#include "dump.h"
+#include "exadem_shape_mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class DumpExaDEMVTK : public Dump {
+ public:
+  DumpExaDEMVTK(class LAMMPS *, int, char **);
+  void write() override;
+
+ protected:
+  void init_style() override;
+  void openfile() override {}
+  void write_header(bigint) override {}
+  void pack(tagint *) override {}
+  void write_data(int, double *) override {}
+
+ private:
+  int resolution;
+  std::string series, stem;                    // FILE.pvd, and FILE without .pvd
+  std::vector<std::string> entries;            // <DataSet .../> lines of the series
+  std::vector<bigint> entry_steps;
+  std::vector<ExaDEM::SurfaceMesh> meshes;     // per shape, body frame
+  class AtomVecPolyhedron *avec;
+  class FixExaDEMShapes *shapes;
+
+  void read_series();
+  void write_snapshot(const std::string &path, const std::vector<double> &all, int n);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
