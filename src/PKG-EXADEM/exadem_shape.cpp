@@ -440,7 +440,39 @@ std::string finish_shape(Shape &s)
   s.bounding_radius = 0.0;
   for (const Vec3 &v : s.vertices) s.bounding_radius = std::max(s.bounding_radius, norm(v));
   s.bounding_radius += s.radius;
+  build_topology(s);
   return "";
+}
+
+/* ----------------------------------------------------------------------
+   topology for contact detection, in the final (body) frame
+------------------------------------------------------------------------- */
+
+void build_topology(Shape &s)
+{
+  const int nf = s.nfaces(), ne = s.nedges(), nv = s.nvertices();
+  s.face_normals.resize(nf);
+  for (int k = 0; k < nf; k++) s.face_normals[k] = normalized(face_area_vector(s, k));
+  const auto de = directed_edges(s);
+  s.edge_faces.assign(2 * ne, -1);
+  for (int e = 0; e < ne; e++) {
+    const auto f1 = de.find({s.edges[2 * e], s.edges[2 * e + 1]});
+    const auto f2 = de.find({s.edges[2 * e + 1], s.edges[2 * e]});
+    if (f1 != de.end()) s.edge_faces[2 * e] = f1->second;
+    if (f2 != de.end()) s.edge_faces[2 * e + 1] = f2->second;
+  }
+  s.vertex_edge_offsets.assign(nv + 1, 0);
+  for (int e = 0; e < ne; e++) {
+    s.vertex_edge_offsets[s.edges[2 * e] + 1]++;
+    s.vertex_edge_offsets[s.edges[2 * e + 1] + 1]++;
+  }
+  for (int v = 0; v < nv; v++) s.vertex_edge_offsets[v + 1] += s.vertex_edge_offsets[v];
+  s.vertex_edges.assign(2 * ne, 0);
+  std::vector<int> fill(s.vertex_edge_offsets.begin(), s.vertex_edge_offsets.end() - 1);
+  for (int e = 0; e < ne; e++) {
+    s.vertex_edges[fill[s.edges[2 * e]]++] = e;
+    s.vertex_edges[fill[s.edges[2 * e + 1]]++] = e;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -37,6 +37,12 @@ struct Shape {
   std::vector<int> face_offsets;    // face k: face_vertices[face_offsets[k] .. face_offsets[k+1])
   std::vector<int> face_vertices;   // counter-clockwise seen from outside
 
+  // topology for contact detection (finish_shape() sets it)
+  std::vector<Vec3> face_normals;      // outward unit normals, body frame
+  std::vector<int> edge_faces;         // 2 per edge: the faces on its two sides (-1: none)
+  std::vector<int> vertex_edge_offsets, vertex_edges;    // edges at vertex v:
+                                                         // vertex_edges[offsets[v] .. offsets[v+1])
+
   double volume = 0.0;                          // of the rounded body
   Vec3 inertia_per_mass = {0.0, 0.0, 0.0};     // principal moments / mass, body axes
   OBB obb;
@@ -83,6 +89,10 @@ MassMoments sampled_moments(const Shape &s, int n);
 // the origin; position and orientation record the move), and the OBB; always
 // the bounding radius. Returns an empty string or an error.
 std::string finish_shape(Shape &s);
+
+// Face normals, the faces beside each edge and the edges at each vertex (called
+// by finish_shape()).
+void build_topology(Shape &s);
 
 // Generated shapes (edge length a, centered, faces outward): "tetrahedron",
 // "cube", "octahedron", "dodecahedron", "icosahedron"; box(lx, ly, lz); sphere.

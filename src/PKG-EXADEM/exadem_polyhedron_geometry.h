@@ -1,0 +1,255 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: contact detection between sphero-polyhedra by feature pairs.
+
+   Two rounded bodies touch where a vertex ball, an edge cylinder or a face
+   slab of one overlaps a part of the other. Each feature pair has one small
+   stateless function returning one contact record; the pair is a contact
+   when the distance d between the core features is below r_i + r_j and the
+   direction between them lies in the Voronoi region of the feature(s) it
+   must be the closest one of:
+
+     vertex-face   a vertex of i over the interior of a face of j
+     vertex-edge   a vertex of i beside an edge of j, in the edge's wedge
+     vertex-vertex two vertices, each in the other's normal cone
+     edge-edge     two edge interiors, each in the other's wedge
+
+   A face lying on a face so gives a contact at every vertex of either face
+   over the other and at every crossing of their edges. Every vertex of both
+   bodies is tested against the other body (vertex-vertex from i's side only),
+   every edge of i against every edge of j. The deepest contact is the
+   closest pair of core points: its overlap is r_i + r_j minus the distance
+   between the cores (the tests check it against libccd).
+
+   Conventions as the contact law's: n from j to i, overlap dn > 0 in contact,
+   the contact point at the middle of the overlap.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_POLYHEDRON_GEOMETRY_H
+#define LMP_EXADEM_POLYHEDRON_GEOMETRY_H
+
+#include "exadem_contact_law.h"
+
+namespace ExaDEM {
+
+// A body placed in space: its vertices and face normals already in the space
+// frame; the topology (flat arrays) as the shape has it.
+struct BodyView {
+  const Vec3 *vertex;          // nv
+  const Vec3 *face_normal;     // nf
+  const int *edges;            // 2 per edge
+  const int *edge_faces;       // 2 per edge, -1 for none
+  const int *face_offsets;     // nf + 1
+  const int *face_vertices;
+  const int *vertex_edge_offsets;    // nv + 1
+  const int *vertex_edges;
+  int nv, ne, nf;
+  double radius;    // Minkowski radius
+};
+
+enum FeaturePair { VERTEX_VERTEX = 0, VERTEX_EDGE = 1, VERTEX_FACE = 2, EDGE_EDGE = 3 };
+
+struct FeatureContact {
+  bool contact = false;
+  double dn = 0.0;                  // overlap
+  Vec3 n = {0.0, 0.0, 0.0};         // unit normal, from j to i
+  Vec3 point = {0.0, 0.0, 0.0};     // middle of the overlap
+};
+
+EXADEM_INLINE double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+// A contact between core points pi (on i) and pj (on j), d = pi - pj.
+EXADEM_INLINE FeatureContact contact_between(Vec3 pi, Vec3 pj, double ri, double rj)
+{
+  FeatureContact c;
+  const Vec3 d = pi - pj;
+  const double dist = length(d);
+  if (!(dist > 0.0)) return c;    // touching cores: no direction (deep overlap)
+  c.dn = ri + rj - dist;
+  if (!(c.dn > 0.0)) return c;
+  c.contact = true;
+  c.n = (1.0 / dist) * d;
+  c.point = pj + (rj - 0.5 * c.dn) * c.n;
+  return c;
+}
+
+// Direction d (away from vertex v of body b) in the normal cone of v: no edge
+// at v leads towards it. tol: relative slack for directions on the boundary.
+EXADEM_INLINE bool in_vertex_cone(const BodyView &b, int v, Vec3 d, double tol)
+{
+  const double dl = length(d);
+  for (int k = b.vertex_edge_offsets[v]; k < b.vertex_edge_offsets[v + 1]; k++) {
+    const int e = b.vertex_edges[k];
+    const int w = b.edges[2 * e] == v ? b.edges[2 * e + 1] : b.edges[2 * e];
+    const Vec3 u = b.vertex[w] - b.vertex[v];
+    if (dot(d, u) > tol * dl * length(u)) return false;
+  }
+  return true;
+}
+
+// Direction d (perpendicular to edge e of body b, away from it) in the edge's
+// wedge: on the outer side of neither adjacent face's in-face direction, i.e.
+// not towards the inside of either face.
+EXADEM_INLINE bool in_edge_wedge(const BodyView &b, int e, Vec3 d, double tol)
+{
+  const Vec3 a = b.vertex[b.edges[2 * e]], c = b.vertex[b.edges[2 * e + 1]];
+  const Vec3 t = c - a;
+  const double dl = length(d);
+  for (int s = 0; s < 2; s++) {
+    const int f = b.edge_faces[2 * e + s];
+    if (f < 0) continue;
+    // the in-face direction perpendicular to the edge, pointing into face f
+    Vec3 m = cross(b.face_normal[f], t);
+    // (its sign from a vertex of the face off the edge)
+    double side = 0.0;
+    for (int k = b.face_offsets[f]; k < b.face_offsets[f + 1] && side == 0.0; k++) {
+      const double q = dot(b.vertex[b.face_vertices[k]] - a, m);
+      if (std::fabs(q) > 1e-12 * length(t) * length(m)) side = q;
+    }
+    if (side < 0.0) m = -m;
+    if (dot(d, m) > tol * dl * length(m)) return false;
+  }
+  return true;
+}
+
+// Vertex vi of i against vertex vj of j (each in the other's normal cone).
+EXADEM_INLINE FeatureContact vertex_vertex(const BodyView &i, int vi, const BodyView &j, int vj,
+                                           double tol)
+{
+  const Vec3 p = i.vertex[vi], q = j.vertex[vj];
+  FeatureContact c = contact_between(p, q, i.radius, j.radius);
+  if (c.contact && !(in_vertex_cone(j, vj, p - q, tol) && in_vertex_cone(i, vi, q - p, tol)))
+    c.contact = false;
+  return c;
+}
+
+// Vertex vi of i against the interior of edge ej of j.
+EXADEM_INLINE FeatureContact vertex_edge(const BodyView &i, int vi, const BodyView &j, int ej,
+                                         double tol)
+{
+  FeatureContact c;
+  const Vec3 p = i.vertex[vi];
+  const Vec3 a = j.vertex[j.edges[2 * ej]], b = j.vertex[j.edges[2 * ej + 1]];
+  const Vec3 ab = b - a;
+  const double t = dot(p - a, ab) / dot(ab, ab);
+  if (!(t > 0.0 && t < 1.0)) return c;
+  const Vec3 q = a + t * ab;
+  c = contact_between(p, q, i.radius, j.radius);
+  if (c.contact && !in_edge_wedge(j, ej, p - q, tol)) c.contact = false;
+  return c;
+}
+
+// Vertex vi of i over the interior of face fj of j (on its outer side).
+EXADEM_INLINE FeatureContact vertex_face(const BodyView &i, int vi, const BodyView &j, int fj)
+{
+  FeatureContact c;
+  const Vec3 p = i.vertex[vi];
+  const Vec3 n = j.face_normal[fj];
+  const int *f = j.face_vertices + j.face_offsets[fj];
+  const int m = j.face_offsets[fj + 1] - j.face_offsets[fj];
+  const double h = dot(p - j.vertex[f[0]], n);
+  if (!(h > 0.0 && h < i.radius + j.radius)) return c;
+  const Vec3 q = p - h * n;
+  for (int k = 0; k < m; k++) {
+    const Vec3 a = j.vertex[f[k]], b = j.vertex[f[(k + 1) % m]];
+    if (dot(cross(b - a, q - a), n) < 0.0) return c;
+  }
+  return contact_between(p, q, i.radius, j.radius);
+}
+
+// Interior of edge ei of i against the interior of edge ej of j (each in the
+// other's wedge; parallel edges have no single closest pair and make none).
+EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const BodyView &j, int ej,
+                                       double tol)
+{
+  FeatureContact c;
+  const Vec3 a = i.vertex[i.edges[2 * ei]], b = i.vertex[i.edges[2 * ei + 1]];
+  const Vec3 p = j.vertex[j.edges[2 * ej]], q = j.vertex[j.edges[2 * ej + 1]];
+  const Vec3 u = b - a, v = q - p, w = a - p;
+  const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const double det = uu * vv - uv * uv;
+  if (!(det > 1e-12 * uu * vv)) return c;
+  const double s = (uv * vw - vv * uw) / det;    // on i's edge
+  const double t = (uu * vw - uv * uw) / det;    // on j's edge
+  if (!(s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)) return c;
+  const Vec3 ci = a + s * u, cj = p + t * v;
+  c = contact_between(ci, cj, i.radius, j.radius);
+  if (c.contact && !(in_edge_wedge(j, ej, ci - cj, tol) && in_edge_wedge(i, ei, cj - ci, tol)))
+    c.contact = false;
+  return c;
+}
+
+// Vertex vi of i against body j: the one feature of j closest to it, if in
+// reach. Returns the feature pair kind (-1: none) and j's feature index.
+EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView &j, bool with_vv,
+                                      double tol, int &feature, FeatureContact &c)
+{
+  const Vec3 p = i.vertex[vi];
+  const double reach = i.radius + j.radius;
+  // a face plane that p is beyond by more than the reach separates them
+  for (int f = 0; f < j.nf; f++)
+    if (dot(p - j.vertex[j.face_vertices[j.face_offsets[f]]], j.face_normal[f]) >= reach) return -1;
+  for (int f = 0; f < j.nf; f++) {
+    c = vertex_face(i, vi, j, f);
+    if (c.contact) {
+      feature = f;
+      return VERTEX_FACE;
+    }
+  }
+  for (int e = 0; e < j.ne; e++) {
+    c = vertex_edge(i, vi, j, e, tol);
+    if (c.contact) {
+      feature = e;
+      return VERTEX_EDGE;
+    }
+  }
+  if (with_vv)
+    for (int v = 0; v < j.nv; v++) {
+      c = vertex_vertex(i, vi, j, v, tol);
+      if (c.contact) {
+        feature = v;
+        return VERTEX_VERTEX;
+      }
+    }
+  return -1;
+}
+
+// All feature contacts between bodies i and j: emit(kind, feature_of_i,
+// feature_of_j, contact) for each, kind a FeaturePair (for a vertex of j
+// against a feature of i, kind is VERTEX_EDGE or VERTEX_FACE and the contact
+// is still given from i's side: n from j to i). Returns the count.
+template <class Emit>
+EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
+                                   double tol = 1e-9)
+{
+  int count = 0;
+  int feature = 0;
+  FeatureContact c;
+  for (int v = 0; v < i.nv; v++) {
+    const int kind = vertex_against_body(i, v, j, true, tol, feature, c);
+    if (kind >= 0) {
+      emit(kind, v, feature, c);
+      count++;
+    }
+  }
+  for (int v = 0; v < j.nv; v++) {
+    const int kind = vertex_against_body(j, v, i, false, tol, feature, c);
+    if (kind >= 0) {
+      c.n = -c.n;    // seen from i
+      emit(kind + 4, feature, v, c);    // 5: edge-vertex, 6: face-vertex
+      count++;
+    }
+  }
+  for (int ei = 0; ei < i.ne; ei++)
+    for (int ej = 0; ej < j.ne; ej++) {
+      c = edge_edge(i, ei, j, ej, tol);
+      if (c.contact) {
+        emit(EDGE_EDGE, ei, ej, c);
+        count++;
+      }
+    }
+  return count;
+}
+
+}    // namespace ExaDEM
+
+#endif
