@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Set up (idempotent) and run the whole test suite: GoogleTest kernels (ctest) and
-# LAMMPS-driven scene tests (pytest, through the LAMMPS Python API and lmp).
+# Set up (idempotent) and run the whole test suite: GoogleTest kernels (ctest),
+# the Python package's tests and LAMMPS-driven scene tests (pytest, through the
+# LAMMPS Python API and lmp).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$repo/scripts/setup.sh"
@@ -8,6 +9,8 @@ build=${EXADEM_BUILD:-$repo/build}
 export EXADEM_BUILD=$build OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 printf '\n== [test] unit tests (ctest)\n'
 ctest --test-dir "$build" --output-on-failure
+printf '\n== [test] Python package (pytest)\n'
+(cd "$repo/python" && /usr/bin/python3 -m pytest -q -p no:cacheprovider tests)
 printf '\n== [test] scene tests (pytest)\n'
 cd "$repo/unittest/scenes"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider "$@"
