@@ -52,6 +52,14 @@ struct ContactParams {
   double mur = 0.0;         // rolling friction: moment cap mur R_eff F_n
 };
 
+// Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
+EXADEM_INLINE double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
+{
+  if (frozen_i) return mj;
+  if (frozen_j) return mi;
+  return mi * mj / (mi + mj);
+}
+
 // Damping ratio of the linear spring-dashpot whose coefficient of restitution is e,
 // from e = exp(-pi Z / sqrt(1 - Z^2)) (damped oscillator, contact ends at zero overlap).
 EXADEM_INLINE double damping_ratio_from_restitution(double e)

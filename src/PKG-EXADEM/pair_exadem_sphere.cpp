@@ -36,14 +36,6 @@ using ExaDEM::Vec3;
 static constexpr int HISTORY_BASE = 5;
 static constexpr int HISTORY_ROLLING = 8;
 
-// Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
-static inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
-{
-  if (frozen_i) return mj;
-  if (frozen_j) return mi;
-  return mi * mj / (mi + mj);
-}
-
 /* ----------------------------------------------------------------------
    Neighbor screening: most neighbor pairs of a granular scene are not in
    contact, so the pair loop first keeps, branch-free, the neighbors jj of
@@ -79,6 +71,7 @@ PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
   max_cohesion_distance = 0.0;
   nhistory = HISTORY_BASE;
   restart_nhistory = 0;
+  label = "pair exadem/sphere";
   svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
@@ -243,7 +236,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       double *hist = history + nhist * jj;
       const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 dv = vi - vj;
-      const double meff = effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
+      const double meff = ExaDEM::effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
       const ContactParams &p = prow[type[j]];
       const double range = COHESION ? radsum - ExaDEM::interaction_overlap(p) : radsum;
 
@@ -407,6 +400,11 @@ void PairExaDEMSphere::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+int PairExaDEMSphere::history_size() const
+{
+  return with_rolling ? HISTORY_ROLLING : HISTORY_BASE;
+}
+
 void PairExaDEMSphere::check_atom_style()
 {
   ExaDEM::require_sphere_atoms(lmp, "pair exadem/sphere");
@@ -446,13 +444,13 @@ void PairExaDEMSphere::init_style()
 {
   check_atom_style();
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "pair_style exadem/sphere requires ghost velocities: use comm_modify vel yes");
+    error->all(FLERR, "{} requires ghost velocities: use comm_modify vel yes", label);
 
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++)
       if (!coeff_given[i * (ntypes_alloc + 1) + j])
-        error->all(FLERR, "pair_style exadem/sphere: missing pair_coeff for atom types {} {}", i, j);
+        error->all(FLERR, "{}: missing pair_coeff for atom types {} {}", label, i, j);
 
   with_cohesion = with_rolling = false;
   max_cohesion_distance = 0.0;
@@ -465,13 +463,13 @@ void PairExaDEMSphere::init_style()
       }
       if (p.kr > 0.0) with_rolling = true;
     }
-  const int nhist = with_rolling ? HISTORY_ROLLING : HISTORY_BASE;
+  const int nhist = history_size();
   if (fix_history && nhistory != nhist)    // (nhistory: the size the history fix has)
-    error->all(FLERR, "pair_style exadem/sphere: rolling resistance turned {} after the first run;"
-               " define it from the start", with_rolling ? "on" : "off");
+    error->all(FLERR, "{}: the contact history changed size after the first run (rolling resistance"
+               " turned on or off, or max_contacts changed)", label);
   if (restart_nhistory && restart_nhistory != nhist)
-    error->all(FLERR, "pair_style exadem/sphere: the restart file has rolling {}; pair_coeff must "
-               "keep it", restart_nhistory == HISTORY_ROLLING ? "on" : "off");
+    error->all(FLERR, "{}: the restart file's contact history has {} values per pair, these "
+               "coefficients need {} (rolling on/off, max_contacts)", label, restart_nhistory, nhist);
   nhistory = nhist;
 
   // Neighbor pairs are listed within the sum of their radii plus the skin; a
@@ -566,11 +564,11 @@ void PairExaDEMSphere::report_collision_time()
   if (comm->me != 0) return;
   const double dt = update->dt;
   if (std::isfinite(tc)) {
-    utils::logmesg(lmp, "pair exadem/sphere: shortest collision time t_c = {:.6g} (types {} {}),"
-                   " timestep = t_c/{:.4g}\n", tc, ti, tj, tc / dt);
+    utils::logmesg(lmp, "{}: shortest collision time t_c = {:.6g} (types {} {}), timestep = "
+                   "t_c/{:.4g}\n", label, tc, ti, tj, tc / dt);
     if (tc / dt < 10.0)
-      error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_c/10 = {:.6g} (collision time "
-                     "t_c = {:.6g}): contacts are poorly resolved", dt, tc / 10.0, tc);
+      error->warning(FLERR, "{}: timestep {:.6g} > t_c/10 = {:.6g} (collision time t_c = {:.6g}): "
+                     "contacts are poorly resolved", label, dt, tc / 10.0, tc);
   }
   if (std::isfinite(troll)) {
     utils::logmesg(lmp, "pair exadem/sphere: shortest rolling-spring half period t_r = {:.6g} "
@@ -615,7 +613,7 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
   const Vec3 dv = {atom->v[i][0] - atom->v[j][0], atom->v[i][1] - atom->v[j][1],
                    atom->v[i][2] - atom->v[j][2]};
   const int *mask = atom->mask;
-  const double meff = effective_mass(atom->rmass[i], atom->rmass[j], mask[i] & freeze_group_bit,
+  const double meff = ExaDEM::effective_mass(atom->rmass[i], atom->rmass[j], mask[i] & freeze_group_bit,
                                      mask[j] & freeze_group_bit);
   const double fn = dn > 0.0 ? ExaDEM::normal_force(p, dn, dot(dv, n), meff)
                              : ExaDEM::static_normal_force(p, dn);

@@ -71,8 +71,11 @@ class PairExaDEMSphere : public Pair {
 
   template <bool COHESION, bool ROLLING> void eval();
   void allocate();
-  void check_atom_style();
+  virtual void check_atom_style();
+  // values per neighbor pair in the history fix
+  virtual int history_size() const;
   void report_collision_time();
+  const char *label;    // "pair_style NAME", for messages
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,313 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/polyhedron
+------------------------------------------------------------------------- */
+
+#include "pair_exadem_polyhedron.h"
+
+#include "atom_vec_polyhedron.h"
+#include "fix_exadem_shapes.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "math_extra.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using ExaDEM::ContactParams;
+using ExaDEM::FeatureContact;
+using ExaDEM::Vec3;
+
+// A history slot per feature contact: its key (0 for a free slot), the
+// tangential spring force on i (3), the normal velocity of the last drift, and
+// the dashpot force of the last step (which the setup of a continued run replays).
+static constexpr int SLOT = 6;
+
+// key of a feature pair: kind (0..6, see feature_contacts()) and the features of
+// i and j, exact in a double; 0 means none
+static inline double slot_key(int kind, int fi, int fj)
+{
+  return 1.0 + (double) kind * 1099511627776.0 + (double) fi * 1048576.0 + (double) fj;
+}
+
+// the same feature pair seen from j: features swapped, the one-sided kinds mirrored
+static inline double swapped_key(double key)
+{
+  if (key == 0.0) return 0.0;
+  const long long k = (long long) (key - 1.0);
+  const int kind = (int) (k >> 40), fi = (int) ((k >> 20) & 0xFFFFF), fj = (int) (k & 0xFFFFF);
+  static const int mirror[7] = {0, 5, 6, 3, 4, 1, 2};
+  return slot_key(mirror[kind], fj, fi);
+}
+
+static inline int count_class(int kind)
+{
+  static const int cls[7] = {0, 1, 2, 3, 0, 1, 2};
+  return cls[kind];
+}
+
+PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
+    PairExaDEMSphere(lmp), max_contacts(16), shapes(nullptr), avec(nullptr), counted_step(-1)
+{
+  single_enable = 0;
+  label = "pair exadem/polyhedron";
+  for (int k = 0; k < 4; k++) contact_counts[k] = local_counts[k] = 0.0;
+}
+
+void PairExaDEMPolyhedron::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "max_contacts") != 0 || iarg + 1 >= narg)
+      error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K",
+                 arg[iarg]);
+    max_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    if (max_contacts < 1)
+      error->all(FLERR, "pair_style exadem/polyhedron: max_contacts must be >= 1, got {}", arg[iarg + 1]);
+  }
+  check_atom_style();
+}
+
+void PairExaDEMPolyhedron::check_atom_style()
+{
+  if (!atom->style_match("polyhedron"))
+    error->all(FLERR, "pair exadem/polyhedron: requires atom_style polyhedron, not {}",
+               atom->atom_style);
+}
+
+int PairExaDEMPolyhedron::history_size() const
+{
+  return max_contacts * SLOT;
+}
+
+void PairExaDEMPolyhedron::init_style()
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (params(i, j).kr > 0.0)
+        error->all(FLERR, "pair exadem/polyhedron: rolling resistance (types {} {}) is for spheres; "
+                   "polyhedra resist rolling by their shape", i, j);
+  PairExaDEMSphere::init_style();
+  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  shapes = FixExaDEMShapes::of(lmp, true);
+  int minimal = 0;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const ExaDEM::Shape *s = shapes->shape_of_type(t);
+    if (s && !(s->radius > 0.0)) minimal = t;
+  }
+  if (minimal)
+    error->all(FLERR, "pair exadem/polyhedron: the shape of type {} has Minkowski radius 0: the "
+               "contact law needs rounded bodies (radius > 0)", minimal);
+}
+
+/* ----------------------------------------------------------------------
+   vertices and face normals of every atom (local and ghost) in space
+------------------------------------------------------------------------- */
+
+void PairExaDEMPolyhedron::place_bodies()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  vertex_at.resize(nall + 1);
+  normal_at.resize(nall + 1);
+  vertex_at[0] = normal_at[0] = 0;
+  for (int i = 0; i < nall; i++) {
+    const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
+    vertex_at[i + 1] = vertex_at[i] + s->nvertices();
+    normal_at[i + 1] = normal_at[i] + s->nfaces();
+  }
+  space_vertex.resize(vertex_at[nall]);
+  space_normal.resize(normal_at[nall]);
+  double **x = atom->x, **quat = avec->quat;
+  for (int i = 0; i < nall; i++) {
+    const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
+    double rot[3][3];
+    MathExtra::quat_to_mat(quat[i], rot);
+    auto turn = [&](const Vec3 &b) {
+      return Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
+                  rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
+                  rot[2][0] * b.x + rot[2][1] * b.y + rot[2][2] * b.z};
+    };
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    for (int v = 0; v < s->nvertices(); v++) space_vertex[vertex_at[i] + v] = xi + turn(s->vertices[v]);
+    for (int f = 0; f < s->nfaces(); f++) space_normal[normal_at[i] + f] = turn(s->face_normals[f]);
+  }
+}
+
+ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
+{
+  const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
+  return {space_vertex.data() + vertex_at[i], space_normal.data() + normal_at[i], s.edges.data(),
+          s.edge_faces.data(), s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
+          s.face_vertices.data(), s.vertex_edge_offsets.data(), s.vertex_edges.data(),
+          s.nvertices(), s.nedges(), s.nfaces(), s.radius};
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairExaDEMPolyhedron::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  for (double &c : local_counts) c = 0.0;
+  if (list->inum == 0) return;
+  place_bodies();
+
+  const bool update_history = !update->setupflag;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *type = atom->type, *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double reach = max_cohesion_distance;
+
+  struct Found {
+    int kind, fi, fj;
+    FeatureContact c;
+  };
+  std::vector<Found> found;
+  std::vector<char> used(max_contacts);
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    int *touch = fix_history->firstflag[i];
+    double *history = fix_history->firstvalue[i];
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    const ExaDEM::BodyView bi = view(i);
+
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *hist = history + jj * max_contacts * SLOT;
+      const Vec3 xj = {x[j][0], x[j][1], x[j][2]};
+      const Vec3 del = xi - xj;
+      const double radsum = radius[i] + radius[j] + reach;
+      if (dot(del, del) >= radsum * radsum) {    // bounding spheres apart
+        if (touch[jj] && update_history) {
+          for (int m = 0; m < max_contacts * SLOT; m++) hist[m] = 0.0;
+          touch[jj] = 0;
+        }
+        continue;
+      }
+      if (!(dot(del, del) > 0.0))
+        error->one(FLERR, "pair exadem/polyhedron: atoms {} and {} at the same or a NaN position",
+                   atom->tag[i], atom->tag[j]);
+
+      found.clear();
+      ExaDEM::feature_contacts(bi, view(j), [&](int kind, int fi, int fj, const FeatureContact &c) {
+        found.push_back({kind, fi, fj, c});
+      });
+
+      const ContactParams &p = params(type[i], type[j]);
+      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
+                                                 mask[j] & freeze_group_bit);
+      const Vec3 vi = {v[i][0], v[i][1], v[i][2]}, vj = {v[j][0], v[j][1], v[j][2]};
+      const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
+      const Vec3 wj = {omega[j][0], omega[j][1], omega[j][2]};
+      std::fill(used.begin(), used.end(), 0);
+      Vec3 fij = {0.0, 0.0, 0.0}, ti = {0.0, 0.0, 0.0}, tj = {0.0, 0.0, 0.0};
+      double evdwl = 0.0;
+
+      for (const Found &fc : found) {
+        const FeatureContact &c = fc.c;
+        // this feature pair's slot, or a free one
+        const double key = slot_key(fc.kind, fc.fi, fc.fj);
+        int slot = -1, free_slot = -1;
+        for (int s = 0; s < max_contacts && slot < 0; s++) {
+          if (hist[s * SLOT] == key) slot = s;
+          else if (hist[s * SLOT] == 0.0 && free_slot < 0 && !used[s]) free_slot = s;
+        }
+        const bool had = slot >= 0;
+        if (!had) slot = free_slot;
+        if (slot < 0)
+          error->one(FLERR, "pair exadem/polyhedron: atoms {} and {} have more than {} feature "
+                     "contacts; raise max_contacts", atom->tag[i], atom->tag[j], max_contacts);
+        used[slot] = 1;
+        double *h = hist + slot * SLOT;
+
+        const Vec3 arm_i = c.point - xi, arm_j = c.point - xj;
+        const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j);
+        const double vn_half = dot(vrel, c.n);
+        // one step back the overlap was smaller by the approach of the last drift
+        const double dn_prev = had ? c.dn : c.dn + vn_half * dt;
+        ExaDEM::ContactForce cf = ExaDEM::contact_force(p, c.n, c.dn, dn_prev, vrel,
+                                                        had ? h[4] : vn_half, meff, dt,
+                                                        {h[1], h[2], h[3]});
+        if (update_history) {
+          h[0] = key;
+          h[1] = cf.ft.x;
+          h[2] = cf.ft.y;
+          h[3] = cf.ft.z;
+          h[4] = cf.vn_half;
+          h[5] = cf.fn - ExaDEM::static_normal_force(p, c.dn);
+        } else if (had) {
+          cf.fn = ExaDEM::static_normal_force(p, c.dn) + h[5];    // setup: as the last step left it
+          cf.ft = {h[1], h[2], h[3]};
+          cf.force = cf.fn * c.n + cf.ft;
+        }
+        fij = fij + cf.force;
+        ti = ti + cross(arm_i, cf.force);
+        tj = tj - cross(arm_j, cf.force);
+        if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, cf.ft);
+        if (i < nlocal) local_counts[count_class(fc.kind)] += (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      }
+      // slots of contacts that ended are freed
+      if (update_history) {
+        bool any = false;
+        for (int s = 0; s < max_contacts; s++) {
+          if (!used[s])
+            for (int m = 0; m < SLOT; m++) hist[s * SLOT + m] = 0.0;
+          any = any || used[s];
+        }
+        touch[jj] = any;
+      }
+      if (found.empty()) continue;
+
+      f[i][0] += fij.x;
+      f[i][1] += fij.y;
+      f[i][2] += fij.z;
+      torque[i][0] += ti.x;
+      torque[i][1] += ti.y;
+      torque[i][2] += ti.z;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fij.x;
+        f[j][1] -= fij.y;
+        f[j][2] -= fij.z;
+        torque[j][0] += tj.x;
+        torque[j][1] += tj.y;
+        torque[j][2] += tj.z;
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij.x, fij.y, fij.z, del.x, del.y, del.z);
+    }
+  }
+  MPI_Allreduce(local_counts, contact_counts, 4, MPI_DOUBLE, MPI_SUM, world);
+}
+
+/* ----------------------------------------------------------------------
+   a pair's history seen from the other atom: keys mirrored, springs reversed
+------------------------------------------------------------------------- */
+
+void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
+{
+  for (int s = 0; s < max_contacts; s++) {
+    const double *a = source + s * SLOT;
+    double *b = target + s * SLOT;
+    b[0] = swapped_key(a[0]);
+    b[1] = -a[1];
+    b[2] = -a[2];
+    b[3] = -a[3];
+    b[4] = a[4];
+    b[5] = a[5];
+  }
+}
+
+double PairExaDEMPolyhedron::memory_usage()
+{
+  return PairExaDEMSphere::memory_usage() +
+      (double) (space_vertex.capacity() + space_normal.capacity()) * sizeof(Vec3);
+}

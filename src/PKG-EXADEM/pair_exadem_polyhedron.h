@@ -1,0 +1,63 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/polyhedron
+
+   Sphero-polyhedra (atom_style polyhedron; spheres are one-vertex shapes)
+   interacting through the package's contact law, evaluated at each feature
+   contact (exadem_polyhedron_geometry.h) with its own tangential history,
+   keyed by the feature pair. pair_coeff as exadem/sphere (no rolling
+   resistance: shapes resist rolling themselves).
+
+   pair_style exadem/polyhedron [max_contacts K]
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(exadem/polyhedron,PairExaDEMPolyhedron);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_EXADEM_POLYHEDRON_H
+#define LMP_PAIR_EXADEM_POLYHEDRON_H
+
+#include "exadem_polyhedron_geometry.h"
+#include "pair_exadem_sphere.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairExaDEMPolyhedron : public PairExaDEMSphere {
+ public:
+  PairExaDEMPolyhedron(class LAMMPS *);
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void init_style() override;
+  void transfer_history(double *, double *) override;
+  double memory_usage() override;
+
+  // the count of feature contacts of each kind at the last step, summed over the
+  // ranks: vertex-vertex, vertex-edge (either way), vertex-face (either way), edge-edge
+  double contact_counts[4];
+
+ protected:
+  void check_atom_style() override;
+  int history_size() const override;
+
+ private:
+  int max_contacts;    // feature contacts one pair may have (history slots)
+  class FixExaDEMShapes *shapes;
+  class AtomVecPolyhedron *avec;
+  // per atom (local and ghost): its vertices and face normals in space
+  std::vector<ExaDEM::Vec3> space_vertex, space_normal;
+  std::vector<int> vertex_at, normal_at;
+  bigint counted_step;
+  double local_counts[4];
+
+  void place_bodies();
+  ExaDEM::BodyView view(int i) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,237 @@
+"""pair exadem/polyhedron against closed forms: a cube at rest on a face (overlap
+m g / (4 kn) at its 4 corners, no rotation), sticking and sliding on an incline,
+elastic impacts on an edge and a corner conserving energy, damped ones losing it;
+1 vs 2 MPI ranks and restart; bad input."""
+import math
+
+import numpy as np
+import pytest
+
+from conftest import REPO, commands, error_of, max_diff, new_lammps, read_dump, report, run_lmp
+
+A, R, RHO = 1.0, 0.1, 1.0
+VOLUME = A**3 + 6 * A * A * R + 3 * math.pi * A * R * R + 4 / 3 * math.pi * R**3
+MASS = RHO * VOLUME
+KN = 1e4
+
+
+def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None):
+    """A cube (type 1) above a frozen 6 x 6 x 1 slab (type 2) whose top is at z = 0.5 + r."""
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -4 4 -4 4 -2 6
+create_box 2 box
+create_atoms 2 single 0 0 0
+create_atoms 1 single 0.3 0.2 {z0}
+exadem/shape 1 cube {A} radius {R} density {RHO}
+exadem/shape 2 box 6 6 1 radius {R} density 1.0
+exadem/orient all quat 1 0 0 0
+group floor type 2
+group cube type 1
+exadem/orient cube quat {quat[0]} {quat[1]} {quat[2]} {quat[3]}
+velocity cube set {v[0]} {v[1]} {v[2]}
+pair_style exadem/polyhedron
+pair_coeff * * {law}
+neighbor 0.2 bin
+fix frz floor freeze
+fix 1 cube nve/polyhedron
+compute q all property/atom qw qi qj qk
+thermo_modify norm no
+timestep {dt}
+""")
+    if any(w):
+        inertia = MASS * (A**2 / 6)  # only used to set a spin; the value need not be exact
+        lmp.command(f"set atom 2 angmom {w[0] * inertia} {w[1] * inertia} {w[2] * inertia}")
+    if gravity is not None:
+        lmp.command(f"fix g cube gravity {gravity[0]} vector {gravity[1]} {gravity[2]} {gravity[3]}")
+    return lmp
+
+
+def tc_of(kn=KN):
+    return math.pi / math.sqrt(kn / MASS)
+
+
+def test_cube_rests_on_its_face_with_the_analytic_overlap():
+    g = 1.0
+    top = 0.5 + R    # of the slab's rounded body
+    lmp = cube_on_floor(top + R + A / 2 + 0.005, f"kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.5",
+                        tc_of() / 50, gravity=(g, 0, 0, -1))
+    lmp.command("run 30000")
+    x = lmp.numpy.extract_atom("x")[1].copy()
+    v = lmp.numpy.extract_atom("v")[1].copy()
+    w = lmp.numpy.extract_atom("omega")[1].copy()
+    q = lmp.numpy.extract_compute("q", 1, 2)[1].copy()
+    lmp.close()
+    overlap = (top + R + A / 2) - x[2]
+    expected = MASS * g / (4 * KN)
+    report(f"cube on a face: overlap {overlap:.6e}, m g / (4 kn) = {expected:.6e}")
+    assert abs(overlap / expected - 1) < 1e-6
+    assert np.abs(v).max() < 1e-9 and np.abs(w).max() < 1e-9
+    assert abs(x[0] - 0.3) < 1e-9 and abs(x[1] - 0.2) < 1e-9
+    assert abs(abs(q[0]) - 1) < 1e-12    # no spurious rotation
+
+
+def incline(theta_deg, mu):
+    """Mean downslope acceleration of the cube on the slab, gravity tilted by theta."""
+    th = math.radians(theta_deg)
+    top = 0.5 + R
+    dt = tc_of() / 50
+    z0 = top + R + A / 2 - MASS * math.cos(th) / (4 * KN)
+    lmp = cube_on_floor(z0, f"kn {KN} kt {KN * 2 / 7} mu {mu} damp 0.5", dt,
+                        gravity=(1.0, math.sin(th), 0, -math.cos(th)))
+    n = int(round(0.5 / dt))
+    lmp.command(f"run {n}")
+    v1 = lmp.numpy.extract_atom("v")[1][0]
+    lmp.command(f"run {n}")
+    v2 = lmp.numpy.extract_atom("v")[1][0]
+    w = lmp.numpy.extract_atom("omega")[1].copy()
+    lmp.close()
+    return (v2 - v1) / (n * dt), math.sin(th), math.cos(th), w
+
+
+@pytest.mark.parametrize("theta", [20, 35])
+def test_cube_sticks_below_atan_mu_and_slides_above(theta):
+    mu = 0.5    # atan(0.5) = 26.6 degrees
+    a, s, c, w = incline(theta, mu)
+    if s / c <= mu:
+        assert abs(a) < 1e-4, a
+    else:
+        assert abs(a / (s - mu * c) - 1) < 5e-3, (a, s - mu * c)
+    report(f"cube on an incline at {theta} deg (mu {mu}): a = {a:.5g}, "
+           f"expected {0 if s / c <= mu else s - mu * c:.5g}")
+
+
+def drop(quat, e_law, v=1.0, steps_per_tc=60):
+    """A cube dropped at speed v onto the slab in a given orientation; returns the
+    energies before and after the impact (no gravity)."""
+    top = 0.5 + R
+    dt = tc_of() / steps_per_tc
+    lmp = cube_on_floor(top + 1.2, e_law, dt, quat=quat, v=(0, 0, -v))
+    lmp.command("variable e equal ke")
+    lmp.command("run 0")
+    e0 = lmp.extract_variable("e")
+    lmp.command(f"run {int(round(3.0 / v / dt))}")
+    e1 = lmp.extract_variable("e")
+    x = lmp.numpy.extract_atom("x")[1].copy()
+    lmp.close()
+    return e0, e1, x
+
+
+# the corner down: the body diagonal along z; the edge down: 45 degrees about x
+CORNER = (0.8880738339771153, 0.3250575836718682, -0.3250575836718682, 0.0)
+EDGE = (math.cos(math.pi / 8), math.sin(math.pi / 8), 0.0, 0.0)
+
+
+@pytest.mark.parametrize("name, quat", [("edge", EDGE), ("corner", CORNER)])
+def test_impacts_on_an_edge_or_a_corner(name, quat):
+    """No damping, no friction: kinetic energy (translation and rotation) is the
+    same after the impact; damped and frictional, it falls, and the cube rebounds."""
+    e0, e1, x = drop(quat, f"kn {KN} kt 0 mu 0 damp 0")
+    report(f"elastic impact on a cube's {name}: KE after/before = {e1 / e0:.6f}")
+    assert abs(e1 / e0 - 1) < 2e-3
+    e0, e1, x = drop(quat, f"kn {KN} kt {KN * 2 / 7} mu 0.5 restitution 0.5")
+    assert 0.02 < e1 / e0 < 0.9, e1 / e0
+    assert x[2] > 0.5 + R + A    # rebounded and left
+
+
+SCENE = """
+units           lj
+atom_style      polyhedron
+atom_modify     map array
+boundary        p p f
+newton          {newton}
+comm_modify     vel yes
+region          box block 0 6 0 6 -1 9
+create_box      3 box
+lattice         sc 0.2962962962962963
+region          bed block 0 6 0 6 0.95 8.5 units box
+create_atoms    1 region bed
+set             type 1 type/fraction 2 0.5 4021
+exadem/shape    1 octahedron 0.8 radius 0.08 density 1.0
+exadem/shape    2 cube 0.6 radius 0.06 density 2.0
+exadem/shape    3 box 6 6 0.4 radius 0.05 density 1.0
+create_atoms    3 single 3 3 0 units box
+group           floor type 3
+group           grains subtract all floor
+exadem/orient   grains random 991
+velocity        grains create 1.0 4112 loop geom
+pair_style      exadem/polyhedron
+pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3
+neighbor        0.2 bin
+neigh_modify    every 1 delay 0
+fix             frz floor freeze
+fix             1 grains nve/polyhedron
+fix             g grains gravity 5.0 vector 0 0 -1
+compute         q all property/atom qw qi qj qk
+timestep        5e-4
+"""
+DUMP = ("dump d all custom {n} final.dump id xu yu zu vx vy vz c_q[1] c_q[2] c_q[3] c_q[4] "
+        "omegax omegay omegaz\ndump_modify d sort id format float %.16e\n")
+KEYS = ("xu", "yu", "zu", "vx", "vz", "c_q[1]", "c_q[2]", "c_q[4]", "omegax", "omegaz")
+
+
+def bed(tmp_path, name, nprocs, newton="off", split=False):
+    work = tmp_path / name
+    work.mkdir()
+    scene = SCENE.format(newton=newton)
+    if not split:
+        run_lmp(scene + DUMP.format(n=900) + "run 900\n", work, nprocs)
+    else:
+        run_lmp(scene + "run 450\nwrite_restart half.restart\n", work, nprocs)
+        run_lmp("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.2 bin\n"
+                "neigh_modify every 1 delay 0\ngroup floor type 3\ngroup grains subtract all floor\n"
+                "fix frz floor freeze\nfix 1 grains nve/polyhedron\nfix g grains gravity 5.0 vector 0 0 -1\n"
+                "compute q all property/atom qw qi qj qk\n" + DUMP.format(n=450) + "run 450\n",
+                work, nprocs)
+    return read_dump(work / "final.dump")
+
+
+def test_bed_ranks_newton_and_restart(tmp_path):
+    """Over 900 steps. The bed is chaotic, and a feature contact that changes kind
+    (a vertex leaving a face for its edge) starts a new tangential spring, so a
+    round-off difference decides a step earlier or later: longer runs part at the
+    1e-5 level for that reason alone (measured: identical to round-off up to step
+    1000, 2e-5 apart at 1200)."""
+    one = bed(tmp_path, "one", 1)
+    assert one["zu"].min() < 0.2 + 0.05 + 0.6    # grains reached the floor: contacts in use
+    assert max_diff(one, bed(tmp_path, "two", 2), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "newton", 2, newton="on"), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "split", 2, split=True), KEYS) < 1e-8
+
+
+BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("exadem/shape 1 cube 1 radius 0\ncreate_atoms 1 single 0 0 0\npair_style exadem/polyhedron\n"
+     "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1\ncomm_modify vel yes\nrun 0", "has Minkowski radius 0"),
+    ("exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 0 0 0\npair_style exadem/polyhedron\n"
+     "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1 rolling 1 0.1\ncomm_modify vel yes\nrun 0",
+     "rolling resistance (types 1 1) is for spheres"),
+    ("pair_style exadem/polyhedron max_contacts 0", "max_contacts must be >= 1, got 0"),
+    ("pair_style exadem/polyhedron 3", "unknown argument '3'"),
+])
+def test_bad_polyhedron_input_is_named(text, expected):
+    msg = error_of(BOX + text + "\n")
+    assert msg is not None and expected in msg, msg
+
+
+def test_polyhedron_pair_needs_the_atom_style():
+    msg = error_of("units lj\natom_style sphere\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+                   "pair_style exadem/polyhedron\n")
+    assert msg is not None and "requires atom_style polyhedron, not sphere" in msg, msg
+
+
+def test_too_many_feature_contacts_is_an_error():
+    """Two cubes face on face, offset: more contacts than 2 slots allow."""
+    msg = error_of(BOX + "exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 0 0 0\n"
+                   "create_atoms 1 single 0.3 0.2 1.19\ncomm_modify vel yes\n"
+                   "pair_style exadem/polyhedron max_contacts 2\n"
+                   "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1\nfix 1 all nve/polyhedron\nrun 1\n")
+    assert msg is not None and "have more than 2 feature contacts" in msg, msg
