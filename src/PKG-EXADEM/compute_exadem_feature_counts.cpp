@@ -1,0 +1,43 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: compute exadem/feature/counts
+------------------------------------------------------------------------- */
+
+#include "compute_exadem_feature_counts.h"
+
+#include "pair_exadem_polyhedron.h"
+
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+ComputeExaDEMFeatureCounts::ComputeExaDEMFeatureCounts(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), pair(nullptr)
+{
+  if (narg != 3)
+    error->all(FLERR, "compute {} exadem/feature/counts takes no arguments, got '{}'", id, arg[3]);
+  vector_flag = 1;
+  size_vector = 4;
+  extvector = 1;
+  vector = new double[4];
+  for (int k = 0; k < 4; k++) vector[k] = 0.0;
+}
+
+ComputeExaDEMFeatureCounts::~ComputeExaDEMFeatureCounts()
+{
+  delete[] vector;
+}
+
+void ComputeExaDEMFeatureCounts::init()
+{
+  pair = dynamic_cast<PairExaDEMPolyhedron *>(force->pair_match("^exadem/polyhedron", 0, 0));
+  if (!pair)
+    error->all(FLERR, "compute {} exadem/feature/counts requires pair_style exadem/polyhedron", id);
+}
+
+void ComputeExaDEMFeatureCounts::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  for (int k = 0; k < 4; k++) vector[k] = pair->contact_counts[k];
+}
