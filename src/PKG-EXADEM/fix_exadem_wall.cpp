@@ -4,13 +4,18 @@
 
 #include "fix_exadem_wall.h"
 
+#include "atom_vec_polyhedron.h"
+#include "fix_exadem_shapes.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "math_extra.h"
 #include "memory.h"
 #include "update.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -22,10 +27,10 @@ static constexpr int HIST_ROLLING = 9;    // and the rolling moment (3)
 
 FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), history(nullptr), nhist(HIST_BASE), nvalues(HIST_BASE), energy(0.0),
-    energy_all(0.0), reduced(0)
+    energy_all(0.0), reduced(0), avec(nullptr), shapes(nullptr)
 {
   where = fmt::format("fix {} {}", id, style);
-  ExaDEM::require_sphere_atoms(lmp, where);
+  if (!atom->style_match("polyhedron")) ExaDEM::require_sphere_atoms(lmp, where);
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -63,6 +68,38 @@ FixExaDEMWall::~FixExaDEMWall()
 int FixExaDEMWall::setmask()
 {
   return POST_FORCE | MIN_POST_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   polyhedra touch the wall with the balls at their vertices: one contact (and
+   history) per vertex and surface, the history wide enough for the shape with
+   the most vertices
+------------------------------------------------------------------------- */
+
+void FixExaDEMWall::init()
+{
+  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  shapes = avec ? FixExaDEMShapes::of(lmp, true) : nullptr;
+  int most = 1;
+  if (shapes)
+    for (const ExaDEM::Shape &sh : shapes->all()) most = MAX(most, sh.nvertices());
+  if (shapes && law.kr > 0.0)
+    error->all(FLERR, "{}: rolling resistance is for spheres; polyhedra resist rolling by their shape",
+               where);
+  if (nsurfaces() * most * nhist > nvalues) resize_history(nsurfaces() * most * nhist);
+}
+
+// a new width, each atom's leading values kept (vertex-major layout)
+void FixExaDEMWall::resize_history(int width)
+{
+  double **grown = nullptr;
+  memory->create(grown, MAX(atom->nmax, 1), width, "exadem/wall:history");
+  for (int i = 0; i < atom->nmax; i++)
+    for (int k = 0; k < width; k++) grown[i][k] = k < nvalues ? history[i][k] : 0.0;
+  memory->destroy(history);
+  history = grown;
+  nvalues = width;
+  maxexchange = nvalues;
 }
 
 int FixExaDEMWall::parse_law_keyword(int narg, char **arg, int iarg)
@@ -105,14 +142,13 @@ void FixExaDEMWall::check_start_side()
   move_to(update->ntimestep);
   tagint who = 0;
   Vec3 n;
+  std::vector<Vec3> balls;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    const double r = atom->radius[i];
-    for (int s = 0; s < nsurfaces(); s++) {
-      const double dn = overlap({atom->x[i][0], atom->x[i][1], atom->x[i][2]}, r,
-                                update->ntimestep, s, n);
-      if (!(dn <= r)) who = MAX(who, atom->tag[i]);
-    }
+    const double r = contact_balls(i, balls);
+    for (const Vec3 &c : balls)
+      for (int s = 0; s < nsurfaces(); s++)
+        if (!(overlap(c, r, update->ntimestep, s, n) <= r)) who = MAX(who, atom->tag[i]);
   }
   tagint all = 0;
   MPI_Allreduce(&who, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
@@ -135,31 +171,57 @@ void FixExaDEMWall::post_force(int vflag)
   const Vec3 ref = reference_point(update->ntimestep);
   const int *mask = atom->mask;
   const int nsurf = nsurfaces();
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
-      for (int s = 0; s < nsurf; s++) surface_contact(i, s, update_history, ref);
+  std::vector<Vec3> balls;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = contact_balls(i, balls);
+    for (int b = 0; b < (int) balls.size(); b++)
+      for (int s = 0; s < nsurf; s++)
+        surface_contact(i, balls[b], r, history[i] + (b * nsurf + s) * nhist, s, update_history, ref);
+  }
+}
+
+// The balls atom i touches walls with: a sphere itself, a polyhedron those at its
+// vertices (in space); returns their radius.
+double FixExaDEMWall::contact_balls(int i, std::vector<Vec3> &balls) const
+{
+  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  balls.clear();
+  if (!avec) {
+    balls.push_back(xi);
+    return atom->radius[i];
+  }
+  const ExaDEM::Shape *sh = shapes->shape_of_type(atom->type[i]);
+  double rot[3][3];
+  MathExtra::quat_to_mat(avec->quat[i], rot);
+  for (const Vec3 &v : sh->vertices)
+    balls.push_back(xi + Vec3{rot[0][0] * v.x + rot[0][1] * v.y + rot[0][2] * v.z,
+                              rot[1][0] * v.x + rot[1][1] * v.y + rot[1][2] * v.z,
+                              rot[2][0] * v.x + rot[2][1] * v.y + rot[2][2] * v.z});
+  return sh->radius;
 }
 
 /* ----------------------------------------------------------------------
    atom i and surface s: the law, with infinite mass and radius on the wall's side
 ------------------------------------------------------------------------- */
 
-void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec3 &ref)
+void FixExaDEMWall::surface_contact(int i, const Vec3 &ball, double r, double *h, int s,
+                                    bool update_history, const Vec3 &ref)
 {
-  double *h = history[i] + s * nhist;
   const double dt = update->dt;
   const bigint step = update->ntimestep;
-  const double r = atom->radius[i];
   const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
-  const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
+  // the ball's center moves with the body
+  const Vec3 vi = Vec3{atom->v[i][0], atom->v[i][1], atom->v[i][2]} + cross(wi, ball - xi);
   Vec3 n;
-  const double dn = overlap(xi, r, step, s, n);
+  const double dn = overlap(ball, r, step, s, n);
   const bool in_reach = dn > ExaDEM::interaction_overlap(law);
   if (!in_reach && h[5] == 0.0) return;
 
   const double m = atom->rmass[i];    // the wall has infinite mass
-  const double arm = r - 0.5 * std::fmax(dn, 0.0);    // center to contact point, along -n
-  const Vec3 contact = xi - arm * n;
+  const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
+  const Vec3 contact = ball - arm * n;
   const Vec3 dv = vi - surface_velocity(contact, step);
 
   Vec3 force, tq = {0.0, 0.0, 0.0};
@@ -171,7 +233,7 @@ void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec
     if (update_history) {
       // one step back: the sphere at x - v dt, the wall as it was
       Vec3 n_prev;
-      const double dn_prev = overlap(xi - dt * vi, r, step - 1, s, n_prev);
+      const double dn_prev = overlap(ball - dt * vi, r, step - 1, s, n_prev);
       const bool ended = dn_prev > 0.0;
       fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
       for (int k = 0; k < nhist; k++) h[k] = 0.0;
@@ -185,9 +247,8 @@ void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec
     double dn_prev = dn;
     if (dn * dn < dot(dv, dv) * dt * dt) {
       Vec3 n_prev;
-      dn_prev = overlap(xi - dt * vi, r, step - 1, s, n_prev);
+      dn_prev = overlap(ball - dt * vi, r, step - 1, s, n_prev);
     }
-    const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
     const Vec3 vrel = dv - arm * cross(wi, n);
     const bool touched = h[5] != 0.0;
     // a contact without history (overlapping from the start) has no last velocity
@@ -208,7 +269,8 @@ void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec
       c.force = c.fn * n + c.ft;
     }
     force = c.force;
-    tq = -arm * cross(n, c.ft);
+    tq = cross(contact - xi, c.ft);    // (fn n passes through a sphere's center)
+    if (avec) tq = cross(contact - xi, c.force);
     energy += ExaDEM::elastic_energy(law, dn, c.ft);
     if (nhist == HIST_ROLLING) {
       couple = {h[6], h[7], h[8]};
@@ -230,6 +292,7 @@ void FixExaDEMWall::surface_contact(int i, int s, bool update_history, const Vec
   torque[i][0] += tq.x;
   torque[i][1] += tq.y;
   torque[i][2] += tq.z;
+  if (dn <= 0.0 && avec) tq = cross(contact - xi, force);
   const Vec3 wt = cross(contact - ref, -force) - couple;    // on the wall
   wall_load[0] -= force.x;
   wall_load[1] -= force.y;
@@ -311,11 +374,15 @@ void FixExaDEMWall::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != nvalues + 1)
-    error->one(FLERR, "{}: the restart file's wall history has {} values per atom, this wall {}"
-               " (other surfaces or rolling)", where, static_cast<int>(extra[nlocal][m]) - 1, nvalues);
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
+  // as many values per vertex as this wall keeps (surfaces, rolling), for any number
+  // of vertices (the shapes are known only at the next init)
+  if (stored % (nsurfaces() * nhist) != 0)
+    error->one(FLERR, "{}: the restart file's wall history has {} values per atom, not a multiple"
+               " of this wall's {} (other surfaces or rolling)", where, stored, nsurfaces() * nhist);
+  if (stored > nvalues) resize_history(stored);
   m++;
-  for (int k = 0; k < nvalues; k++) history[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < stored; k++) history[nlocal][k] = extra[nlocal][m++];
 }
 
 int FixExaDEMWall::size_restart(int)

@@ -17,6 +17,7 @@
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -25,6 +26,7 @@ class FixExaDEMWall : public Fix {
   FixExaDEMWall(class LAMMPS *, int, char **);
   ~FixExaDEMWall() override;
   int setmask() override;
+  void init() override;
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;
@@ -80,9 +82,15 @@ class FixExaDEMWall : public Fix {
   double energy_all, wall_load_all[6];
   int reduced;
 
+  class AtomVecPolyhedron *avec;      // polyhedra: contacts at the vertex balls
+  class FixExaDEMShapes *shapes;
+
   void check_start_side();
   void allocate_history();
-  void surface_contact(int i, int s, bool update_history, const ExaDEM::Vec3 &ref);
+  void resize_history(int width);
+  double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
+  void surface_contact(int i, const ExaDEM::Vec3 &ball, double r, double *h, int s,
+                       bool update_history, const ExaDEM::Vec3 &ref);
 };
 
 }    // namespace LAMMPS_NS

@@ -69,6 +69,7 @@ FixExaDEMWallPlane::FixExaDEMWallPlane(LAMMPS *lmp, int narg, char **arg) :
 
 void FixExaDEMWallPlane::init()
 {
+  FixExaDEMWall::init();
   for (int k = 0; k < 3; k++) {
     if (velocity_var[k].empty()) continue;
     velocity_ivar[k] = input->variable->find(velocity_var[k].c_str());

@@ -239,3 +239,86 @@ def test_too_many_feature_contacts_is_an_error():
                    "pair_style exadem/polyhedron max_contacts 2\n"
                    "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1\nfix 1 all nve/polyhedron\nrun 1\n")
     assert msg is not None and "have more than 2 feature contacts" in msg, msg
+
+
+def test_cube_rests_on_a_plane_wall():
+    """The walls touch polyhedra with the balls at their vertices: a cube on the
+    plane z = 0 rests on its 4 corners, overlap m g / (4 kn), and weighs m g on it."""
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary p p f
+region box block -3 3 -3 3 -1 5
+create_box 1 box
+create_atoms 1 single 0 0 {A / 2 + R + 0.003}
+exadem/shape 1 cube {A} radius {R} density {RHO}
+exadem/orient all quat 1 0 0 0
+fix 1 all nve/polyhedron
+fix g all gravity 1.0 vector 0 0 -1
+fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.5
+timestep {tc_of() / 50}
+run 30000
+""")
+    z = lmp.numpy.extract_atom("x")[0][2]
+    w = lmp.numpy.extract_atom("omega")[0].copy()
+    load = lmp.numpy.extract_fix("w", 0, 1, 2)
+    lmp.close()
+    expected = MASS * 1.0 / (4 * KN)
+    assert abs((A / 2 + R - z) / expected - 1) < 1e-6
+    assert np.abs(w).max() < 1e-9
+    assert abs(load / -MASS - 1) < 1e-9
+
+
+DRUM = """
+units           lj
+atom_style      polyhedron
+atom_modify     map array
+boundary        f f f
+newton          {newton}
+comm_modify     vel yes
+region          box block -3.5 3.5 -0.5 5 -3.5 3.5
+create_box      1 box
+lattice         sc 0.2962962962962963
+region          fill cylinder y 0 0 2.4 0.7 3.8 units box
+create_atoms    1 region fill
+exadem/shape    1 file {shapes}/octahedron.shp scale 1.5 recompute density 1.0
+exadem/orient   all random 313
+velocity        all create 1.0 871 loop geom
+pair_style      exadem/polyhedron
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+neighbor        0.2 bin
+neigh_modify    every 1 delay 0
+"""
+DRUM_RUN = """
+fix             1 all nve/polyhedron
+fix             g all gravity 20.0 vector 0 0 -1
+fix             drum all exadem/wall/cylinder axis y center 0 0 0 radius 3.2 omega 1.0 caps 0.8 3.7 kn 2e4 kt 6e3 mu 0.6 damp 0.3
+compute         q all property/atom qw qi qj qk
+timestep        4e-4
+"""
+
+
+def drum(tmp_path, name, nprocs, newton="off", split=False):
+    work = tmp_path / name
+    work.mkdir()
+    head = DRUM.format(newton=newton, shapes=REPO / "examples" / "shapes")
+    if not split:
+        run_lmp(head + DRUM_RUN + DUMP.format(n=1000) + "run 1000\n", work, nprocs)
+    else:
+        run_lmp(head + DRUM_RUN + "run 500\nwrite_restart half.restart\n", work, nprocs)
+        run_lmp("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.2 bin\n"
+                "neigh_modify every 1 delay 0\n" + DRUM_RUN + DUMP.format(n=500) + "run 500\n", work, nprocs)
+    return read_dump(work / "final.dump")
+
+
+def test_octahedra_drum_ranks_and_restart(tmp_path):
+    one = drum(tmp_path, "one", 1)
+    # octahedra on the mantle (bounding radius 0.43 x 1.5 = 0.64) and on the caps
+    assert len(one["xu"]) == 18
+    assert np.hypot(one["xu"], one["zu"]).max() > 3.2 - 0.65
+    assert one["yu"].min() < 0.8 + 0.64 and one["yu"].max() > 3.7 - 0.64
+    assert max_diff(one, drum(tmp_path, "two", 2), KEYS) < 1e-8
+    assert max_diff(one, drum(tmp_path, "newton", 2, newton="on"), KEYS) < 1e-8
+    assert max_diff(one, drum(tmp_path, "split", 2, split=True), KEYS) < 1e-8
