@@ -221,7 +221,8 @@ def test_command_line_table_steady_mean_and_plots(tmp_path, capsys):
     path = tmp_path / "run.dump"
     drum.write_dump(path, snaps)
     runs = drum.main([str(path), "--dt", "0.001", "--steady-from", "0.95", "--radius", str(R_DRUM),
-                      "--labels", "synthetic", "--plot", str(tmp_path / "a.png"),
+                      "--axis", "y", "--gravity", "-z", "--labels", "synthetic",
+                      "--plot", str(tmp_path / "a.png"),
                       "--cross-section", str(tmp_path / "s.png"), "--out", str(tmp_path / "t.txt")])
     out = capsys.readouterr().out
     rows = runs[0][1]

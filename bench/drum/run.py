@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""bench/drum: a rotating drum of 5184 spheres in the rolling regime with
+exadem/sphere + exadem/wall/cylinder and with gran/hooke/history + wall/gran/region on a
+rotating cylinder region: same kn, kt, gamman, friction, timestep, steps; same binary;
+alternating runs, 1 core.
+
+Usage: bench/drum/run.py [--steps N] [--rounds R] [--check-steps N (0: no check)]
+                        [--keep DIR [--reuse-bed]]
+
+First builds the bed once (in.drum -var mode prep: settled, then turned for 1.19 s into
+the steady rolling regime; write_data into the run directory), then
+  1. checks that both codes run the same scene: one run of each (default 30,000 steps,
+     0.51 s) with the torque of the beads on the drum about its axis every 100 steps;
+     prints the mean and standard deviation over the run of the kinetic energy, the
+     rotational energy and the torque, and the differences of the means;
+  2. times the rotating drum: R alternating rounds of N steps of each (thermo only at
+     the end), median timesteps/s, their ratio and the max RSS of one run of each.
+"""
+import argparse
+import pathlib
+import platform
+import re
+import statistics
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+import benchlib  # noqa: E402
+
+here = pathlib.Path(__file__).resolve().parent
+ap = argparse.ArgumentParser()
+ap.add_argument("--steps", type=int, default=5000)
+ap.add_argument("--rounds", type=int, default=5)
+ap.add_argument("--check-steps", type=int, default=30000)
+ap.add_argument("--keep", help="run directory to use and keep (default: a temporary one)")
+ap.add_argument("--reuse-bed", action="store_true",
+                help="with --keep: use the bed (drum.data) an earlier run left there")
+opt = ap.parse_args()
+
+tmp = None
+if opt.keep:
+    work = pathlib.Path(opt.keep).resolve()
+    work.mkdir(parents=True, exist_ok=True)
+else:
+    tmp = tempfile.TemporaryDirectory(prefix="bench-drum-")
+    work = pathlib.Path(tmp.name)
+
+inp = str(here / "in.drum")
+print(f"bench/drum: {opt.steps} steps, {opt.rounds} alternating rounds, 1 core, "
+      f"{time.strftime('%Y-%m-%d')} on {platform.node()} ({platform.processor() or platform.machine()})")
+t0 = time.time()
+if opt.reuse_bed and opt.keep and (work / "drum.data").exists():
+    natoms = re.search(r"^\s*(\d+) atoms", (work / "drum.data").read_text(), re.M).group(1)
+    print(f"bed: {natoms} spheres, from {work / 'drum.data'}")
+else:
+    rate, out = benchlib.run_once(["-in", inp, "-var", "mode", "prep", "-var", "data", "drum.data"],
+                                  work)
+    natoms = re.search(r"with (\d+) atoms", out).group(1)
+    print(f"bed: {natoms} spheres, settled and turned 1.19 s into the rolling regime "
+          f"({time.time() - t0:.0f} s, {work / 'drum.data'})")
+
+common = ["-in", inp, "-var", "mode", "run", "-var", "data", "drum.data"]
+names = {"exadem/sphere+wall/cylinder": "exadem", "gran/hooke/history+wall/gran/region": "gran"}
+
+
+def thermo_rows(text):
+    """Rows of the (single) thermo table: lists of floats."""
+    lines = text.splitlines()
+    start = next(i for i, l in enumerate(lines) if l.split()[:1] == ["Step"])
+    rows = []
+    for l in lines[start + 1:]:
+        if l.startswith("Loop time"):
+            break
+        rows.append([float(v) for v in l.split()])
+    return rows
+
+
+# 1. the same scene? (a granular flow is chaotic: compare means over the run, against the
+# fluctuations of each)
+print(f"\nscene check: {opt.check_steps} steps of each, thermo every 100 steps "
+      f"(step 0 left out)" if opt.check_steps else "\nscene check skipped (--check-steps 0)")
+stats = {}
+for name, key in (names.items() if opt.check_steps else ()):
+    _, out = benchlib.run_once(common + ["-var", "pair", key, "-var", "steps", str(opt.check_steps),
+                                         "-var", "check", "1"], work)
+    rows = thermo_rows(out)[1:]
+    stats[name] = [(statistics.fmean(r[k] for r in rows), statistics.stdev(r[k] for r in rows))
+                   for k in (1, 2, 3)]
+    (ke, ske), (rot, srot), (tq, stq) = stats[name]
+    print(f"  {name:36s} KE {ke:.4e} +- {ske:.1e} J, rot. KE {rot:.4e} +- {srot:.1e} J, "
+          f"torque on the drum {tq:.4e} +- {stq:.1e} N m (mean +- std)")
+if stats:
+    a, b = stats.values()
+    print("  difference of the means, relative to the reference's mean (and to its std): " + ", ".join(
+        f"{what} {abs(x[0] - y[0]) / abs(y[0]):.1%} ({abs(x[0] - y[0]) / y[1]:.2f} std)"
+        for what, x, y in zip(("KE", "rotational KE", "torque"), a, b)))
+
+# 2. timing
+print(f"\ntiming: {opt.rounds} rounds of {opt.steps} steps")
+cases = {name: (common + ["-var", "pair", key, "-var", "steps", str(opt.steps)], None)
+         for name, key in names.items()}
+res = benchlib.compare(cases, work, opt.rounds)
+ours, ref = res["exadem/sphere+wall/cylinder"], res["gran/hooke/history+wall/gran/region"]
+for name, (med, all_rates, rss) in res.items():
+    print(f"{name:36s} median {med:8.2f} timesteps/s  (min {min(all_rates):.2f}, "
+          f"max {max(all_rates):.2f})  max RSS {rss:6.1f} MB")
+print(f"ratio exadem / gran (reference): speed {ours[0] / ref[0]:.3f}x, "
+      f"max RSS {ours[2] / ref[2]:.3f}")
+if tmp:
+    tmp.cleanup()
