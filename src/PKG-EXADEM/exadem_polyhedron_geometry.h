@@ -36,14 +36,16 @@ namespace ExaDEM {
 struct BodyView {
   const Vec3 *vertex;          // nv
   const Vec3 *face_normal;     // nf
+  const Vec3 *edge_inward;     // 2 per edge: into each adjacent face, across the edge (0: none)
   const int *edges;            // 2 per edge
-  const int *edge_faces;       // 2 per edge, -1 for none
   const int *face_offsets;     // nf + 1
   const int *face_vertices;
   const int *vertex_edge_offsets;    // nv + 1
   const int *vertex_edges;
   int nv, ne, nf;
   double radius;    // Minkowski radius
+  Vec3 center;      // bounding sphere of the rounded body: center and radius
+  double bound;
 };
 
 enum FeaturePair { VERTEX_VERTEX = 0, VERTEX_EDGE = 1, VERTEX_FACE = 2, EDGE_EDGE = 3 };
@@ -87,27 +89,12 @@ EXADEM_INLINE bool in_vertex_cone(const BodyView &b, int v, Vec3 d, double tol)
 }
 
 // Direction d (perpendicular to edge e of body b, away from it) in the edge's
-// wedge: on the outer side of neither adjacent face's in-face direction, i.e.
-// not towards the inside of either face.
+// wedge: towards the inside of neither adjacent face.
 EXADEM_INLINE bool in_edge_wedge(const BodyView &b, int e, Vec3 d, double tol)
 {
-  const Vec3 a = b.vertex[b.edges[2 * e]], c = b.vertex[b.edges[2 * e + 1]];
-  const Vec3 t = c - a;
   const double dl = length(d);
-  for (int s = 0; s < 2; s++) {
-    const int f = b.edge_faces[2 * e + s];
-    if (f < 0) continue;
-    // the in-face direction perpendicular to the edge, pointing into face f
-    Vec3 m = cross(b.face_normal[f], t);
-    // (its sign from a vertex of the face off the edge)
-    double side = 0.0;
-    for (int k = b.face_offsets[f]; k < b.face_offsets[f + 1] && side == 0.0; k++) {
-      const double q = dot(b.vertex[b.face_vertices[k]] - a, m);
-      if (std::fabs(q) > 1e-12 * length(t) * length(m)) side = q;
-    }
-    if (side < 0.0) m = -m;
-    if (dot(d, m) > tol * dl * length(m)) return false;
-  }
+  for (int s = 0; s < 2; s++)
+    if (dot(d, b.edge_inward[2 * e + s]) > tol * dl) return false;
   return true;
 }
 
@@ -185,10 +172,17 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
 {
   const Vec3 p = i.vertex[vi];
   const double reach = i.radius + j.radius;
-  // a face plane that p is beyond by more than the reach separates them
-  for (int f = 0; f < j.nf; f++)
-    if (dot(p - j.vertex[j.face_vertices[j.face_offsets[f]]], j.face_normal[f]) >= reach) return -1;
+  // beyond j's bounding sphere, or beyond one of its face planes by more than the
+  // reach: out of reach
+  const Vec3 dc = p - j.center;
+  if (dot(dc, dc) > (j.bound + i.radius) * (j.bound + i.radius)) return -1;
+  bool above = false;
   for (int f = 0; f < j.nf; f++) {
+    const double h = dot(p - j.vertex[j.face_vertices[j.face_offsets[f]]], j.face_normal[f]);
+    if (h >= reach) return -1;
+    above = above || h > 0.0;
+  }
+  for (int f = 0; f < j.nf && above; f++) {
     c = vertex_face(i, vi, j, f);
     if (c.contact) {
       feature = f;
@@ -213,6 +207,35 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
   return -1;
 }
 
+// The edges of body a within reach of b's bounding sphere, into out (when a has at
+// most max edges; otherwise returns a.ne and every edge is to be tried).
+EXADEM_INLINE int near_edges(const BodyView &a, const BodyView &b, int *out, int max)
+{
+  if (a.ne > max) return a.ne;
+  const double r = b.bound + a.radius;
+  int n = 0;
+  for (int e = 0; e < a.ne; e++) {
+    const Vec3 p = a.vertex[a.edges[2 * e]], q = a.vertex[a.edges[2 * e + 1]];
+    const Vec3 pq = q - p, pc = b.center - p;
+    double t = dot(pc, pq) / dot(pq, pq);
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    const Vec3 d = pc - t * pq;
+    if (dot(d, d) <= r * r) out[n++] = e;
+  }
+  return n;
+}
+
+// A cheap separating axis: the line through the two centers. The cores' extents
+// along it leave a gap wider than the reach: no feature is in contact.
+EXADEM_INLINE bool separated_along_centers(const BodyView &i, const BodyView &j)
+{
+  const Vec3 u = i.center - j.center;    // towards i
+  double lo_i = 1e300, hi_j = -1e300;
+  for (int v = 0; v < i.nv; v++) lo_i = fmin(lo_i, dot(i.vertex[v], u));
+  for (int v = 0; v < j.nv; v++) hi_j = fmax(hi_j, dot(j.vertex[v], u));
+  return lo_i - hi_j >= (i.radius + j.radius) * length(u);
+}
+
 // All feature contacts between bodies i and j: emit(kind, feature_of_i,
 // feature_of_j, contact) for each, kind a FeaturePair (for a vertex of j
 // against a feature of i, kind is VERTEX_EDGE or VERTEX_FACE and the contact
@@ -224,6 +247,7 @@ EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&
   int count = 0;
   int feature = 0;
   FeatureContact c;
+  if (separated_along_centers(i, j)) return 0;
   for (int v = 0; v < i.nv; v++) {
     const int kind = vertex_against_body(i, v, j, true, tol, feature, c);
     if (kind >= 0) {
@@ -239,14 +263,30 @@ EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&
       count++;
     }
   }
-  for (int ei = 0; ei < i.ne; ei++)
-    for (int ej = 0; ej < j.ne; ej++) {
+  // edges within reach of the other body's bounding sphere
+  constexpr int MAXE = 64;
+  int near_i[MAXE], near_j[MAXE];
+  const int ni = near_edges(i, j, near_i, MAXE), nj = near_edges(j, i, near_j, MAXE);
+  const double reach = i.radius + j.radius;
+  for (int a = 0; a < ni; a++) {
+    const int ei = ni > MAXE ? a : near_i[a];
+    const Vec3 pa = i.vertex[i.edges[2 * ei]], pb = i.vertex[i.edges[2 * ei + 1]];
+    const Vec3 mid_i = 0.5 * (pa + pb);
+    const double half_i = 0.5 * length(pb - pa);
+    for (int b = 0; b < nj; b++) {
+      const int ej = nj > MAXE ? b : near_j[b];
+      // the edges' bounding spheres (about their midpoints) enlarged by the reach
+      const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
+      const Vec3 dm = mid_i - 0.5 * (qa + qb);
+      const double lim = half_i + 0.5 * length(qb - qa) + reach;
+      if (dot(dm, dm) > lim * lim) continue;
       c = edge_edge(i, ei, j, ej, tol);
       if (c.contact) {
         emit(EDGE_EDGE, ei, ej, c);
         count++;
       }
     }
+  }
   return count;
 }
 

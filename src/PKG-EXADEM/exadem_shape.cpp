@@ -455,11 +455,22 @@ void build_topology(Shape &s)
   for (int k = 0; k < nf; k++) s.face_normals[k] = normalized(face_area_vector(s, k));
   const auto de = directed_edges(s);
   s.edge_faces.assign(2 * ne, -1);
+  s.edge_inward.assign(2 * ne, {0.0, 0.0, 0.0});
   for (int e = 0; e < ne; e++) {
-    const auto f1 = de.find({s.edges[2 * e], s.edges[2 * e + 1]});
-    const auto f2 = de.find({s.edges[2 * e + 1], s.edges[2 * e]});
+    const int a = s.edges[2 * e], b = s.edges[2 * e + 1];
+    const auto f1 = de.find({a, b});
+    const auto f2 = de.find({b, a});
     if (f1 != de.end()) s.edge_faces[2 * e] = f1->second;
     if (f2 != de.end()) s.edge_faces[2 * e + 1] = f2->second;
+    for (int k = 0; k < 2; k++) {
+      const int f = s.edge_faces[2 * e + k];
+      if (f < 0) continue;
+      // perpendicular to the edge in the face's plane, towards the face's other vertices
+      Vec3 m = normalized(cross(s.face_normals[f], s.vertices[b] - s.vertices[a]));
+      double side = 0.0;
+      for (int i = 0; i < s.face_size(f); i++) side += dot(s.vertices[s.face(f)[i]] - s.vertices[a], m);
+      s.edge_inward[2 * e + k] = side < 0.0 ? -m : m;
+    }
   }
   s.vertex_edge_offsets.assign(nv + 1, 0);
   for (int e = 0; e < ne; e++) {

@@ -115,14 +115,17 @@ void PairExaDEMPolyhedron::place_bodies()
   const int nall = atom->nlocal + atom->nghost;
   vertex_at.resize(nall + 1);
   normal_at.resize(nall + 1);
-  vertex_at[0] = normal_at[0] = 0;
+  inward_at.resize(nall + 1);
+  vertex_at[0] = normal_at[0] = inward_at[0] = 0;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
     vertex_at[i + 1] = vertex_at[i] + s->nvertices();
     normal_at[i + 1] = normal_at[i] + s->nfaces();
+    inward_at[i + 1] = inward_at[i] + 2 * s->nedges();
   }
   space_vertex.resize(vertex_at[nall]);
   space_normal.resize(normal_at[nall]);
+  space_inward.resize(inward_at[nall]);
   double **x = atom->x, **quat = avec->quat;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
@@ -136,16 +139,27 @@ void PairExaDEMPolyhedron::place_bodies()
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
     for (int v = 0; v < s->nvertices(); v++) space_vertex[vertex_at[i] + v] = xi + turn(s->vertices[v]);
     for (int f = 0; f < s->nfaces(); f++) space_normal[normal_at[i] + f] = turn(s->face_normals[f]);
+    for (int e = 0; e < 2 * s->nedges(); e++) space_inward[inward_at[i] + e] = turn(s->edge_inward[e]);
   }
 }
 
 ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
 {
   const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
-  return {space_vertex.data() + vertex_at[i], space_normal.data() + normal_at[i], s.edges.data(),
-          s.edge_faces.data(), s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
-          s.face_vertices.data(), s.vertex_edge_offsets.data(), s.vertex_edges.data(),
-          s.nvertices(), s.nedges(), s.nfaces(), s.radius};
+  return {space_vertex.data() + vertex_at[i],
+          space_normal.data() + normal_at[i],
+          space_inward.data() + inward_at[i],
+          s.edges.data(),
+          s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
+          s.face_vertices.data(),
+          s.vertex_edge_offsets.data(),
+          s.vertex_edges.data(),
+          s.nvertices(),
+          s.nedges(),
+          s.nfaces(),
+          s.radius,
+          {atom->x[i][0], atom->x[i][1], atom->x[i][2]},
+          s.bounding_radius};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -309,5 +323,6 @@ void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
 double PairExaDEMPolyhedron::memory_usage()
 {
   return PairExaDEMSphere::memory_usage() +
-      (double) (space_vertex.capacity() + space_normal.capacity()) * sizeof(Vec3);
+      (double) (space_vertex.capacity() + space_normal.capacity() + space_inward.capacity()) *
+      sizeof(Vec3);
 }

@@ -48,8 +48,8 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
   // per atom (local and ghost): its vertices and face normals in space
-  std::vector<ExaDEM::Vec3> space_vertex, space_normal;
-  std::vector<int> vertex_at, normal_at;
+  std::vector<ExaDEM::Vec3> space_vertex, space_normal, space_inward;
+  std::vector<int> vertex_at, normal_at, inward_at;
   bigint counted_step;
   double local_counts[4];
 
