@@ -147,7 +147,8 @@ void DumpExaDEMVTK::write_snapshot(const std::string &path, const std::vector<do
           "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\""
           BIGINT_FORMAT "\">\n", npoints, npolys);
 
-  fprintf(fp, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  // single precision: enough to draw, half the file
+  fprintf(fp, "<Points>\n<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (int p = 0; p < n; p++) {
     const double *rec = &all[p * RECORD];
     double rot[3][3];
@@ -155,7 +156,7 @@ void DumpExaDEMVTK::write_snapshot(const std::string &path, const std::vector<do
     for (const Vec3 &b : mesh[p]->points) {
       double body[3] = {b.x, b.y, b.z}, space[3];
       MathExtra::matvec(rot, body, space);
-      fprintf(fp, "%.9g %.9g %.9g\n", rec[2] + space[0], rec[3] + space[1], rec[4] + space[2]);
+      fprintf(fp, "%.7g %.7g %.7g\n", rec[2] + space[0], rec[3] + space[1], rec[4] + space[2]);
     }
   }
   fprintf(fp, "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
@@ -188,7 +189,7 @@ void DumpExaDEMVTK::write_snapshot(const std::string &path, const std::vector<do
           else if (type[0] == 'I')
             fprintf(fp, "%.0f ", rec[first + c]);
           else
-            fprintf(fp, "%.9g ", rec[first + c]);
+            fprintf(fp, "%.7g ", rec[first + c]);
         }
       }
       fprintf(fp, "\n");
@@ -198,8 +199,8 @@ void DumpExaDEMVTK::write_snapshot(const std::string &path, const std::vector<do
   cell_array("id", "Int64", 0, 1);
   cell_array("type", "Int32", 1, 1);
   cell_array("shape", "Int32", -1, 1);
-  cell_array("velocity", "Float64", 9, 3);
-  cell_array("omega", "Float64", 12, 3);
+  cell_array("velocity", "Float32", 9, 3);
+  cell_array("omega", "Float32", 12, 3);
   fprintf(fp, "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n");
   if (fclose(fp) != 0) error->one(FLERR, "dump {} exadem/vtk: writing {} failed", id, path);
 }
