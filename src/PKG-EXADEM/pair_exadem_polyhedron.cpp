@@ -211,12 +211,21 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         error->one(FLERR, "pair exadem/polyhedron: atoms {} and {} at the same or a NaN position",
                    atom->tag[i], atom->tag[j]);
 
+      // With cohesion, features attract out to a gap dncut: they are looked for with
+      // both radii grown by dncut/2 (the contact point, mid-overlap, is unchanged)
+      const ContactParams &p = params(type[i], type[j]);
+      const double grow = -0.5 * ExaDEM::interaction_overlap(p);
+      ExaDEM::BodyView vi_grown = bi, vj_grown = view(j);
+      vi_grown.radius += grow;
+      vi_grown.bound += grow;
+      vj_grown.radius += grow;
+      vj_grown.bound += grow;
       found.clear();
-      ExaDEM::feature_contacts(bi, view(j), [&](int kind, int fi, int fj, const FeatureContact &c) {
+      ExaDEM::feature_contacts(vi_grown, vj_grown, [&](int kind, int fi, int fj, FeatureContact c) {
+        c.dn -= 2.0 * grow;
         found.push_back({kind, fi, fj, c});
       });
 
-      const ContactParams &p = params(type[i], type[j]);
       const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
                                                  mask[j] & freeze_group_bit);
       const Vec3 vi = {v[i][0], v[i][1], v[i][2]}, vj = {v[j][0], v[j][1], v[j][2]};
@@ -228,6 +237,15 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
 
       for (const Found &fc : found) {
         const FeatureContact &c = fc.c;
+        if (c.dn <= 0.0) {
+          // apart, within the cohesion distance: the attraction alone, no history
+          const Vec3 force = ExaDEM::static_normal_force(p, c.dn) * c.n;
+          fij = fij + force;
+          ti = ti + cross(c.point - xi, force);
+          tj = tj - cross(c.point - xj, force);
+          if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, {0.0, 0.0, 0.0});
+          continue;
+        }
         // this feature pair's slot, or a free one
         const double key = slot_key(fc.kind, fc.fi, fc.fj);
         int slot = -1, free_slot = -1;

@@ -15,7 +15,7 @@ MASS = RHO * VOLUME
 KN = 1e4
 
 
-def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None):
+def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None, zhi=6):
     """A cube (type 1) above a frozen 6 x 6 x 1 slab (type 2) whose top is at z = 0.5 + r."""
     lmp = new_lammps()
     commands(lmp, f"""
@@ -24,7 +24,7 @@ atom_style polyhedron
 atom_modify map array
 boundary p p f
 comm_modify vel yes
-region box block -4 4 -4 4 -2 6
+region box block -4 4 -4 4 -2 {zhi}
 create_box 2 box
 create_atoms 2 single 0 0 0
 create_atoms 1 single 0.3 0.2 {z0}
@@ -322,3 +322,32 @@ def test_octahedra_drum_ranks_and_restart(tmp_path):
     assert max_diff(one, drum(tmp_path, "two", 2), KEYS) < 1e-8
     assert max_diff(one, drum(tmp_path, "newton", 2, newton="on"), KEYS) < 1e-8
     assert max_diff(one, drum(tmp_path, "split", 2, split=True), KEYS) < 1e-8
+
+
+@pytest.mark.parametrize("pull", [0.0, 0.9, 1.1])
+def test_cohesive_cube_holds_with_four_corners(pull):
+    """Cohesion FC at each feature contact: a cube on a cohesive slab sits at the
+    overlap (4 FC - F) / (4 kn) at its 4 corners under a pull F away from the slab
+    (here F = pull x 4 FC, ramped), and comes off when F > 4 FC."""
+    fc, dncut = 2.0, 0.05
+    top = 0.5 + R
+    lmp = cube_on_floor(top + R + A / 2, f"kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.7 cohesion {fc} {dncut}",
+                        tc_of() / 50, zhi=1000)
+    force = pull * 4 * fc
+    commands(lmp, f"""
+variable f equal {force}*ramp(0,1)
+fix up cube addforce 0 0 v_f
+run 30000 start 0 stop 30000
+unfix up
+fix up cube addforce 0 0 {force}
+run {10000 if pull < 1 else 300}
+""")
+    z = lmp.numpy.extract_atom("x")[1][2]
+    w = lmp.numpy.extract_atom("omega")[1].copy()
+    lmp.close()
+    gap = z - (top + R + A / 2)
+    if pull < 1:
+        assert abs(-gap / ((4 * fc - force) / (4 * KN)) - 1) < 1e-4, gap
+        assert np.abs(w).max() < 1e-8
+    else:
+        assert gap > dncut, gap
