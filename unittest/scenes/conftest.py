@@ -80,6 +80,14 @@ def max_diff(a, b, keys=STATE):
     return max(float(np.max(np.abs(a[k] - b[k]))) for k in keys)
 
 
+def rotation(q):
+    """Rotation matrix of a unit quaternion (w, x, y, z), body to space."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
 def atoms_array(instance, name, n=3):
     """Per-atom array of the local atoms as a numpy copy, indexed by atom id - 1."""
     nlocal = instance.extract_global("nlocal")

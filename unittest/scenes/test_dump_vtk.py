@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from conftest import read_dump, run_lmp
+from conftest import rotation, read_dump, run_lmp
 
 A, R = 0.6, 0.08
 SCENE = """
@@ -52,13 +52,6 @@ def parse_vtp(path):
     for k, pid in enumerate(arrays["id"]):
         by_id.setdefault(int(pid), []).append(points[polys[k]])
     return by_id, arrays
-
-
-def rotation(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def test_dump_parses_and_places_the_faces(tmp_path):

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import commands, error_of, max_diff, new_lammps, read_dump, report, run_lmp
+from conftest import rotation, commands, error_of, max_diff, new_lammps, read_dump, report, run_lmp
 
 
 def one_body(shape, L, dt, quat=(1, 0, 0, 0)):
@@ -35,13 +35,6 @@ def state(lmp):
     w = lmp.numpy.extract_atom("omega")[0].copy()
     L = lmp.numpy.extract_atom("angmom")[0].copy()
     return q, w, L
-
-
-def rotation(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 
