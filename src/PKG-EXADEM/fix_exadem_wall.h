@@ -88,6 +88,7 @@ class FixExaDEMWall : public Fix {
   void check_start_side();
   void allocate_history();
   void resize_history(int width);
+  void report_collision_time();
   double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
   void surface_contact(int i, const ExaDEM::Vec3 &ball, double r, double *h, int s,
                        bool update_history, const ExaDEM::Vec3 &ref);

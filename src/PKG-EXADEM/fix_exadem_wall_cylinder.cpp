@@ -5,6 +5,9 @@
 #include "fix_exadem_wall_cylinder.h"
 
 #include "error.h"
+#include "input.h"
+#include "update.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstring>
@@ -44,7 +47,10 @@ FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) 
       iarg += 2;
     } else if (strcmp(arg[iarg], "omega") == 0) {
       if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'omega' expects a value", where);
-      omega = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (utils::strmatch(arg[iarg + 1], "^v_"))
+        omega_var = arg[iarg + 1] + 2;
+      else
+        omega = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (strcmp(arg[iarg], "caps") == 0) {
       if (iarg + 2 >= narg) error->all(FLERR, "{}: keyword 'caps' expects 2 values (LO HI)", where);
@@ -80,6 +86,24 @@ FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) 
 Vec3 FixExaDEMWallCylinder::reference_point(bigint) const
 {
   return center;
+}
+
+void FixExaDEMWallCylinder::init()
+{
+  FixExaDEMWall::init();
+  omega_ivar = -1;
+  if (omega_var.empty()) return;
+  omega_ivar = input->variable->find(omega_var.c_str());
+  if (omega_ivar < 0) error->all(FLERR, "{}: omega variable {} does not exist", where, omega_var);
+  if (!input->variable->equalstyle(omega_ivar))
+    error->all(FLERR, "{}: omega variable {} is not equal-style", where, omega_var);
+}
+
+// a spin given by a variable: its value at the step of the force evaluation (the
+// surface is axisymmetric, so only the speed matters, not the angle turned)
+void FixExaDEMWallCylinder::move_to(bigint)
+{
+  if (omega_ivar >= 0) omega = input->variable->compute_equal(omega_ivar);
 }
 
 // Surface 0, the mantle. Inside: the sphere reaches out to distance rho + r from

@@ -18,11 +18,14 @@ FixStyle(exadem/wall/cylinder,FixExaDEMWallCylinder);
 
 #include "fix_exadem_wall.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixExaDEMWallCylinder : public FixExaDEMWall {
  public:
   FixExaDEMWallCylinder(class LAMMPS *, int, char **);
+  void init() override;
 
  protected:
   int nsurfaces() const override { return has_caps ? 3 : 1; }
@@ -30,10 +33,13 @@ class FixExaDEMWallCylinder : public FixExaDEMWall {
   ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
   ExaDEM::Vec3 wall_omega() const override;
   ExaDEM::Vec3 reference_point(bigint) const override;
+  void move_to(bigint) override;
 
  private:
   ExaDEM::Vec3 axis, center;    // unit axis through center
   double radius, omega;         // spin about axis (right-handed)
+  std::string omega_var;        // equal-style variable giving omega, empty for a constant
+  int omega_ivar = -1;
   bool inside;                  // particles inside the cylinder (a drum)
   bool has_caps;                // flat end plates, rotating with the mantle (surfaces 1, 2)
   double cap_lo, cap_hi;        // their positions along the axis, from center

@@ -168,3 +168,59 @@ def test_particle_outside_the_drum_is_named():
     assert msg is not None and "atom 1 is behind the wall" in msg, msg
     msg = error_of(ONE + f"fix d all exadem/wall/cylinder axis z center 0 0 0 radius 3 caps -1 0.8 {LAW}\nrun 0\n")
     assert msg is not None and "atom 1 is behind the wall" in msg, msg
+
+
+def test_omega_from_a_variable():
+    """omega v_name: an equal-style variable constant in time drives the drum exactly as
+    the number does; one that switches the drum on halfway leaves the sphere at rest
+    until then."""
+    law = "kn 1e5 kt 2.857e4 mu 0.5 damp 0.5"
+    start = ((0.0, 0.0, -(DRUM - R) + 1e-4), (0.0, 0.0, 0.0))
+
+    def run(omega, pre=""):
+        lmp = new_lammps()
+        commands(lmp, f"""
+units lj
+atom_style sphere
+atom_modify map array
+boundary f p f
+comm_modify vel yes
+region box block -4 4 -1 1 -4 4
+create_box 1 box
+create_atoms 1 single {start[0][0]} {start[0][1]} {start[0][2]}
+set atom * diameter {2 * R} density {RHO}
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+{pre}
+fix drum all exadem/wall/cylinder axis y center 0 0 0 radius {DRUM} omega {omega} inside {law}
+timestep 1e-4
+run 5000
+""")
+        x1 = lmp.numpy.extract_atom("x")[0].copy()
+        lmp.command("run 5000")
+        x2 = lmp.numpy.extract_atom("x")[0].copy()
+        lmp.close()
+        return x1, x2
+
+    const = run("0.5")
+    var = run("v_w", "variable w equal 0.5")
+    assert np.array_equal(const[0], var[0]) and np.array_equal(const[1], var[1])
+    late = run("v_w", "variable w equal 0.5*(step>5000)")
+    assert abs(late[0][0]) < 1e-9 and abs(late[1][0]) > 1e-3    # still, then dragged along
+
+
+def test_bad_omega_variables_are_named():
+    msg = error_of(ONE + f"fix d all exadem/wall/cylinder axis z center 0 0 1 radius 3 omega v_nope {LAW}\nrun 0\n")
+    assert msg is not None and "omega variable nope does not exist" in msg, msg
+    msg = error_of(ONE + f"variable a atom x\nfix d all exadem/wall/cylinder axis z center 0 0 1 radius 3 "
+                   f"omega v_a {LAW}\nrun 0\n")
+    assert msg is not None and "omega variable a is not equal-style" in msg, msg
+
+
+def test_stiff_wall_warns_with_its_collision_time(tmp_path):
+    log = run_lmp(ONE + "set atom * diameter 1.0 density 1.0\ncomm_modify vel yes\n"
+                  "fix d all exadem/wall/cylinder axis z center 0 0 1 radius 3 kn 1e8 kt 1e7 mu 0.5 damp 0.1\n"
+                  "timestep 1e-3\nrun 0\n", tmp_path)
+    # m = pi/6: t_c = pi / sqrt(kn/m (1 - z^2)) = 2.28e-4
+    assert "collision time with the wall t_c = 0.00022" in log, log
+    assert "WARNING: fix d exadem/wall/cylinder: timestep 0.001 > t_c/10" in log, log
