@@ -60,7 +60,7 @@ struct Placed {
   BodyView view() const
   {
     const Shape &s = *shape;
-    return {vertex.data(), normal.data(), inward.data(), s.edges.data(),
+    return {vertex.data(), normal.data(), inward.data(), s.edges.data(), s.edge_faces.data(),
             s.face_offsets.empty() ? nullptr : s.face_offsets.data(), s.face_vertices.data(),
             s.vertex_edge_offsets.data(), s.vertex_edges.data(), s.nvertices(), s.nedges(),
             s.nfaces(), radius, x, s.bounding_radius - s.radius + radius};

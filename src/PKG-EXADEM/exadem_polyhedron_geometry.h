@@ -38,6 +38,7 @@ struct BodyView {
   const Vec3 *face_normal;     // nf
   const Vec3 *edge_inward;     // 2 per edge: into each adjacent face, across the edge (0: none)
   const int *edges;            // 2 per edge
+  const int *edge_faces;       // 2 per edge: the faces beside it, -1 for none
   const int *face_offsets;     // nf + 1
   const int *face_vertices;
   const int *vertex_edge_offsets;    // nv + 1
@@ -176,20 +177,33 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
   // reach: out of reach
   const Vec3 dc = p - j.center;
   if (dot(dc, dc) > (j.bound + i.radius) * (j.bound + i.radius)) return -1;
-  bool above = false;
+  double hmax = -1e300;
+  int fmax = -1;
+  unsigned long long above = 0;    // faces whose plane p is beyond (the first 64)
   for (int f = 0; f < j.nf; f++) {
     const double h = dot(p - j.vertex[j.face_vertices[j.face_offsets[f]]], j.face_normal[f]);
     if (h >= reach) return -1;
-    above = above || h > 0.0;
+    if (h > 0.0 && f < 64) above |= 1ull << f;
+    if (h > hmax) {
+      hmax = h;
+      fmax = f;
+    }
   }
-  for (int f = 0; f < j.nf && above; f++) {
-    c = vertex_face(i, vi, j, f);
+  // over a face's interior, that face is the one p is farthest beyond (the distance
+  // to a convex core bounds every face plane's): only it can be
+  if (hmax > 0.0) {
+    c = vertex_face(i, vi, j, fmax);
     if (c.contact) {
-      feature = f;
+      feature = fmax;
       return VERTEX_FACE;
     }
   }
   for (int e = 0; e < j.ne; e++) {
+    // in an edge's wedge p is beyond one of its two faces' planes at least
+    const int f1 = j.edge_faces[2 * e], f2 = j.edge_faces[2 * e + 1];
+    if (f1 >= 0 && f2 >= 0 && f1 < 64 && f2 < 64 && j.nf <= 64 &&
+        !(above & ((1ull << f1) | (1ull << f2))))
+      continue;
     c = vertex_edge(i, vi, j, e, tol);
     if (c.contact) {
       feature = e;
@@ -207,14 +221,35 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
   return -1;
 }
 
-// The edges of body a within reach of b's bounding sphere, into out (when a has at
-// most max edges; otherwise returns a.ne and every edge is to be tried).
+// For each vertex of a (up to max), the faces of b (bits, up to 64) whose planes it
+// is beyond by the reach or more: an edge of a both of whose ends are beyond the
+// same face plane cannot touch b.
+EXADEM_INLINE void beyond_faces(const BodyView &a, const BodyView &b, unsigned long long *bits,
+                                int max)
+{
+  const double reach = a.radius + b.radius;
+  const int nv = a.nv < max ? a.nv : max;
+  for (int v = 0; v < nv; v++) {
+    unsigned long long m = 0;
+    for (int f = 0; f < b.nf && f < 64; f++)
+      if (dot(a.vertex[v] - b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]) >= reach)
+        m |= 1ull << f;
+    bits[v] = m;
+  }
+}
+
+// The edges of body a within reach of b's bounding sphere and not beyond one of its
+// face planes, into out (when a has at most max edges and vertices; otherwise
+// returns a.ne and every edge is to be tried).
 EXADEM_INLINE int near_edges(const BodyView &a, const BodyView &b, int *out, int max)
 {
-  if (a.ne > max) return a.ne;
+  if (a.ne > max || a.nv > max) return a.ne;
+  unsigned long long beyond[64];
+  beyond_faces(a, b, beyond, max);
   const double r = b.bound + a.radius;
   int n = 0;
   for (int e = 0; e < a.ne; e++) {
+    if (beyond[a.edges[2 * e]] & beyond[a.edges[2 * e + 1]]) continue;
     const Vec3 p = a.vertex[a.edges[2 * e]], q = a.vertex[a.edges[2 * e + 1]];
     const Vec3 pq = q - p, pc = b.center - p;
     double t = dot(pc, pq) / dot(pq, pq);

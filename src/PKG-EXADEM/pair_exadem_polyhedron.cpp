@@ -150,6 +150,7 @@ ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
           space_normal.data() + normal_at[i],
           space_inward.data() + inward_at[i],
           s.edges.data(),
+          s.edge_faces.data(),
           s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
           s.face_vertices.data(),
           s.vertex_edge_offsets.data(),
@@ -291,7 +292,7 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
       if (update_history) {
         bool any = false;
         for (int s = 0; s < max_contacts; s++) {
-          if (!used[s])
+          if (!used[s] && hist[s * SLOT] != 0.0)
             for (int m = 0; m < SLOT; m++) hist[s * SLOT + m] = 0.0;
           any = any || used[s];
         }
