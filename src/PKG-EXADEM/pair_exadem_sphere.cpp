@@ -407,6 +407,8 @@ int PairExaDEMSphere::history_size() const
 
 void PairExaDEMSphere::check_atom_style()
 {
+  if (atom->style_match("polyhedron"))
+    error->all(FLERR, "pair exadem/sphere: for atom_style polyhedron use pair_style exadem/polyhedron");
   ExaDEM::require_sphere_atoms(lmp, "pair exadem/sphere");
 }
 

@@ -351,3 +351,8 @@ run {10000 if pull < 1 else 300}
         assert np.abs(w).max() < 1e-8
     else:
         assert gap > dncut, gap
+
+
+def test_sphere_pair_refuses_polyhedra():
+    msg = error_of(BOX + "pair_style exadem/sphere\n")
+    assert msg is not None and "for atom_style polyhedron use pair_style exadem/polyhedron" in msg, msg
