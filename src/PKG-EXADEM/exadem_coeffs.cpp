@@ -5,7 +5,9 @@
 #include "exadem_coeffs.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
+#include "update.h"
 #include "lammps.h"
 #include "utils.h"
 
@@ -116,6 +118,19 @@ ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int 
     iarg += used;
   }
   return finish_contact_keywords(lmp, where, spec);
+}
+
+void report_time_scale(LAMMPS *lmp, const std::string &who, const std::string &what,
+                       const std::string &symbol, const std::string &detail, double t,
+                       const std::string &advice)
+{
+  if (lmp->comm->me != 0) return;
+  const double dt = lmp->update->dt;
+  utils::logmesg(lmp, "{}: {} {} = {:.6g}{}, timestep = {}/{:.4g}\n", who, what, symbol, t, detail,
+                 symbol, t / dt);
+  if (t / dt < 10.0)
+    lmp->error->warning(FLERR, "{}: timestep {:.6g} > {}/10 = {:.6g} ({} {} = {:.6g}): {}", who, dt,
+                        symbol, t / 10.0, what, symbol, t, advice);
 }
 
 void require_sphere_atoms(LAMMPS *lmp, const std::string &where)

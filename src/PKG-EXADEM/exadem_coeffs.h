@@ -40,6 +40,13 @@ ContactParams finish_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string 
 ContactParams parse_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg,
                                      char **arg);
 
+// On rank 0: logs a time scale of the contacts ('what', e.g. "shortest collision
+// time", its symbol, e.g. "t_c", and a detail such as the types) with the ratio to
+// the timestep, and warns when the timestep exceeds a tenth of it (what to do: advice).
+void report_time_scale(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &what,
+                       const std::string &symbol, const std::string &detail, double t,
+                       const std::string &advice);
+
 // Stops with an error naming the command when the atom style lacks what a
 // rotating sphere needs (radius, rmass, omega, torque).
 void require_sphere_atoms(LAMMPS_NS::LAMMPS *lmp, const std::string &where);

@@ -97,15 +97,11 @@ void FixExaDEMWall::report_collision_time()
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) mine = MIN(mine, atom->rmass[i]);
   MPI_Allreduce(&mine, &least, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (!std::isfinite(least) || comm->me != 0) return;
+  if (!std::isfinite(least)) return;
   double tc = ExaDEM::collision_time(law, least);
   if (!std::isfinite(tc)) tc = M_PI * std::sqrt(least / law.kn);    // beyond critical damping
-  const double dt = update->dt;
-  utils::logmesg(lmp, "{}: collision time with the wall t_c = {:.6g}, timestep = t_c/{:.4g}\n",
-                 where, tc, tc / dt);
-  if (tc / dt < 10.0)
-    error->warning(FLERR, "{}: timestep {:.6g} > t_c/10 = {:.6g} (collision time with the wall "
-                   "t_c = {:.6g}): contacts are poorly resolved", where, dt, tc / 10.0, tc);
+  ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", "", tc,
+                            "contacts are poorly resolved");
 }
 
 // a new width, each atom's leading values kept (vertex-major layout)

@@ -563,22 +563,14 @@ void PairExaDEMSphere::report_collision_time()
         }
       }
     }
-  if (comm->me != 0) return;
-  const double dt = update->dt;
-  if (std::isfinite(tc)) {
-    utils::logmesg(lmp, "{}: shortest collision time t_c = {:.6g} (types {} {}), timestep = "
-                   "t_c/{:.4g}\n", label, tc, ti, tj, tc / dt);
-    if (tc / dt < 10.0)
-      error->warning(FLERR, "{}: timestep {:.6g} > t_c/10 = {:.6g} (collision time t_c = {:.6g}): "
-                     "contacts are poorly resolved", label, dt, tc / 10.0, tc);
-  }
-  if (std::isfinite(troll)) {
-    utils::logmesg(lmp, "pair exadem/sphere: shortest rolling-spring half period t_r = {:.6g} "
-                   "(types {} {}), timestep = t_r/{:.4g}\n", troll, ri, rj, troll / dt);
-    if (troll / dt < 10.0)
-      error->warning(FLERR, "pair exadem/sphere: timestep {:.6g} > t_r/10 = {:.6g} (rolling spring "
-                     "t_r = {:.6g}): lower kr or the timestep", dt, troll / 10.0, troll);
-  }
+  if (std::isfinite(tc))
+    ExaDEM::report_time_scale(lmp, label, "shortest collision time", "t_c",
+                              fmt::format(" (types {} {})", ti, tj), tc,
+                              "contacts are poorly resolved");
+  if (std::isfinite(troll))
+    ExaDEM::report_time_scale(lmp, label, "shortest rolling-spring half period", "t_r",
+                              fmt::format(" (types {} {})", ri, rj), troll,
+                              "lower kr or the timestep");
 }
 
 /* ---------------------------------------------------------------------- */
