@@ -226,6 +226,13 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         c.dn -= 2.0 * grow;
         found.push_back({kind, fi, fj, c});
       });
+      if (found.empty()) {    // (the slots of a pair that never touched are all free)
+        if (touch[jj] && update_history) {
+          for (int m = 0; m < max_contacts * SLOT; m++) hist[m] = 0.0;
+          touch[jj] = 0;
+        }
+        continue;
+      }
 
       const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
                                                  mask[j] & freeze_group_bit);
@@ -298,7 +305,6 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         }
         touch[jj] = any;
       }
-      if (found.empty()) continue;
 
       f[i][0] += fij.x;
       f[i][1] += fij.y;
