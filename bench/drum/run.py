@@ -4,7 +4,7 @@ exadem/sphere + exadem/wall/cylinder and with gran/hooke/history + wall/gran/reg
 rotating cylinder region: same kn, kt, gamman, friction, timestep, steps; same binary;
 alternating runs, 1 core.
 
-Usage: bench/drum/run.py [--steps N] [--rounds R] [--check-steps N (0: no check)]
+Usage: bench/drum/run.py [--steps N] [--rounds R] [--ny K] [--check-steps N (0: no check)]
                         [--keep DIR [--reuse-bed]]
 
 First builds the bed once (in.drum -var mode prep: settled, then turned for 1.19 s into
@@ -31,6 +31,8 @@ import benchlib  # noqa: E402
 here = pathlib.Path(__file__).resolve().parent
 ap = argparse.ArgumentParser()
 ap.add_argument("--steps", type=int, default=5000)
+ap.add_argument("--ny", type=int, default=2, help="copies of the 5184-bead slice along the axis "
+                "for the timed runs (default 2: 10,368 beads)")
 ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--check-steps", type=int, default=30000)
 ap.add_argument("--keep", help="run directory to use and keep (default: a temporary one)")
@@ -98,8 +100,10 @@ if stats:
 
 # 2. timing
 print(f"\ntiming: {opt.rounds} rounds of {opt.steps} steps")
-cases = {name: (common + ["-var", "pair", key, "-var", "steps", str(opt.steps)], None)
+cases = {name: (common + ["-var", "pair", key, "-var", "steps", str(opt.steps), "-var", "ny",
+                          str(opt.ny)], None)
          for name, key in names.items()}
+print(f"  ({opt.ny} x {natoms} = {opt.ny * int(natoms)} spheres)")
 res = benchlib.compare(cases, work, opt.rounds)
 ours, ref = res["exadem/sphere+wall/cylinder"], res["gran/hooke/history+wall/gran/region"]
 for name, (med, all_rates, rss) in res.items():

@@ -186,9 +186,17 @@ void FixExaDEMWall::post_force(int vflag)
   const Vec3 ref = reference_point(update->ntimestep);
   const int *mask = atom->mask;
   const int nsurf = nsurfaces();
+  double **x = atom->x;
+  const double *radius = atom->radius;
   std::vector<Vec3> balls;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if (!avec) {    // a sphere: its own ball
+      const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+      for (int s = 0; s < nsurf; s++)
+        surface_contact(i, xi, radius[i], history[i] + s * nhist, s, update_history, ref);
+      continue;
+    }
     const double r = contact_balls(i, balls);
     for (int b = 0; b < (int) balls.size(); b++)
       for (int s = 0; s < nsurf; s++)
@@ -223,16 +231,18 @@ double FixExaDEMWall::contact_balls(int i, std::vector<Vec3> &balls) const
 void FixExaDEMWall::surface_contact(int i, const Vec3 &ball, double r, double *h, int s,
                                     bool update_history, const Vec3 &ref)
 {
-  const double dt = update->dt;
   const bigint step = update->ntimestep;
-  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
-  const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
-  // the ball's center moves with the body
-  const Vec3 vi = Vec3{atom->v[i][0], atom->v[i][1], atom->v[i][2]} + cross(wi, ball - xi);
   Vec3 n;
   const double dn = overlap(ball, r, step, s, n);
   const bool in_reach = dn > ExaDEM::interaction_overlap(law);
-  if (!in_reach && h[5] == 0.0) return;
+  if (!in_reach && h[5] == 0.0) return;    // (most atoms, most steps)
+
+  const double dt = update->dt;
+  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
+  // the ball's center moves with the body (a sphere's is its center)
+  Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  if (avec) vi = vi + cross(wi, ball - xi);
 
   const double m = atom->rmass[i];    // the wall has infinite mass
   const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
