@@ -7,7 +7,7 @@ bash "$repo/scripts/setup.sh"
 build=${EXADEM_BUILD:-$repo/build}
 out=${EXADEM_EXAMPLE_OUT:-$repo/build/example-drum}
 mkdir -p "$out"
-printf '\n== [example] octahedra in a rotating drum (about 2 minutes), output in %s\n' "$out"
+printf '\n== [example] octahedra in a rotating drum (about a minute), output in %s\n' "$out"
 cd "$out"
 OMP_NUM_THREADS=1 "$build/lmp" -in "$repo/examples/drum/in.drum" -var shapes "$repo/examples/shapes" \
   -log log.lammps
