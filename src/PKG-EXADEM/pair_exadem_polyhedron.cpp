@@ -8,6 +8,7 @@
 #include "fix_exadem_shapes.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -343,6 +344,20 @@ void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
     b[4] = a[4];
     b[5] = a[5];
   }
+}
+
+// restart: the settings (max_contacts sets the history layout), then the coefficients
+void PairExaDEMPolyhedron::write_restart(FILE *fp)
+{
+  fwrite(&max_contacts, sizeof(int), 1, fp);
+  PairExaDEMSphere::write_restart(fp);
+}
+
+void PairExaDEMPolyhedron::read_restart(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&max_contacts, 1, MPI_INT, 0, world);
+  PairExaDEMSphere::read_restart(fp);
 }
 
 double PairExaDEMPolyhedron::memory_usage()

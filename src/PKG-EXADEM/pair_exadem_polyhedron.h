@@ -33,6 +33,8 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   void settings(int, char **) override;
   void init_style() override;
   void transfer_history(double *, double *) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
   double memory_usage() override;
 
   // the count of feature contacts of each kind at the last step, summed over the

@@ -150,6 +150,7 @@ atom_modify     map array
 boundary        p p f
 newton          {newton}
 comm_modify     vel yes
+comm_style      {comm_style}
 region          box block 0 6 0 6 -1 9
 create_box      3 box
 lattice         sc 0.2962962962962963
@@ -164,7 +165,7 @@ group           floor type 3
 group           grains subtract all floor
 exadem/orient   grains random 991
 velocity        grains create 1.0 4112 loop geom
-pair_style      exadem/polyhedron
+pair_style      exadem/polyhedron max_contacts 12
 pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5
 pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3
 neighbor        0.2 bin
@@ -174,16 +175,18 @@ fix             1 grains nve/polyhedron
 fix             g grains gravity 5.0 vector 0 0 -1
 compute         q all property/atom qw qi qj qk
 timestep        5e-4
+{balance}
 """
 DUMP = ("dump d all custom {n} final.dump id xu yu zu vx vy vz c_q[1] c_q[2] c_q[3] c_q[4] "
         "omegax omegay omegaz\ndump_modify d sort id format float %.16e\n")
 KEYS = ("xu", "yu", "zu", "vx", "vz", "c_q[1]", "c_q[2]", "c_q[4]", "omegax", "omegaz")
 
 
-def bed(tmp_path, name, nprocs, newton="off", split=False):
+def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False):
     work = tmp_path / name
     work.mkdir()
-    scene = SCENE.format(newton=newton)
+    scene = SCENE.format(newton=newton, comm_style="tiled" if tiled else "brick",
+                         balance="fix lb all balance 100 1.0 rcb" if tiled else "")
     if not split:
         run_lmp(scene + DUMP.format(n=900) + "run 900\n", work, nprocs)
     else:
@@ -206,6 +209,7 @@ def test_bed_ranks_newton_and_restart(tmp_path):
     assert one["zu"].min() < 0.2 + 0.05 + 0.6    # grains reached the floor: contacts in use
     assert max_diff(one, bed(tmp_path, "two", 2), KEYS) < 1e-8
     assert max_diff(one, bed(tmp_path, "newton", 2, newton="on"), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "rcb", 2, tiled=True), KEYS) < 1e-8
     assert max_diff(one, bed(tmp_path, "split", 2, split=True), KEYS) < 1e-8
 
 
