@@ -4,6 +4,7 @@
 
 #include "fix_exadem_wall_cylinder.h"
 
+#include "atom.h"
 #include "error.h"
 #include "input.h"
 #include "update.h"
@@ -91,6 +92,9 @@ Vec3 FixExaDEMWallCylinder::reference_point(bigint) const
 void FixExaDEMWallCylinder::init()
 {
   FixExaDEMWall::init();
+  // a convex post can touch a polyhedron inside an edge or face, not only at its vertices
+  if (!inside && atom->style_match("polyhedron"))
+    error->all(FLERR, "{}: outside (a post) is for spheres; polyhedra need inside (a drum)", where);
   omega_ivar = -1;
   if (omega_var.empty()) return;
   omega_ivar = input->variable->find(omega_var.c_str());

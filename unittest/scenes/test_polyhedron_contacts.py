@@ -360,3 +360,10 @@ run {10000 if pull < 1 else 300}
 def test_sphere_pair_refuses_polyhedra():
     msg = error_of(BOX + "pair_style exadem/sphere\n")
     assert msg is not None and "for atom_style polyhedron use pair_style exadem/polyhedron" in msg, msg
+
+
+def test_post_refuses_polyhedra():
+    msg = error_of(BOX + "exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 3 0 0\n"
+                   "fix d all exadem/wall/cylinder axis z center 0 0 0 radius 1 outside "
+                   "kn 1e4 kt 1e3 mu 0.5 damp 0.1\nrun 0\n")
+    assert msg is not None and "outside (a post) is for spheres" in msg, msg
