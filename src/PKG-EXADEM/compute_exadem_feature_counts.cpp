@@ -39,5 +39,5 @@ void ComputeExaDEMFeatureCounts::init()
 void ComputeExaDEMFeatureCounts::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  for (int k = 0; k < 4; k++) vector[k] = pair->contact_counts[k];
+  pair->feature_counts(vector);
 }

@@ -59,7 +59,7 @@ PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
 {
   single_enable = 0;
   label = "pair exadem/polyhedron";
-  for (int k = 0; k < 4; k++) contact_counts[k] = local_counts[k] = 0.0;
+  for (int k = 0; k < 4; k++) local_counts[k] = 0.0;
 }
 
 void PairExaDEMPolyhedron::settings(int narg, char **arg)
@@ -325,7 +325,12 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij.x, fij.y, fij.z, del.x, del.y, del.z);
     }
   }
-  MPI_Allreduce(local_counts, contact_counts, 4, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// summed over the ranks when asked (by compute exadem/feature/counts, on every rank)
+void PairExaDEMPolyhedron::feature_counts(double *counts)
+{
+  MPI_Allreduce(local_counts, counts, 4, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------

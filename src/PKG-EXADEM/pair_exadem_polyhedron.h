@@ -37,9 +37,10 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   void read_restart(FILE *) override;
   double memory_usage() override;
 
-  // the count of feature contacts of each kind at the last step, summed over the
-  // ranks: vertex-vertex, vertex-edge (either way), vertex-face (either way), edge-edge
-  double contact_counts[4];
+  // The feature contacts of each kind at the last step, summed over the ranks (a
+  // collective call): vertex-vertex, vertex-edge (either way), vertex-face (either
+  // way), edge-edge.
+  void feature_counts(double *counts);
 
  protected:
   void check_atom_style() override;

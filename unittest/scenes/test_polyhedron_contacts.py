@@ -367,3 +367,18 @@ def test_post_refuses_polyhedra():
                    "fix d all exadem/wall/cylinder axis z center 0 0 0 radius 1 outside "
                    "kn 1e4 kt 1e3 mu 0.5 damp 0.1\nrun 0\n")
     assert msg is not None and "outside (a post) is for spheres" in msg, msg
+
+
+def test_a_rank_without_atoms(tmp_path):
+    """Two ranks, all the particles in one's half of the box: the empty rank takes part
+    in every collective call (feature counts, walls, dump)."""
+    run_lmp("units lj\natom_style polyhedron\natom_modify map array\nboundary f f f\n"
+            "comm_modify vel yes\nprocessors 2 1 1\nregion box block -4 4 -2 2 -2 4\ncreate_box 1 box\n"
+            "exadem/shape 1 cube 1 radius 0.1 density 1.0\ncreate_atoms 1 single -2 0 0\n"
+            "create_atoms 1 single -2 0 1.19\npair_style exadem/polyhedron\n"
+            "pair_coeff * * kn 1e4 kt 2857 mu 0.5 damp 0.5\nfix 1 all nve/polyhedron\n"
+            "fix g all gravity 1.0 vector 0 0 -1\n"
+            "fix w all exadem/wall/plane point 0 0 -0.61 normal 0 0 1 kn 1e4 kt 2857 mu 0.5 damp 0.5\n"
+            "compute fc all exadem/feature/counts\nthermo_style custom step c_fc[3] f_w[3]\nthermo 10\n"
+            "dump v all exadem/vtk 50 cubes.pvd\ntimestep 1e-3\nrun 100\n", tmp_path, 2)
+    assert (tmp_path / "cubes_100.vtp").exists()
