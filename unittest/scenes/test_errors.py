@@ -109,3 +109,21 @@ def test_stiff_rolling_spring_warns_with_its_period(tmp_path):
     assert "rolling-spring half period t_r = 0.000508" in log, log
     assert "WARNING: pair exadem/sphere: timestep 0.0001 > t_r/10" in log, log
     assert "> t_c/10" not in log
+
+
+def test_rolling_turned_on_after_a_run_is_named():
+    msg = error_of(BOX + f"pair_style exadem/sphere\npair_coeff * * {GOOD}\n"
+                   "set type * diameter 1.0 density 1.0\nrun 0\n"
+                   f"pair_coeff * * {GOOD} rolling 10 0.1\nrun 0\n")
+    assert msg is not None and "the contact history changed size after the first run" in msg, msg
+
+
+def test_restart_with_other_rolling_setting_is_named(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    from conftest import commands, new_lammps
+    first = new_lammps()
+    commands(first, BOX + f"pair_style exadem/sphere\npair_coeff * * {GOOD} rolling 10 0.1\n"
+             "set type * diameter 1.0 density 1.0\nrun 0\nwrite_restart r.restart\n")
+    first.close()
+    msg = error_of(f"read_restart r.restart\ncomm_modify vel yes\npair_coeff * * {GOOD}\nrun 0\n")
+    assert msg is not None and "the restart file's contact history has 8 values per pair" in msg, msg
