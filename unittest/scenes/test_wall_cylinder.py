@@ -12,7 +12,8 @@ MASS = RHO * 4.0 / 3.0 * math.pi * R**3
 DRUM = 3.0
 
 
-def one_sphere(x, v, omega, law, dt, steps):
+def one_sphere(x, v, omega, law, dt, steps, gravity=None, extra=""):
+    """One sphere in the drum of radius DRUM about y; extra: input lines before the wall."""
     lmp = new_lammps()
     commands(lmp, f"""
 units lj
@@ -26,6 +27,8 @@ create_atoms 1 single {x[0]} {x[1]} {x[2]}
 set atom * diameter {2 * R} density {RHO}
 velocity all set {v[0]} {v[1]} {v[2]}
 fix 1 all nve/sphere
+{f"fix g all gravity {gravity} vector 0 0 -1" if gravity else ""}
+{extra}
 fix drum all exadem/wall/cylinder axis y center 0 0 0 radius {DRUM} omega {omega} inside {law}
 timestep {dt}
 run {steps}
@@ -175,32 +178,12 @@ def test_omega_from_a_variable():
     the number does; one that switches the drum on halfway leaves the sphere at rest
     until then."""
     law = "kn 1e5 kt 2.857e4 mu 0.5 damp 0.5"
-    start = ((0.0, 0.0, -(DRUM - R) + 1e-4), (0.0, 0.0, 0.0))
+    at_bottom = (0.0, 0.0, -(DRUM - R) + 1e-4)
 
-    def run(omega, pre=""):
-        lmp = new_lammps()
-        commands(lmp, f"""
-units lj
-atom_style sphere
-atom_modify map array
-boundary f p f
-comm_modify vel yes
-region box block -4 4 -1 1 -4 4
-create_box 1 box
-create_atoms 1 single {start[0][0]} {start[0][1]} {start[0][2]}
-set atom * diameter {2 * R} density {RHO}
-fix 1 all nve/sphere
-fix g all gravity 1.0 vector 0 0 -1
-{pre}
-fix drum all exadem/wall/cylinder axis y center 0 0 0 radius {DRUM} omega {omega} inside {law}
-timestep 1e-4
-run 5000
-""")
-        x1 = lmp.numpy.extract_atom("x")[0].copy()
-        lmp.command("run 5000")
-        x2 = lmp.numpy.extract_atom("x")[0].copy()
-        lmp.close()
-        return x1, x2
+    def run(omega, extra=""):
+        half = one_sphere(at_bottom, (0, 0, 0), omega, law, 1e-4, 5000, gravity=1.0, extra=extra)[0]
+        full = one_sphere(at_bottom, (0, 0, 0), omega, law, 1e-4, 10000, gravity=1.0, extra=extra)[0]
+        return half, full
 
     const = run("0.5")
     var = run("v_w", "variable w equal 0.5")

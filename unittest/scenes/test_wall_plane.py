@@ -11,7 +11,8 @@ MASS = RHO * 4.0 / 3.0 * math.pi * R**3
 
 
 def sphere_on_wall(extra_wall="", z0=R + 1e-3, v=(0, 0, 0), law="kn 1e4 kt 2857.142857142857 mu 0.5 damp 0.5",
-                   gravity=None, dt=None):
+                   gravity=None, dt=None, nz=1, zlo=-1, zhi=5):
+    """A sphere near the plane z = 0 (normal 0 0 nz: the sphere's side)."""
     lmp = new_lammps()
     commands(lmp, f"""
 units lj
@@ -19,13 +20,13 @@ atom_style sphere
 atom_modify map array
 boundary p p f
 comm_modify vel yes
-region box block -3 3 -3 3 -1 5
+region box block -3 3 -3 3 {zlo} {zhi}
 create_box 1 box
 create_atoms 1 single 0 0 {z0}
 set atom * diameter {2 * R} density {RHO}
 velocity all set {v[0]} {v[1]} {v[2]}
 fix 1 all nve/sphere
-fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 {extra_wall} {law}
+fix wall all exadem/wall/plane point 0 0 0 normal 0 0 {nz} {extra_wall} {law}
 fix_modify wall energy yes
 """)
     if gravity:
@@ -239,23 +240,9 @@ def test_cohesive_wall_holds_a_sphere_upside_down():
     kn, g, dncut = 1e4, 1.0, 0.05
     tc = math.pi / math.sqrt(kn / MASS)
     for fc, holds in ((1.2 * MASS * g, True), (0.8 * MASS * g, False)):
-        lmp = new_lammps()
-        commands(lmp, f"""
-units lj
-atom_style sphere
-atom_modify map array
-boundary p p f
-comm_modify vel yes
-region box block -3 3 -3 3 -100 1
-create_box 1 box
-create_atoms 1 single 0 0 {-R}
-set atom * diameter {2 * R} density {RHO}
-fix 1 all nve/sphere
-fix wall all exadem/wall/plane point 0 0 0 normal 0 0 -1 kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.7 cohesion {fc} {dncut}
-fix g all gravity {g} vector 0 0 -1
-timestep {tc / 50}
-run 20000
-""")
+        lmp = sphere_on_wall(z0=-R, law=f"kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.7 cohesion {fc} {dncut}",
+                             gravity=g, dt=tc / 50, nz=-1, zlo=-100, zhi=1)
+        lmp.command("run 20000")
         z = lmp.numpy.extract_atom("x")[0][2]
         lmp.close()
         if holds:
