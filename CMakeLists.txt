@@ -15,6 +15,7 @@ if(EXADEM_CUDA)
 endif()
 
 set(EXADEM_PKG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/PKG-EXADEM)
+set(EXADEM_KOKKOS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/kokkos)
 
 # LAMMPS configuration: the packages we build on or compare against.
 set(BUILD_SHARED_LIBS ON CACHE BOOL "" FORCE)
@@ -30,9 +31,9 @@ if(EXADEM_KOKKOS)
 endif()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ExaDEMPackage.cmake)
-exadem_register_styles(${EXADEM_PKG_DIR})
+exadem_register_styles(${EXADEM_PKG_DIR} ${EXADEM_KOKKOS_DIR})
 add_subdirectory(${LAMMPS_ROOT}/cmake lammps)
-exadem_add_to_lammps(${EXADEM_PKG_DIR})
+exadem_add_to_lammps(${EXADEM_PKG_DIR} ${EXADEM_KOKKOS_DIR})
 
 # lmp next to liblammps at the top of the build tree.
 set_target_properties(lmp lammps PROPERTIES

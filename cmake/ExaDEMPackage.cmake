@@ -5,14 +5,24 @@
 # exadem_add_to_lammps(DIR): after it: our sources and include directory on the
 #   lammps target, and EXADEM among the installed packages (lmp -h, Python API).
 
-function(exadem_register_styles pkg_dir)
+# A second directory (KK_DIR, the *_kokkos variants) joins both steps when KOKKOS is on.
+
+function(exadem_register_styles pkg_dir kk_dir)
   list(APPEND CMAKE_MODULE_PATH ${LAMMPS_ROOT}/cmake/Modules)
   include(StyleHeaderUtils)
   RegisterStyles(${pkg_dir})
+  if(PKG_KOKKOS)
+    RegisterStyles(${kk_dir})
+  endif()
 endfunction()
 
-function(exadem_add_to_lammps pkg_dir)
+function(exadem_add_to_lammps pkg_dir kk_dir)
   file(GLOB sources CONFIGURE_DEPENDS ${pkg_dir}/[^.]*.cpp)
+  if(PKG_KOKKOS)
+    file(GLOB kk_sources CONFIGURE_DEPENDS ${kk_dir}/[^.]*.cpp)
+    list(APPEND sources ${kk_sources})
+    target_include_directories(lammps PRIVATE ${kk_dir})
+  endif()
   target_sources(lammps PRIVATE ${sources})
   target_include_directories(lammps PRIVATE ${pkg_dir})
   # Eigen (header only) for shape preprocessing: principal axes

@@ -2,8 +2,10 @@
 """bench/chute: LAMMPS's 32,000-sphere chute (bench/in.chute) with exadem/sphere and with
 gran/hooke/history: same kn, damping, friction, timestep; same binary; alternating runs.
 
-Usage: bench/chute/run.py [--steps N] [--rounds R]
-Prints timesteps/s of both, their ratio and the max RSS of each run.
+Usage: bench/chute/run.py [--steps N] [--rounds R] [--kokkos]
+Prints timesteps/s of both, their ratio and the max RSS of each run. With --kokkos, the
+/kk styles (-k on -sf kk) on 1 and 2 OpenMP threads are timed beside the plain ones:
+exadem/sphere/kk against gran/hooke/history/kk, and 2 threads against 1.
 """
 import argparse
 import pathlib
@@ -18,6 +20,7 @@ here = pathlib.Path(__file__).resolve().parent
 ap = argparse.ArgumentParser()
 ap.add_argument("--steps", type=int, default=1000)
 ap.add_argument("--rounds", type=int, default=5)
+ap.add_argument("--kokkos", action="store_true", help="also time the /kk styles on 1 and 2 threads")
 opt = ap.parse_args()
 
 data = benchlib.lammps_root() / "bench" / "data.chute"
@@ -26,6 +29,12 @@ cases = {
     "exadem/sphere": (common + ["-var", "pair", "exadem"], None),
     "gran/hooke/history": (common + ["-var", "pair", "gran"], None),
 }
+if opt.kokkos:
+    for threads in (1, 2):
+        kk = ["-k", "on", "t", str(threads), "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"]
+        env = {"OMP_PROC_BIND": "spread", "OMP_PLACES": "threads"}
+        cases[f"exadem/sphere/kk t{threads}"] = (kk + common + ["-var", "pair", "exadem"], env)
+        cases[f"gran/hooke/history/kk t{threads}"] = (kk + common + ["-var", "pair", "gran"], env)
 print(f"bench/chute: {opt.steps} steps, {opt.rounds} alternating rounds, 1 core, "
       f"{time.strftime('%Y-%m-%d')} on {platform.node()} ({platform.processor() or platform.machine()})")
 res = benchlib.compare(cases, here, opt.rounds)
@@ -35,3 +44,10 @@ for name, (med, all_rates, rss) in res.items():
           f"  max RSS {rss:6.1f} MB")
 print(f"ratio exadem/sphere / gran/hooke/history: speed {ours[0] / ref[0]:.3f}x, "
       f"max RSS {ours[2] / ref[2]:.3f}")
+if opt.kokkos:
+    kk = {name: res[name][0] for name in res}
+    print(f"ratio exadem/sphere/kk / gran/hooke/history/kk, 2 threads: "
+          f"{kk['exadem/sphere/kk t2'] / kk['gran/hooke/history/kk t2']:.3f}x (1 thread: "
+          f"{kk['exadem/sphere/kk t1'] / kk['gran/hooke/history/kk t1']:.3f}x)")
+    print(f"exadem/sphere/kk 2 threads / 1 thread: {kk['exadem/sphere/kk t2'] / kk['exadem/sphere/kk t1']:.3f}x; "
+          f"2 threads / plain exadem/sphere on 1 core: {kk['exadem/sphere/kk t2'] / ours[0]:.3f}x")

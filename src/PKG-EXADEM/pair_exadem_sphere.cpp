@@ -5,6 +5,7 @@
 #include "pair_exadem_sphere.h"
 
 #include "exadem_coeffs.h"
+#include "exadem_sphere_pair.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -28,13 +29,9 @@ using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
-// History of a contact: the tangential spring force on i (3 values), the normal
-// velocity of the last drift (the next step extrapolates from it), and the dashpot
-// force of the last step (or the settlement of a contact that just ended), which
-// the setup of a continued run replays; with rolling resistance in the coefficient
-// set, the rolling moment on i follows (3 values).
-static constexpr int HISTORY_BASE = 5;
-static constexpr int HISTORY_ROLLING = 8;
+// History of a contact: see exadem_sphere_pair.h.
+static constexpr int HISTORY_BASE = ExaDEM::SPHERE_HISTORY;
+static constexpr int HISTORY_ROLLING = ExaDEM::SPHERE_HISTORY_ROLLING;
 
 /* ----------------------------------------------------------------------
    Neighbor screening: most neighbor pairs of a granular scene are not in
@@ -213,149 +210,34 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
 
     Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
 
-    // force fij along n on i (opposite on j), energy and virial
-    auto apply_normal = [&](int j, Vec3 fij, Vec3 del, double evdwl) {
-      fsum = fsum + fij;
-      if (newton_pair || j < nlocal) {
-        f[3 * j] -= fij.x;
-        f[3 * j + 1] -= fij.y;
-        f[3 * j + 2] -= fij.z;
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij.x, fij.y, fij.z, del.x, del.y,
-                     del.z);
-    };
-
     for (int k = 0; k < ncand; k++) {
       const int jj = cand[k];
       const int j = jlist[jj] & NEIGHMASK;
       const Vec3 del = xi - Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
-      const double rsq = dot(del, del);
-      const double radj = radius[j];
-      const double radsum = radi + radj;
-      double *hist = history + nhist * jj;
-      const Vec3 vj = {v[3 * j], v[3 * j + 1], v[3 * j + 2]};
-      const Vec3 dv = vi - vj;
-      const double meff = ExaDEM::effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
-      const ContactParams &p = prow[type[j]];
-      const double range = COHESION ? radsum - ExaDEM::interaction_overlap(p) : radsum;
-
-      // Positions one step back are x - v dt (the drift of the step), which tells
-      // whether a contact started or ended during that drift. A setup evaluation
-      // (the first of a run continued by 'run' or read_restart) replays the last
-      // step from the history instead: its velocities are not half a step back.
-      if (rsq >= range * range) {
-        if (!touch[jj]) continue;
-        double fc = hist[4];    // setup: the settlement the last step applied
-        if (update_history) {
-          const Vec3 del_prev = del - dtstep * dv;
-          const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-          const bool ended = dn_prev > 0.0;
-          fc = ended ? ExaDEM::separation_force(p, dn_prev, radsum - std::sqrt(rsq),
-                                                dot(dv, (1.0 / std::sqrt(rsq)) * del), meff, dtstep)
-                     : 0.0;
-          // the flag stays up one step after a separation, for a setup to replay it
-          for (int m = 0; m < nhist; m++) hist[m] = 0.0;
-          hist[4] = fc;
-          touch[jj] = ended;
-        }
-        if (fc != 0.0) apply_normal(j, (fc / std::sqrt(rsq)) * del, del, 0.0);
-        continue;
-      }
-
-      if (!(rsq > 0.0))    // also true for a NaN distance
-        error->one(FLERR, "pair exadem/sphere: atoms {} and {} at the same or a NaN position",
-                   atom->tag[i], atom->tag[j]);
-      const double r = std::sqrt(rsq);
-      const Vec3 n = (1.0 / r) * del;
-      const double dn = radsum - r;
-
-      if (COHESION && dn <= 0.0) {
-        // apart, within the cohesion distance: the attraction, and the settlement
-        // of an overlap that ended during the last drift
-        double fsettle = hist[4];
-        if (update_history) {
-          const Vec3 del_prev = del - dtstep * dv;
-          const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-          fsettle = dn_prev > 0.0 ? ExaDEM::separation_force(p, dn_prev, dn, dot(dv, n), meff, dtstep)
-                                  : 0.0;
-          for (int m = 0; m < nhist; m++) hist[m] = 0.0;
-          hist[4] = fsettle;
-          touch[jj] = 1;
-        }
-        const double evdwl = eflag_either ? ExaDEM::elastic_energy(p, dn, {0.0, 0.0, 0.0}) : 0.0;
-        apply_normal(j, (ExaDEM::static_normal_force(p, dn) + fsettle) * n, del, evdwl);
-        continue;
-      }
-
-      // One step back the overlap differs by at most |dv| dt: look only when it may
-      // have been open then.
-      double dn_prev = dn;
-      if (dn * dn < dot(dv, dv) * dtstep * dtstep) {
-        const Vec3 del_prev = del - dtstep * dv;
-        dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-      }
-
-      // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
-      const double arm_i = radi - 0.5 * dn;
-      const double arm_j = radj - 0.5 * dn;
+      const Vec3 dv = vi - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
-      const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
-
-      // a contact without history (overlapping from the start) has no last velocity
-      const double vn_half_last = touch[jj] ? hist[3] : dot(vrel, n);
-      ExaDEM::ContactForce c = ExaDEM::contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff,
-                                                     dtstep, {hist[0], hist[1], hist[2]});
-      const bool replay = !update_history && touch[jj];
-      if (update_history) {
-        hist[0] = c.ft.x;
-        hist[1] = c.ft.y;
-        hist[2] = c.ft.z;
-        hist[3] = c.vn_half;
-        hist[4] = c.fn - ExaDEM::static_normal_force(p, dn);    // the dashpot's part
-      } else if (replay) {
-        // setup: the contact as the last step left it
-        c.fn = ExaDEM::static_normal_force(p, dn) + hist[4];
-        c.ft = {hist[0], hist[1], hist[2]};
-        c.force = c.fn * n + c.ft;
-      }
-
-      Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
-      if (ROLLING && p.kr > 0.0) {
-        mroll = {hist[5], hist[6], hist[7]};
-        if (!replay)
-          mroll = ExaDEM::rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dtstep, mroll);
-        if (update_history) {
-          hist[5] = mroll.x;
-          hist[6] = mroll.y;
-          hist[7] = mroll.z;
-        }
-      }
-      if (update_history) touch[jj] = 1;
-
-      // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
-      const Vec3 nxft = cross(n, c.ft);
-      const Vec3 tj = ROLLING ? arm_j * nxft + mroll : arm_j * nxft;
-      fsum = fsum + c.force;
-      tsum = ROLLING ? tsum - arm_i * nxft + mroll : tsum - arm_i * nxft;
+      const double meff = ExaDEM::effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
+      ExaDEM::SpherePairForce out;
+      const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
+          prow[type[j]], del, radi, radius[j], dv, wi, wj, meff, dtstep, update_history,
+          eflag_either, touch[jj], history + nhist * jj, out);
+      if (outcome == ExaDEM::PAIR_APART) continue;
+      if (outcome == ExaDEM::PAIR_BAD_DISTANCE)
+        error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label, atom->tag[i],
+                   atom->tag[j]);
+      fsum = fsum + out.force;
+      tsum = tsum + out.torque_i;
       if (newton_pair || j < nlocal) {
-        f[3 * j] -= c.force.x;
-        f[3 * j + 1] -= c.force.y;
-        f[3 * j + 2] -= c.force.z;
-        torque[3 * j] -= tj.x;
-        torque[3 * j + 1] -= tj.y;
-        torque[3 * j + 2] -= tj.z;
+        f[3 * j] -= out.force.x;
+        f[3 * j + 1] -= out.force.y;
+        f[3 * j + 2] -= out.force.z;
+        torque[3 * j] += out.torque_j.x;
+        torque[3 * j + 1] += out.torque_j.y;
+        torque[3 * j + 2] += out.torque_j.z;
       }
-
-      if (evflag) {
-        double evdwl = 0.0;
-        if (eflag_either) {
-          evdwl = ExaDEM::elastic_energy(p, dn, c.ft);
-          if (ROLLING) evdwl += ExaDEM::rolling_energy(p, mroll);
-        }
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, c.force.x, c.force.y, c.force.z,
-                     del.x, del.y, del.z);
-      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, out.evdwl, 0.0, out.force.x, out.force.y,
+                     out.force.z, del.x, del.y, del.z);
     }
 
     f[3 * i] += fsum.x;
@@ -484,7 +366,7 @@ void PairExaDEMSphere::init_style()
   dt = update->dt;
 
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("{} all EXADEM/HISTORY {}", history_id, nhistory);
+    auto cmd = fmt::format("{} all {} {}", history_id, history_style(), nhistory);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;

@@ -47,7 +47,7 @@ class PairExaDEMSphere : public Pair {
   // as the last step evaluated them; rows of CONTACT_COLUMNS values (see the
   // package README, compute exadem/contacts) go to rows when given. Returns the count.
   static constexpr int CONTACT_COLUMNS = 13;
-  int contacts(int groupbit, double **rows) const;
+  virtual int contacts(int groupbit, double **rows) const;
 
   // Coefficients of type pair (i,j), 1-based types.
   const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
@@ -74,6 +74,8 @@ class PairExaDEMSphere : public Pair {
   virtual void check_atom_style();
   // values per neighbor pair in the history fix
   virtual int history_size() const;
+  // the fix style that keeps the history (the /kk styles keep it in Kokkos views)
+  virtual const char *history_style() const { return "EXADEM/HISTORY"; }
   void report_collision_time();
   const char *label;    // "pair_style NAME", for messages
 };

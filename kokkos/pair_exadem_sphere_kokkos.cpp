@@ -1,0 +1,387 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/sphere/kk
+------------------------------------------------------------------------- */
+
+#include "pair_exadem_sphere_kokkos.h"
+
+#include "fix_exadem_contact_history_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "error.h"
+#include "force.h"
+#include "kokkos.h"
+#include "memory_kokkos.h"
+#include "neigh_list_kokkos.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <Kokkos_ScatterView.hpp>
+
+using namespace LAMMPS_NS;
+using ExaDEM::ContactParams;
+using ExaDEM::Vec3;
+
+/* ----------------------------------------------------------------------
+   The force loop over the atoms of the list: one atom's pairs per work item.
+   With NEIGHFLAG HALFTHREAD the forces and torques go through scatter views
+   (a copy per thread on the host, atomic adds on a GPU, as LAMMPS's own Kokkos
+   pair styles do); EVFLAG tallies energy and virial (global into the
+   reduction, per atom into atomic views).
+------------------------------------------------------------------------- */
+
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+struct ExaDEMSphereLoop {
+  typedef DeviceType device_type;
+  typedef EV_FLOAT value_type;
+  typedef Kokkos::Experimental::ScatterView<F_FLOAT *[3], typename DAT::t_f_array::array_layout,
+                                            typename KKDevice<DeviceType>::value,
+                                            Kokkos::Experimental::ScatterSum,
+                                            typename NeedDup<NEIGHFLAG, DeviceType>::value>
+      ScatterForce;
+  ExaDEMSphereLoopData<DeviceType> d;
+  ScatterForce dup_f, dup_torque;
+  explicit ExaDEMSphereLoop(const ExaDEMSphereLoopData<DeviceType> &data) : d(data)
+  {
+    using Kokkos::Experimental::ScatterSum;
+    dup_f = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.f);
+    dup_torque = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.torque);
+  }
+  void contribute()
+  {
+    Kokkos::Experimental::contribute(d.f, dup_f);
+    Kokkos::Experimental::contribute(d.torque, dup_torque);
+  }
+
+  // as Pair::ev_tally_xyz
+  KOKKOS_INLINE_FUNCTION void tally(EV_FLOAT &ev, int i, int j, double evdwl, Vec3 fij, Vec3 del) const
+  {
+    Kokkos::View<E_FLOAT *, typename DAT::t_efloat_1d::array_layout, typename KKDevice<DeviceType>::value,
+                 Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
+        a_eatom = d.d_eatom;
+    Kokkos::View<F_FLOAT *[6], typename DAT::t_virial_array::array_layout,
+                 typename KKDevice<DeviceType>::value, Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
+        a_vatom = d.d_vatom;
+    const bool own_i = d.newton_pair || i < d.nlocal, own_j = d.newton_pair || j < d.nlocal;
+    const double share = d.newton_pair ? 1.0 : 0.5 * ((i < d.nlocal) + (j < d.nlocal));
+    if (d.eflag_global) ev.evdwl += share * evdwl;
+    if (d.eflag_atom) {
+      if (own_i) a_eatom(i) += 0.5 * evdwl;
+      if (own_j) a_eatom(j) += 0.5 * evdwl;
+    }
+    if (d.vflag_global || d.vflag_atom) {
+      const double v[6] = {del.x * fij.x, del.y * fij.y, del.z * fij.z,
+                           del.x * fij.y, del.x * fij.z, del.y * fij.z};
+      for (int k = 0; k < 6; k++) {
+        if (d.vflag_global) ev.v[k] += share * v[k];
+        if (d.vflag_atom) {
+          if (own_i) a_vatom(i, k) += 0.5 * v[k];
+          if (own_j) a_vatom(j, k) += 0.5 * v[k];
+        }
+      }
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii, EV_FLOAT &ev) const
+  {
+    auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+
+    const int i = d.d_ilist(ii);
+    const Vec3 xi = {d.x(i, 0), d.x(i, 1), d.x(i, 2)};
+    const Vec3 vi = {d.v(i, 0), d.v(i, 1), d.v(i, 2)};
+    const Vec3 wi = {d.omega(i, 0), d.omega(i, 1), d.omega(i, 2)};
+    const double radi = d.radius(i), mi = d.rmass(i);
+    const bool frozen_i = d.mask(i) & d.freeze_bit;
+    const int row = d.type(i) * d.stride;
+    Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
+
+    // Neighbors are screened a block at a time, branch-free: most are apart and
+    // were apart at the last step. The pairs kept are then evaluated.
+    constexpr int BLOCK = 32;
+    int cand[BLOCK];
+    const int jnum = d.d_numneigh(i);
+    const int first = d.d_offset(i);
+    for (int jstart = 0; jstart < jnum; jstart += BLOCK) {
+      const int jend = jstart + BLOCK < jnum ? jstart + BLOCK : jnum;
+      int ncand = 0;
+      for (int jj = jstart; jj < jend; jj++) {
+        const int j = d.d_neighbors(i, jj) & NEIGHMASK;
+        const double dx = xi.x - d.x(j, 0), dy = xi.y - d.x(j, 1), dz = xi.z - d.x(j, 2);
+        const double reach = COHESION ? radi + d.radius(j) + d.reach : radi + d.radius(j);
+        cand[ncand] = jj;
+        // written so that a NaN distance is kept too
+        ncand += !(dx * dx + dy * dy + dz * dz >= reach * reach) | (d.d_touch(first + jj) != 0);
+      }
+#if !defined(KOKKOS_ENABLE_CUDA) || !defined(__CUDA_ARCH__)
+      // the candidates' data are scattered in memory: fetch them all before use
+      for (int k = 0; k < ncand; k++) {
+        const int j = d.d_neighbors(i, cand[k]) & NEIGHMASK;
+        __builtin_prefetch(&d.v(j, 0));
+        __builtin_prefetch(&d.omega(j, 0));
+        __builtin_prefetch(&d.f(j, 0), 1);
+        __builtin_prefetch(&d.torque(j, 0), 1);
+        __builtin_prefetch(&d.d_history(d.nhist * (first + cand[k])), 1);
+      }
+#endif
+      for (int k = 0; k < ncand; k++) {
+        const int jj = cand[k];
+        const int j = d.d_neighbors(i, jj) & NEIGHMASK;
+        const Vec3 del = xi - Vec3{d.x(j, 0), d.x(j, 1), d.x(j, 2)};
+        const Vec3 dv = vi - Vec3{d.v(j, 0), d.v(j, 1), d.v(j, 2)};
+        const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
+        const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, d.mask(j) & d.freeze_bit);
+        ExaDEM::SpherePairForce out;
+        const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
+            d.coeffs(row + d.type(j)), del, radi, d.radius(j), dv, wi, wj, meff, d.dt,
+            d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj),
+            &d.d_history(d.nhist * (first + jj)), out);
+        if (outcome == ExaDEM::PAIR_APART) continue;
+        if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
+          if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
+            d.bad_pair(1) = i;
+            d.bad_pair(2) = j;
+          }
+          continue;
+        }
+        fsum = fsum + out.force;
+        tsum = tsum + out.torque_i;
+        if (d.newton_pair || j < d.nlocal) {
+          a_f(j, 0) -= out.force.x;
+          a_f(j, 1) -= out.force.y;
+          a_f(j, 2) -= out.force.z;
+          a_torque(j, 0) += out.torque_j.x;
+          a_torque(j, 1) += out.torque_j.y;
+          a_torque(j, 2) += out.torque_j.z;
+        }
+        if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
+      }
+    }
+    a_f(i, 0) += fsum.x;
+    a_f(i, 1) += fsum.y;
+    a_f(i, 2) += fsum.z;
+    a_torque(i, 0) += tsum.x;
+    a_torque(i, 1) += tsum.y;
+    a_torque(i, 2) += tsum.z;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
+  {
+    EV_FLOAT ev;
+    (*this)(ii, ev);
+  }
+};
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+PairExaDEMSphereKokkos<DeviceType>::PairExaDEMSphereKokkos(LAMMPS *lmp) : PairExaDEMSphere(lmp)
+{
+  kokkosable = 1;
+  atomKK = (AtomKokkos *) atom;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TYPE_MASK | MASK_MASK |
+      ENERGY_MASK | VIRIAL_MASK | RMASS_MASK | RADIUS_MASK;
+  datamask_modify = F_MASK | TORQUE_MASK | ENERGY_MASK | VIRIAL_MASK;
+  label = std::is_same<DeviceType, LMPHostType>::value && !std::is_same<DeviceType, LMPDeviceType>::value
+      ? "pair exadem/sphere/kk/host"
+      : "pair exadem/sphere/kk";
+  fix_history_kk = nullptr;
+  neighflag = 0;
+}
+
+template <class DeviceType> PairExaDEMSphereKokkos<DeviceType>::~PairExaDEMSphereKokkos()
+{
+  if (copymode) return;
+  memoryKK->destroy_kokkos(k_eatom, eatom);
+  memoryKK->destroy_kokkos(k_vatom, vatom);
+}
+
+template <class DeviceType> const char *PairExaDEMSphereKokkos<DeviceType>::history_style() const
+{
+  return execution_space == Device ? "EXADEM/HISTORY/KK/DEVICE" : "EXADEM/HISTORY/KK/HOST";
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::init_style()
+{
+  PairExaDEMSphere::init_style();
+  fix_history_kk = dynamic_cast<FixExaDEMContactHistoryKokkos<DeviceType> *>(fix_history);
+  if (!fix_history_kk)
+    error->all(FLERR, "{}: its contact history is not a Kokkos history (the pair style was"
+               " replaced by a plain one between runs?)", label);
+
+  neighflag = lmp->kokkos->neighflag;
+  if (neighflag != HALF && neighflag != HALFTHREAD)
+    error->all(FLERR, "{} needs a half neighbor list: use 'package kokkos neigh half'", label);
+  NeighRequest *request = neighbor->requests[neighbor->nrequest - 1];
+  request->kokkos_host = std::is_same<DeviceType, LMPHostType>::value &&
+      !std::is_same<DeviceType, LMPDeviceType>::value;
+  request->kokkos_device = std::is_same<DeviceType, LMPDeviceType>::value;
+  request->full = 0;
+  request->half = 1;
+
+  // the coefficient table where the loop runs
+  d_coeffs = Kokkos::View<ContactParams *, DeviceType>("exadem/sphere/kk:coeffs", coeffs.size());
+  auto h_coeffs = Kokkos::create_mirror_view(d_coeffs);
+  for (size_t k = 0; k < coeffs.size(); k++) h_coeffs(k) = coeffs[k];
+  Kokkos::deep_copy(d_coeffs, h_coeffs);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType>
+template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev)
+{
+  ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> loop(data);
+  Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
+  if (EVFLAG)
+    Kokkos::parallel_reduce(policy, loop, ev);
+  else
+    Kokkos::parallel_for(policy, loop);
+  loop.contribute();
+}
+
+// One place turns the run-time choices into the loop's template arguments.
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, class Pair, class Data>
+static void dispatch_law(Pair *pair, bool cohesion, bool rolling, Data &data, EV_FLOAT &ev)
+{
+  if (cohesion) {
+    if (rolling)
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, true>(data, ev);
+    else
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, false>(data, ev);
+  } else {
+    if (rolling)
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, true>(data, ev);
+    else
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, false>(data, ev);
+  }
+}
+
+template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
+{
+  ev_init(eflag_in, vflag_in, 0);
+  if (list->inum == 0) return;
+
+  if (eflag_atom) {
+    memoryKK->destroy_kokkos(k_eatom, eatom);
+    memoryKK->create_kokkos(k_eatom, eatom, maxeatom, "pair:eatom");
+  }
+  if (vflag_atom) {
+    memoryKK->destroy_kokkos(k_vatom, vatom);
+    memoryKK->create_kokkos(k_vatom, vatom, maxvatom, "pair:vatom");
+  }
+
+  atomKK->sync(execution_space, datamask_read);
+  if (eflag_in || vflag_in)
+    atomKK->modified(execution_space, datamask_modify);
+  else
+    atomKK->modified(execution_space, F_MASK | TORQUE_MASK);
+  fix_history_kk->k_offset.template sync<DeviceType>();
+  fix_history_kk->k_firstflag.template sync<DeviceType>();
+  fix_history_kk->k_firstvalue.template sync<DeviceType>();
+
+  ExaDEMSphereLoopData<DeviceType> d;
+  d.x = atomKK->k_x.view<DeviceType>();
+  d.v = atomKK->k_v.view<DeviceType>();
+  d.omega = atomKK->k_omega.view<DeviceType>();
+  d.f = atomKK->k_f.view<DeviceType>();
+  d.torque = atomKK->k_torque.view<DeviceType>();
+  d.radius = atomKK->k_radius.view<DeviceType>();
+  d.rmass = atomKK->k_rmass.view<DeviceType>();
+  d.type = atomKK->k_type.view<DeviceType>();
+  d.mask = atomKK->k_mask.view<DeviceType>();
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  d.d_neighbors = k_list->d_neighbors;
+  d.d_ilist = k_list->d_ilist;
+  d.d_numneigh = k_list->d_numneigh;
+  d.d_offset = fix_history_kk->k_offset.template view<DeviceType>();
+  d.d_touch = fix_history_kk->k_firstflag.template view<DeviceType>();
+  d.d_history = fix_history_kk->k_firstvalue.template view<DeviceType>();
+  d.coeffs = d_coeffs;
+  if (eflag_atom) d.d_eatom = k_eatom.view<DeviceType>();
+  if (vflag_atom) d.d_vatom = k_vatom.view<DeviceType>();
+  if (!d_bad_pair.data()) d_bad_pair = Kokkos::View<int[3], DeviceType>("exadem/sphere/kk:bad_pair");
+  d.bad_pair = d_bad_pair;
+  d.stride = ntypes_alloc + 1;
+  d.nlocal = atom->nlocal;
+  d.newton_pair = force->newton_pair;
+  d.freeze_bit = freeze_group_bit;
+  d.nhist = nhistory;
+  d.eflag_global = eflag_global;
+  d.vflag_global = vflag_global;
+  d.eflag_atom = eflag_atom;
+  d.vflag_atom = vflag_atom;
+  d.eflag_either = eflag_either;
+  d.dt = dt;
+  d.reach = max_cohesion_distance;
+  d.update_history = !update->setupflag;
+
+  copymode = 1;
+  EV_FLOAT ev;
+  const bool tally = evflag;
+  if (neighflag == HALF) {
+    if (tally)
+      dispatch_law<DeviceType, HALF, 1>(this, with_cohesion, with_rolling, d, ev);
+    else
+      dispatch_law<DeviceType, HALF, 0>(this, with_cohesion, with_rolling, d, ev);
+  } else {
+    if (tally)
+      dispatch_law<DeviceType, HALFTHREAD, 1>(this, with_cohesion, with_rolling, d, ev);
+    else
+      dispatch_law<DeviceType, HALFTHREAD, 0>(this, with_cohesion, with_rolling, d, ev);
+  }
+  copymode = 0;
+  fix_history_kk->k_firstflag.template modify<DeviceType>();
+  fix_history_kk->k_firstvalue.template modify<DeviceType>();
+
+  // (three integers back from the device each step: the loop has just ended there)
+  auto h_bad = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_bad_pair);
+  if (h_bad(0) > 0)
+    error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label,
+               atom->tag[h_bad(1)], atom->tag[h_bad(2)]);
+
+  if (eflag_global) eng_vdwl += ev.evdwl;
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += ev.v[k];
+  if (eflag_atom) {
+    k_eatom.template modify<DeviceType>();
+    k_eatom.template sync<LMPHostType>();
+  }
+  if (vflag_atom) {
+    k_vatom.template modify<DeviceType>();
+    k_vatom.template sync<LMPHostType>();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The contact outputs read the neighbor list on the host, which the Kokkos
+   list does not keep: refused until they read the Kokkos views.
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+double PairExaDEMSphereKokkos<DeviceType>::single(int, int, int, int, double, double, double, double &)
+{
+  error->all(FLERR, "{}: compute pair/local is not available with the Kokkos style; run the"
+             " plain exadem/sphere for it", label);
+  return 0.0;
+}
+
+template <class DeviceType>
+int PairExaDEMSphereKokkos<DeviceType>::contacts(int, double **) const
+{
+  error->all(FLERR, "compute exadem/contacts: not available with {} yet; run the plain"
+             " exadem/sphere for the contact network", label);
+  return 0;
+}
+
+namespace LAMMPS_NS {
+template class PairExaDEMSphereKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class PairExaDEMSphereKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

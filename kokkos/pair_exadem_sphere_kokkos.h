@@ -1,0 +1,82 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: pair_style exadem/sphere/kk (/kk/device, /kk/host)
+
+   pair_style exadem/sphere on Kokkos: the same coefficients, the same per-pair
+   evaluation (exadem_sphere_pair.h) and the same history layout, with the
+   atoms, the neighbor list and the history (fix EXADEM/HISTORY/KK) in Kokkos
+   views. Only the force loop is overridden; settings, coefficients, restart
+   and checks are the plain style's.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(exadem/sphere/kk,PairExaDEMSphereKokkos<LMPDeviceType>);
+PairStyle(exadem/sphere/kk/device,PairExaDEMSphereKokkos<LMPDeviceType>);
+PairStyle(exadem/sphere/kk/host,PairExaDEMSphereKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_EXADEM_SPHERE_KOKKOS_H
+#define LMP_PAIR_EXADEM_SPHERE_KOKKOS_H
+
+#include "exadem_sphere_pair.h"
+#include "kokkos_type.h"
+#include "pair_exadem_sphere.h"
+
+namespace LAMMPS_NS {
+
+template <class DeviceType> class FixExaDEMContactHistoryKokkos;
+
+// What the force loop reads and writes: views and scalars only, so the loop
+// body copies cheaply to the device.
+template <class DeviceType> struct ExaDEMSphereLoopData {
+  typedef ArrayTypes<DeviceType> AT;
+  typename AT::t_x_array_randomread x;
+  typename AT::t_v_array_randomread v, omega;
+  typename AT::t_f_array f, torque;
+  typename AT::t_float_1d_randomread radius, rmass;
+  typename AT::t_int_1d_randomread type, mask;
+  typename AT::t_neighbors_2d d_neighbors;
+  typename AT::t_int_1d_randomread d_ilist, d_numneigh;
+  typename AT::t_int_1d d_offset, d_touch;    // neighbor jj of i: d_offset(i) + jj
+  typename AT::t_float_1d d_history;
+  Kokkos::View<ExaDEM::ContactParams *, DeviceType> coeffs;
+  typename AT::t_efloat_1d d_eatom;
+  typename AT::t_virial_array d_vatom;
+  Kokkos::View<int[3], DeviceType> bad_pair;    // count, i, j of coincident or NaN positions
+  int stride, nlocal, newton_pair, freeze_bit, nhist;
+  int eflag_global, vflag_global, eflag_atom, vflag_atom, eflag_either;
+  double dt, reach;
+  bool update_history;
+};
+
+template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphere {
+ public:
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+
+  PairExaDEMSphereKokkos(class LAMMPS *);
+  ~PairExaDEMSphereKokkos() override;
+  void compute(int, int) override;
+  void init_style() override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int contacts(int groupbit, double **rows) const override;
+
+  template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+  void run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev);
+
+ protected:
+  const char *history_style() const override;
+
+  int neighflag;
+  DAT::tdual_efloat_1d k_eatom;
+  DAT::tdual_virial_array k_vatom;
+  Kokkos::View<ExaDEM::ContactParams *, DeviceType> d_coeffs;
+  Kokkos::View<int[3], DeviceType> d_bad_pair;
+  FixExaDEMContactHistoryKokkos<DeviceType> *fix_history_kk;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,162 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: one neighbor pair of spheres, with its contact history.
+
+   The body of pair_style exadem/sphere's loop, shared by the plain style and
+   exadem/sphere/kk, so both update the same history and apply the same forces:
+   whether the pair interacts, the velocity-Verlet corrections of the onset and
+   end of a contact, the setup replay of the last step, and the law of
+   exadem_contact_law.h.
+
+   History of a contact (nhist values at hist): the tangential spring force on i
+   (3 values), the normal velocity of the last drift (the next step extrapolates
+   from it), and the dashpot force of the last step (or the settlement of a
+   contact that just ended), which the setup of a continued run replays; with
+   rolling resistance the rolling moment on i follows (3 values).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_SPHERE_PAIR_H
+#define LMP_EXADEM_SPHERE_PAIR_H
+
+#include "exadem_contact_law.h"
+
+// Inlined into each loop that calls it (it is most of the loop).
+#if defined(KOKKOS_FORCEINLINE_FUNCTION)
+#define EXADEM_PAIR_INLINE KOKKOS_FORCEINLINE_FUNCTION
+#else
+#define EXADEM_PAIR_INLINE inline __attribute__((always_inline))
+#endif
+
+namespace ExaDEM {
+
+constexpr int SPHERE_HISTORY = 5;            // values per contact
+constexpr int SPHERE_HISTORY_ROLLING = 8;    // with rolling resistance
+
+// What one pair applies: force on i (j gets its opposite), torques on i and j.
+struct SpherePairForce {
+  Vec3 force, torque_i, torque_j;
+  double evdwl;
+};
+
+enum SpherePairOutcome { PAIR_APART = 0, PAIR_FORCE = 1, PAIR_BAD_DISTANCE = -1 };
+
+// Pair i-j at del = x_i - x_j with radii radi, radj, relative velocity dv = v_i - v_j,
+// spins wi, wj. touch: the pair's flag (kept in contact or one step after it);
+// hist: its history. update_history is false for a setup evaluation, which
+// replays the last step from the history. Returns PAIR_FORCE with out filled,
+// PAIR_APART (nothing to apply) or PAIR_BAD_DISTANCE (coincident or NaN positions).
+template <bool COHESION, bool ROLLING>
+EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi, double radj, Vec3 dv,
+                              Vec3 wi, Vec3 wj, double meff, double dt, bool update_history,
+                              bool energy, int &touch, double *hist, SpherePairForce &out)
+{
+  const int nhist = ROLLING ? SPHERE_HISTORY_ROLLING : SPHERE_HISTORY;
+  const double rsq = dot(del, del);
+  const double radsum = radi + radj;
+  const double range = COHESION ? radsum - interaction_overlap(p) : radsum;
+  out.torque_i = out.torque_j = {0.0, 0.0, 0.0};
+  out.evdwl = 0.0;
+
+  // Positions one step back are x - v dt (the drift of the step), which tells
+  // whether a contact started or ended during that drift. A setup evaluation
+  // (the first of a run continued by 'run' or read_restart) replays the last
+  // step from the history instead: its velocities are not half a step back.
+  if (rsq >= range * range) {
+    if (!touch) return PAIR_APART;
+    double fc = hist[4];    // setup: the settlement the last step applied
+    if (update_history) {
+      const Vec3 del_prev = del - dt * dv;
+      const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+      const bool ended = dn_prev > 0.0;
+      fc = ended ? separation_force(p, dn_prev, radsum - std::sqrt(rsq),
+                                    dot(dv, (1.0 / std::sqrt(rsq)) * del), meff, dt)
+                 : 0.0;
+      // the flag stays up one step after a separation, for a setup to replay it
+      for (int m = 0; m < nhist; m++) hist[m] = 0.0;
+      hist[4] = fc;
+      touch = ended;
+    }
+    if (fc == 0.0) return PAIR_APART;
+    out.force = (fc / std::sqrt(rsq)) * del;
+    return PAIR_FORCE;
+  }
+
+  if (!(rsq > 0.0)) return PAIR_BAD_DISTANCE;    // also true for a NaN distance
+  const double r = std::sqrt(rsq);
+  const Vec3 n = (1.0 / r) * del;
+  const double dn = radsum - r;
+
+  if (COHESION && dn <= 0.0) {
+    // apart, within the cohesion distance: the attraction, and the settlement
+    // of an overlap that ended during the last drift
+    double fsettle = hist[4];
+    if (update_history) {
+      const Vec3 del_prev = del - dt * dv;
+      const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+      fsettle = dn_prev > 0.0 ? separation_force(p, dn_prev, dn, dot(dv, n), meff, dt) : 0.0;
+      for (int m = 0; m < nhist; m++) hist[m] = 0.0;
+      hist[4] = fsettle;
+      touch = 1;
+    }
+    if (energy) out.evdwl = elastic_energy(p, dn, {0.0, 0.0, 0.0});
+    out.force = (static_normal_force(p, dn) + fsettle) * n;
+    return PAIR_FORCE;
+  }
+
+  // One step back the overlap differs by at most |dv| dt: look only when it may
+  // have been open then.
+  double dn_prev = dn;
+  if (dn * dn < dot(dv, dv) * dt * dt) {
+    const Vec3 del_prev = del - dt * dv;
+    dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+  }
+
+  // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
+  const double arm_i = radi - 0.5 * dn;
+  const double arm_j = radj - 0.5 * dn;
+  const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
+
+  // a contact without history (overlapping from the start) has no last velocity
+  const double vn_half_last = touch ? hist[3] : dot(vrel, n);
+  ContactForce c =
+      contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, {hist[0], hist[1], hist[2]});
+  const bool replay = !update_history && touch;
+  if (update_history) {
+    hist[0] = c.ft.x;
+    hist[1] = c.ft.y;
+    hist[2] = c.ft.z;
+    hist[3] = c.vn_half;
+    hist[4] = c.fn - static_normal_force(p, dn);    // the dashpot's part
+  } else if (replay) {
+    // setup: the contact as the last step left it
+    c.fn = static_normal_force(p, dn) + hist[4];
+    c.ft = {hist[0], hist[1], hist[2]};
+    c.force = c.fn * n + c.ft;
+  }
+
+  Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
+  if (ROLLING && p.kr > 0.0) {
+    mroll = {hist[5], hist[6], hist[7]};
+    if (!replay) mroll = rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dt, mroll);
+    if (update_history) {
+      hist[5] = mroll.x;
+      hist[6] = mroll.y;
+      hist[7] = mroll.z;
+    }
+  }
+  if (update_history) touch = 1;
+
+  // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
+  const Vec3 nxft = cross(n, c.ft);
+  out.force = c.force;
+  out.torque_i = ROLLING ? mroll - arm_i * nxft : -arm_i * nxft;
+  out.torque_j = ROLLING ? -(arm_j * nxft + mroll) : -(arm_j * nxft);
+  if (energy) {
+    out.evdwl = elastic_energy(p, dn, c.ft);
+    if (ROLLING) out.evdwl += rolling_energy(p, mroll);
+  }
+  return PAIR_FORCE;
+}
+
+}    // namespace ExaDEM
+
+#endif
