@@ -353,8 +353,10 @@ int FixExaDEMContactHistoryKokkos<DeviceType>::pack_exchange(int i, double *buf)
   return FixExaDEMContactHistory::pack_exchange(i, buf);
 }
 
+// atom i's partners from buf (count, then tag and values of each); returns the
+// values read
 template <class DeviceType>
-int FixExaDEMContactHistoryKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+int FixExaDEMContactHistoryKokkos<DeviceType>::unpack_partners(int i, const double *buf)
 {
   const int n = static_cast<int>(buf[0]);
   if (n > capacity) grow_partners(atom->nmax, n + 4);
@@ -362,10 +364,10 @@ int FixExaDEMContactHistoryKokkos<DeviceType>::unpack_exchange(int nlocal, doubl
   k_partner.sync_host();
   k_valuepartner.sync_host();
   int m = 1;
-  npartner[nlocal] = n;
+  npartner[i] = n;
   for (int p = 0; p < n; p++) {
-    partner[nlocal][p] = static_cast<tagint>(buf[m++]);
-    memcpy(&valuepartner[nlocal][dnum * p], &buf[m], sizeof(double) * dnum);
+    partner[i][p] = static_cast<tagint>(buf[m++]);
+    memcpy(&valuepartner[i][dnum * p], &buf[m], sizeof(double) * dnum);
     m += dnum;
   }
   maxpartner = MAX(maxpartner, n);
@@ -373,6 +375,12 @@ int FixExaDEMContactHistoryKokkos<DeviceType>::unpack_exchange(int nlocal, doubl
   k_partner.modify_host();
   k_valuepartner.modify_host();
   return m;
+}
+
+template <class DeviceType>
+int FixExaDEMContactHistoryKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+{
+  return unpack_partners(nlocal, buf);
 }
 
 template <class DeviceType>
@@ -391,22 +399,8 @@ void FixExaDEMContactHistoryKokkos<DeviceType>::unpack_restart(int nlocal, int n
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  const int n = static_cast<int>(extra[nlocal][m++]);
-  if (n > capacity) grow_partners(atom->nmax, n + 4);
-  k_npartner.sync_host();
-  k_partner.sync_host();
-  k_valuepartner.sync_host();
-  npartner[nlocal] = n;
-  for (int p = 0; p < n; p++) {
-    partner[nlocal][p] = static_cast<tagint>(extra[nlocal][m++]);
-    memcpy(&valuepartner[nlocal][dnum * p], &extra[nlocal][m], sizeof(double) * dnum);
-    m += dnum;
-  }
-  maxpartner = MAX(maxpartner, n);
-  k_npartner.modify_host();
-  k_partner.modify_host();
-  k_valuepartner.modify_host();
+  m++;    // (the size of this fix's values)
+  unpack_partners(nlocal, &extra[nlocal][m]);
 }
 
 template <class DeviceType> double FixExaDEMContactHistoryKokkos<DeviceType>::memory_usage()

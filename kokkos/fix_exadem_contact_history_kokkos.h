@@ -59,6 +59,7 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
 
  private:
   void grow_partners(int nmax, int capacity);
+  int unpack_partners(int i, const double *buf);
   int max_partner_count(int n);
   int capacity;    // partners an atom's rows hold (grown on demand)
   int npairs_max;  // neighbor pairs the per-neighbor views hold
