@@ -134,14 +134,25 @@ pair_coeff 1 1 kn 1e4 kt 3e3 mu 0.5 damp 0.1
 fix 1 all nve/sphere
 run 1
 """
+    assert "pair exadem/sphere/kk: atoms 1 and 2 at the same or a NaN position" in \
+        kokkos_error(script, tmp_path)
+
+
+def kokkos_error(script, workdir):
+    """The error a script stops with under -sf kk, through the Python API in a fresh
+    process (Kokkos starts once per process; the API carries the message)."""
     probe = (
         "import sys\nfrom lammps import lammps\n"
         f"lmp = lammps(cmdargs={['-nocite', '-log', 'none', '-screen', 'none', *kokkos_args(2)]!r})\n"
         "try:\n    lmp.commands_string(sys.stdin.read())\nexcept Exception as err:\n    print(err)\n")
     res = subprocess.run([sys.executable, "-c", probe], input=script, capture_output=True, text=True,
-                         cwd=tmp_path, timeout=120)
-    assert "pair exadem/sphere/kk: atoms 1 and 2 at the same or a NaN position" in res.stdout, \
-        res.stdout + res.stderr
+                         cwd=workdir, timeout=120)
+    return res.stdout + res.stderr
+
+
+def test_contact_output_is_refused_with_a_clear_error(tmp_path):
+    script = scene("plain") + "compute c all exadem/contacts\ndump d all local 10 c.dump c_c[1]\nrun 10\n"
+    assert "exadem/contacts: not available with pair exadem/sphere/kk" in kokkos_error(script, tmp_path)
 
 
 WALL_SCENE = """
