@@ -4,6 +4,7 @@
 
 #include "pair_exadem_sphere_kokkos.h"
 
+#include "exadem_kokkos.h"
 #include "fix_exadem_contact_history_kokkos.h"
 
 #include "atom_kokkos.h"
@@ -176,7 +177,8 @@ struct ExaDEMSphereLoop {
 /* ---------------------------------------------------------------------- */
 
 template <class DeviceType>
-PairExaDEMSphereKokkos<DeviceType>::PairExaDEMSphereKokkos(LAMMPS *lmp) : PairExaDEMSphere(lmp)
+PairExaDEMSphereKokkos<DeviceType>::PairExaDEMSphereKokkos(LAMMPS *lmp) :
+    PairExaDEMSphere(require_kokkos(lmp, "pair exadem/sphere/kk"))
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;

@@ -5,6 +5,8 @@
 #include "fix_exadem_wall.h"
 
 #include "atom_vec_polyhedron.h"
+#include "exadem_wall_contact.h"
+#include "exadem_wall_surfaces.h"
 #include "fix_exadem_shapes.h"
 
 #include "atom.h"
@@ -21,13 +23,10 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using ExaDEM::Vec3;
 
-// values of one contact's history
-static constexpr int HIST_BASE = 6;       // spring (3), drift velocity, dashpot force, contact flag
-static constexpr int HIST_ROLLING = 9;    // and the rolling moment (3)
-
 FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), history(nullptr), nhist(HIST_BASE), nvalues(HIST_BASE), energy(0.0),
-    energy_all(0.0), reduced(0), avec(nullptr), shapes(nullptr)
+    Fix(lmp, narg, arg), history(nullptr), nhist(ExaDEM::WALL_HISTORY),
+    nvalues(ExaDEM::WALL_HISTORY), energy(0.0), reduced(0), avec(nullptr), energy_all(0.0),
+    registered(false), shapes(nullptr)
 {
   where = fmt::format("fix {} {}", id, style);
   if (!atom->style_match("polyhedron")) ExaDEM::require_sphere_atoms(lmp, where);
@@ -48,20 +47,22 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
 // After the subclass has read its arguments (an error before leaves nothing registered).
 void FixExaDEMWall::allocate_history()
 {
-  nhist = law.kr > 0.0 ? HIST_ROLLING : HIST_BASE;
+  nhist = law.kr > 0.0 ? ExaDEM::WALL_HISTORY_ROLLING : ExaDEM::WALL_HISTORY;
   nvalues = nsurfaces() * nhist;
   maxexchange = nvalues;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
+  registered = true;
   for (int i = 0; i < atom->nmax; i++) set_arrays(i);
 }
 
 FixExaDEMWall::~FixExaDEMWall()
 {
-  if (!history) return;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
+  if (registered) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
   memory->destroy(history);
 }
 
@@ -104,7 +105,7 @@ void FixExaDEMWall::report_collision_time()
                             "contacts are poorly resolved");
 }
 
-// a new width, each atom's leading values kept (vertex-major layout)
+// (the layout is vertex-major: a wider history keeps the values of the first vertices)
 void FixExaDEMWall::resize_history(int width)
 {
   double **grown = nullptr;
@@ -155,6 +156,14 @@ void FixExaDEMWall::min_setup(int vflag)
 void FixExaDEMWall::check_start_side()
 {
   move_to(update->ntimestep);
+  const tagint who = atom_behind();
+  tagint all = 0;
+  MPI_Allreduce(&who, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (all) error->all(FLERR, "{}: atom {} is behind the wall", where, all);
+}
+
+template <class Surface> tagint FixExaDEMWall::atom_behind(const Surface &wall) const
+{
   tagint who = 0;
   Vec3 n;
   std::vector<Vec3> balls;
@@ -163,11 +172,9 @@ void FixExaDEMWall::check_start_side()
     const double r = contact_balls(i, balls);
     for (const Vec3 &c : balls)
       for (int s = 0; s < nsurfaces(); s++)
-        if (!(overlap(c, r, update->ntimestep, s, n) <= r)) who = MAX(who, atom->tag[i]);
+        if (!(wall.overlap(c, r, s, false, n) <= r)) who = MAX(who, atom->tag[i]);
   }
-  tagint all = 0;
-  MPI_Allreduce(&who, &all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  if (all) error->all(FLERR, "{}: atom {} is behind the wall", where, all);
+  return who;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -178,31 +185,82 @@ void FixExaDEMWall::post_force(int vflag)
   energy = 0.0;
   for (double &w : wall_load) w = 0.0;
   reduced = 0;
-
+  move_to(update->ntimestep);
   // A setup evaluation (the first of a run continued by 'run' or read_restart)
   // replays the last step from the history: its velocities are not half a step back.
-  const bool update_history = !update->setupflag;
-  move_to(update->ntimestep);
-  const Vec3 ref = reference_point(update->ntimestep);
-  const int *mask = atom->mask;
+  evaluate_contacts(!update->setupflag);
+}
+
+void FixExaDEMWall::min_post_force(int vflag)
+{
+  post_force(vflag);
+}
+
+template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, bool update_history)
+{
+  const Vec3 ref = reference_point();
   const int nsurf = nsurfaces();
+  const int *mask = atom->mask;
   double **x = atom->x;
-  const double *radius = atom->radius;
   std::vector<Vec3> balls;
+  const double *radius = atom->radius;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (!avec) {    // a sphere: its own ball
+    if (!avec) {    // a sphere touches with its own ball
       const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-      for (int s = 0; s < nsurf; s++)
-        surface_contact(i, xi, radius[i], history[i] + s * nhist, s, update_history, ref);
+      for (int s = 0; s < nsurf; s++) {
+        Vec3 n;
+        const double dn = wall.overlap(xi, radius[i], s, false, n);
+        if (ExaDEM::wall_in_play(law, dn, history[i] + s * nhist))
+          contact_at(wall, i, 0, s, xi, radius[i], dn, n, update_history, ref);
+      }
       continue;
     }
+    // a polyhedron with the balls at its vertices
     const double r = contact_balls(i, balls);
     for (int b = 0; b < (int) balls.size(); b++)
-      for (int s = 0; s < nsurf; s++)
-        surface_contact(i, balls[b], r, history[i] + (b * nsurf + s) * nhist, s, update_history, ref);
+      for (int s = 0; s < nsurf; s++) {
+        Vec3 n;
+        const double dn = wall.overlap(balls[b], r, s, false, n);
+        if (ExaDEM::wall_in_play(law, dn, history[i] + (b * nsurf + s) * nhist))
+          contact_at(wall, i, b, s, balls[b], r, dn, n, update_history, ref);
+      }
   }
 }
+
+// The contact of atom i's ball b with surface s in play: out of line, so the loop
+// over the atoms (most of them apart from the wall) stays small.
+template <class Surface>
+__attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, int i, int b, int s,
+                                                         const Vec3 &ball, double r, double dn,
+                                                         const Vec3 &n, bool update_history,
+                                                         const Vec3 &ref)
+{
+  double *h = history[i] + (b * nsurfaces() + s) * nhist;
+  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+  const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
+  ExaDEM::WallContactForce out;
+  ExaDEM::wall_contact(law, wall, s, ball, r, dn, n, xi, vi, wi, atom->rmass[i], update->dt,
+                       update_history, nhist == ExaDEM::WALL_HISTORY_ROLLING, avec != nullptr, h,
+                       out);
+  double **f = atom->f, **torque = atom->torque;
+  f[i][0] += out.force.x;
+  f[i][1] += out.force.y;
+  f[i][2] += out.force.z;
+  torque[i][0] += out.torque.x;
+  torque[i][1] += out.torque.y;
+  torque[i][2] += out.torque.z;
+  energy += out.energy;
+  double vir[6];
+  ExaDEM::wall_load_and_virial(out, xi, ref, wall_load, vir);
+  if (evflag) v_tally(i, vir);
+}
+
+template void FixExaDEMWall::contact_loop(const ExaDEM::PlaneSurface &, bool);
+template void FixExaDEMWall::contact_loop(const ExaDEM::CylinderSurface &, bool);
+template tagint FixExaDEMWall::atom_behind(const ExaDEM::PlaneSurface &) const;
+template tagint FixExaDEMWall::atom_behind(const ExaDEM::CylinderSurface &) const;
 
 // The balls atom i touches walls with: a sphere itself, a polyhedron those at its
 // vertices (in space); returns their radius.
@@ -222,115 +280,6 @@ double FixExaDEMWall::contact_balls(int i, std::vector<Vec3> &balls) const
                               rot[1][0] * v.x + rot[1][1] * v.y + rot[1][2] * v.z,
                               rot[2][0] * v.x + rot[2][1] * v.y + rot[2][2] * v.z});
   return sh->radius;
-}
-
-/* ----------------------------------------------------------------------
-   atom i and surface s: the law, with infinite mass and radius on the wall's side
-------------------------------------------------------------------------- */
-
-void FixExaDEMWall::surface_contact(int i, const Vec3 &ball, double r, double *h, int s,
-                                    bool update_history, const Vec3 &ref)
-{
-  const bigint step = update->ntimestep;
-  Vec3 n;
-  const double dn = overlap(ball, r, step, s, n);
-  const bool in_reach = dn > ExaDEM::interaction_overlap(law);
-  if (!in_reach && h[5] == 0.0) return;    // (most atoms, most steps)
-
-  const double dt = update->dt;
-  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
-  const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
-  // the ball's center moves with the body (a sphere's is its center)
-  Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
-  if (avec) vi = vi + cross(wi, ball - xi);
-
-  const double m = atom->rmass[i];    // the wall has infinite mass
-  const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
-  const Vec3 contact = ball - arm * n;
-  const Vec3 dv = vi - surface_velocity(contact, step);
-
-  Vec3 force, tq = {0.0, 0.0, 0.0};
-  Vec3 couple = {0.0, 0.0, 0.0};    // the rolling moment on the atom
-  if (dn <= 0.0) {
-    // apart: the cohesive attraction if within reach, and the settlement of an
-    // overlap that ended during the last drift
-    double fc = h[4];    // setup: the settlement the last step applied
-    if (update_history) {
-      // one step back: the sphere at x - v dt, the wall as it was
-      Vec3 n_prev;
-      const double dn_prev = overlap(ball - dt * vi, r, step - 1, s, n_prev);
-      const bool ended = dn_prev > 0.0;
-      fc = ended ? ExaDEM::separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
-      for (int k = 0; k < nhist; k++) h[k] = 0.0;
-      h[4] = fc;
-      // kept one step after a separation, for a continued run's setup to replay it
-      h[5] = (ended || in_reach) ? 1.0 : 0.0;
-    }
-    force = (ExaDEM::static_normal_force(law, dn) + fc) * n;
-    if (in_reach) energy += ExaDEM::elastic_energy(law, dn, {0.0, 0.0, 0.0});
-  } else {
-    double dn_prev = dn;
-    if (dn * dn < dot(dv, dv) * dt * dt) {
-      Vec3 n_prev;
-      dn_prev = overlap(ball - dt * vi, r, step - 1, s, n_prev);
-    }
-    const Vec3 vrel = dv - arm * cross(wi, n);
-    const bool touched = h[5] != 0.0;
-    // a contact without history (overlapping from the start) has no last velocity
-    const double vn_half_last = touched ? h[3] : dot(vrel, n);
-    ExaDEM::ContactForce c =
-        ExaDEM::contact_force(law, n, dn, dn_prev, vrel, vn_half_last, m, dt, {h[0], h[1], h[2]});
-    const bool replay = !update_history && touched;
-    if (update_history) {
-      h[0] = c.ft.x;
-      h[1] = c.ft.y;
-      h[2] = c.ft.z;
-      h[3] = c.vn_half;
-      h[4] = c.fn - ExaDEM::static_normal_force(law, dn);    // the dashpot's part
-      h[5] = 1.0;
-    } else if (replay) {
-      c.fn = ExaDEM::static_normal_force(law, dn) + h[4];    // setup: as the last step left it
-      c.ft = {h[0], h[1], h[2]};
-      c.force = c.fn * n + c.ft;
-    }
-    force = c.force;
-    tq = cross(contact - xi, c.ft);    // (fn n passes through a sphere's center)
-    if (avec) tq = cross(contact - xi, c.force);
-    energy += ExaDEM::elastic_energy(law, dn, c.ft);
-    if (nhist == HIST_ROLLING) {
-      couple = {h[6], h[7], h[8]};
-      if (!replay) couple = ExaDEM::rolling_moment(law, n, wi - wall_omega(), c.fn, r, dt, couple);
-      if (update_history) {
-        h[6] = couple.x;
-        h[7] = couple.y;
-        h[8] = couple.z;
-      }
-      tq = tq + couple;
-      energy += ExaDEM::rolling_energy(law, couple);
-    }
-  }
-
-  double **f = atom->f, **torque = atom->torque;
-  f[i][0] += force.x;
-  f[i][1] += force.y;
-  f[i][2] += force.z;
-  torque[i][0] += tq.x;
-  torque[i][1] += tq.y;
-  torque[i][2] += tq.z;
-  if (dn <= 0.0 && avec) tq = cross(contact - xi, force);
-  const Vec3 wt = cross(contact - ref, -force) - couple;    // on the wall
-  wall_load[0] -= force.x;
-  wall_load[1] -= force.y;
-  wall_load[2] -= force.z;
-  wall_load[3] += wt.x;
-  wall_load[4] += wt.y;
-  wall_load[5] += wt.z;
-  if (evflag) {
-    const Vec3 del = xi - contact;
-    double vir[6] = {force.x * del.x, force.y * del.y, force.z * del.z,
-                     force.x * del.y, force.x * del.z, force.y * del.z};
-    v_tally(i, vir);
-  }
 }
 
 /* ---------------------------------------------------------------------- */

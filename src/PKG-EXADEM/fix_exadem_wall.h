@@ -30,6 +30,7 @@ class FixExaDEMWall : public Fix {
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;
+  void min_post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
 
@@ -50,19 +51,20 @@ class FixExaDEMWall : public Fix {
 
   // Number of surfaces of the wall, each a contact of its own.
   virtual int nsurfaces() const { return 1; }
-  // Overlap of a sphere (center x, radius r) with surface s of the wall at timestep
-  // step, and the unit normal from the wall towards the sphere. <= 0 when apart.
-  virtual double overlap(const ExaDEM::Vec3 &x, double r, bigint step, int s,
-                         ExaDEM::Vec3 &normal) const = 0;
-  // Velocity of the wall's material at point q.
-  virtual ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &q, bigint step) const = 0;
-  // Angular velocity of the wall (the rolling resistance acts on the relative one).
-  virtual ExaDEM::Vec3 wall_omega() const { return {0.0, 0.0, 0.0}; }
   // Point the torque on the wall is taken about.
-  virtual ExaDEM::Vec3 reference_point(bigint step) const = 0;
-  // A moving wall brings itself to timestep step (called before each evaluation:
-  // overlap() is then asked about step and step - 1).
+  virtual ExaDEM::Vec3 reference_point() const = 0;
+  // A moving wall brings itself to timestep step (called before each evaluation,
+  // which then asks the wall as it stands now and one step back).
   virtual void move_to(bigint) {}
+  // The subclass hands its surface (exadem_wall_surfaces.h) to the loops below:
+  // contacts of the group's atoms (post_force), the tag of an atom behind it (or 0).
+  virtual void evaluate_contacts(bool update_history) = 0;
+  virtual tagint atom_behind() const = 0;
+  template <class Surface> void contact_loop(const Surface &wall, bool update_history);
+  template <class Surface> tagint atom_behind(const Surface &wall) const;
+  template <class Surface>
+  void contact_at(const Surface &wall, int i, int b, int s, const ExaDEM::Vec3 &ball, double r,
+                  double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref);
 
   // For the subclass's argument loop: a contact-law keyword at arg[iarg] is parsed
   // and its word count returned (0 if it is none); finish_law() after the loop and
@@ -71,27 +73,25 @@ class FixExaDEMWall : public Fix {
   void finish_law();
   ExaDEM::Vec3 parse_vec3(int narg, char **arg, int iarg);
 
- private:
-  ExaDEM::ContactSpec spec;
-  // per atom and surface: spring (3), drift velocity, dashpot force, contact flag,
-  // and with rolling resistance the rolling moment (3)
+  // per atom and surface (and polyhedron vertex): the history of exadem_wall_contact.h
   double **history;
   int nhist;      // values per contact
-  int nvalues;    // per atom: nsurfaces() nhist
+  int nvalues;    // per atom
   double energy, wall_load[6];
-  double energy_all, wall_load_all[6];
   int reduced;
-
   class AtomVecPolyhedron *avec;      // polyhedra: contacts at the vertex balls
+  virtual void resize_history(int width);    // (each atom's leading values kept)
+
+ private:
+  ExaDEM::ContactSpec spec;
+  double energy_all, wall_load_all[6];
+  bool registered;    // with the atom's callbacks
   class FixExaDEMShapes *shapes;
 
   void check_start_side();
   void allocate_history();
-  void resize_history(int width);
   void report_collision_time();
   double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
-  void surface_contact(int i, const ExaDEM::Vec3 &ball, double r, double *h, int s,
-                       bool update_history, const ExaDEM::Vec3 &ref);
 };
 
 }    // namespace LAMMPS_NS

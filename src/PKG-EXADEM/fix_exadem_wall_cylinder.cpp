@@ -84,11 +84,6 @@ FixExaDEMWallCylinder::FixExaDEMWallCylinder(LAMMPS *lmp, int narg, char **arg) 
   finish_law();
 }
 
-Vec3 FixExaDEMWallCylinder::reference_point(bigint) const
-{
-  return center;
-}
-
 void FixExaDEMWallCylinder::init()
 {
   FixExaDEMWall::init();
@@ -110,43 +105,7 @@ void FixExaDEMWallCylinder::move_to(bigint)
   if (omega_ivar >= 0) omega = input->variable->compute_equal(omega_ivar);
 }
 
-// Surface 0, the mantle. Inside: the sphere reaches out to distance rho + r from
-// the axis; outside, in to rho - r. Surfaces 1 and 2, the caps: planes across the
-// axis at cap_lo and cap_hi, facing into the drum (spheres inside the drum are
-// within the caps' disks).
-double FixExaDEMWallCylinder::overlap(const Vec3 &x, double r, bigint, int s, Vec3 &n) const
+ExaDEM::CylinderSurface FixExaDEMWallCylinder::surface() const
 {
-  const Vec3 d = x - center;
-  const double along = dot(d, axis);
-  if (s == 1) {
-    n = axis;
-    return r - (along - cap_lo);
-  }
-  if (s == 2) {
-    n = -axis;
-    return r - (cap_hi - along);
-  }
-  const Vec3 perp = d - along * axis;
-  const double rho = std::sqrt(dot(perp, perp));
-  if (!(rho > 0.0)) {    // on the axis: no defined normal
-    n = {0.0, 0.0, 0.0};
-    return inside ? r - radius : INFINITY;
-  }
-  const Vec3 out = (1.0 / rho) * perp;
-  if (inside) {
-    n = -out;
-    return rho + r - radius;
-  }
-  n = out;
-  return radius + r - rho;
-}
-
-Vec3 FixExaDEMWallCylinder::wall_omega() const
-{
-  return omega * axis;
-}
-
-Vec3 FixExaDEMWallCylinder::surface_velocity(const Vec3 &q, bigint) const
-{
-  return cross(omega * axis, q - center);
+  return {axis, center, radius, omega, inside, cap_lo, cap_hi};
 }

@@ -16,6 +16,7 @@ FixStyle(exadem/wall/cylinder,FixExaDEMWallCylinder);
 #ifndef LMP_FIX_EXADEM_WALL_CYLINDER_H
 #define LMP_FIX_EXADEM_WALL_CYLINDER_H
 
+#include "exadem_wall_surfaces.h"
 #include "fix_exadem_wall.h"
 
 #include <string>
@@ -29,11 +30,11 @@ class FixExaDEMWallCylinder : public FixExaDEMWall {
 
  protected:
   int nsurfaces() const override { return has_caps ? 3 : 1; }
-  double overlap(const ExaDEM::Vec3 &, double, bigint, int, ExaDEM::Vec3 &) const override;
-  ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
-  ExaDEM::Vec3 wall_omega() const override;
-  ExaDEM::Vec3 reference_point(bigint) const override;
+  ExaDEM::CylinderSurface surface() const;
+  ExaDEM::Vec3 reference_point() const override { return center; }
   void move_to(bigint) override;
+  void evaluate_contacts(bool update_history) override { contact_loop(surface(), update_history); }
+  tagint atom_behind() const override { return FixExaDEMWall::atom_behind(surface()); }
 
  private:
   ExaDEM::Vec3 axis, center;    // unit axis through center

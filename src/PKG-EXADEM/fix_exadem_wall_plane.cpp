@@ -106,20 +106,9 @@ void FixExaDEMWallPlane::move_to(bigint step)
   next_velocity = v_end;
 }
 
-Vec3 FixExaDEMWallPlane::reference_point(bigint step) const
+ExaDEM::PlaneSurface FixExaDEMWallPlane::surface() const
 {
-  return point + ((double) (step - point_step) * update->dt) * velocity;
-}
-
-double FixExaDEMWallPlane::overlap(const Vec3 &x, double r, bigint step, int, Vec3 &n) const
-{
-  n = normal;
-  return r - dot(x - reference_point(step), normal);
-}
-
-Vec3 FixExaDEMWallPlane::surface_velocity(const Vec3 &, bigint) const
-{
-  return velocity;
+  return {point, normal, velocity, update->dt};
 }
 
 /* ----------------------------------------------------------------------

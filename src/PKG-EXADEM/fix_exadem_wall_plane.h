@@ -15,6 +15,7 @@ FixStyle(exadem/wall/plane,FixExaDEMWallPlane);
 #ifndef LMP_FIX_EXADEM_WALL_PLANE_H
 #define LMP_FIX_EXADEM_WALL_PLANE_H
 
+#include "exadem_wall_surfaces.h"
 #include "fix_exadem_wall.h"
 
 namespace LAMMPS_NS {
@@ -27,10 +28,12 @@ class FixExaDEMWallPlane : public FixExaDEMWall {
   void restart(char *) override;
 
  protected:
-  double overlap(const ExaDEM::Vec3 &, double, bigint, int, ExaDEM::Vec3 &) const override;
-  ExaDEM::Vec3 surface_velocity(const ExaDEM::Vec3 &, bigint) const override;
-  ExaDEM::Vec3 reference_point(bigint) const override;
+  // the plane as it stands now (after move_to)
+  ExaDEM::PlaneSurface surface() const;
+  ExaDEM::Vec3 reference_point() const override { return point; }
   void move_to(bigint) override;
+  void evaluate_contacts(bool update_history) override { contact_loop(surface(), update_history); }
+  tagint atom_behind() const override { return FixExaDEMWall::atom_behind(surface()); }
 
  private:
   ExaDEM::Vec3 point, normal;    // the plane passes point at timestep point_step

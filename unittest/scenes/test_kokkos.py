@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import max_diff, read_dump, run_lmp
+from conftest import error_of, max_diff, read_dump, run_lmp
 from test_invariance import CONTINUED, DUMP, PAIRS, RUN, scene
 
 # 'newton' comes from the input (the package default would be on)
@@ -155,35 +155,14 @@ def test_contact_output_is_refused_with_a_clear_error(tmp_path):
     assert "exadem/contacts: not available with pair exadem/sphere/kk" in kokkos_error(script, tmp_path)
 
 
-WALL_SCENE = """
-units lj
-atom_style sphere
-comm_modify vel yes
-boundary p p f
-region box block 0 10 0 10 0 10
-create_box 1 box
-lattice sc 0.8
-region fill cylinder z 5 5 4.2 1 6
-create_atoms 1 region fill
-set type 1 diameter 1.0 density 1.0
-velocity all create 1.0 4928
-pair_style exadem/sphere
-pair_coeff 1 1 kn 1e4 kt 3e3 mu 0.5 damp 0.2 rolling 100 0.1
-fix g all gravity 1.0 vector 0 0 -1
-fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 kn 1e4 kt 3e3 mu 0.5 damp 0.2
-fix 1 all nve/sphere
-timestep 1e-3
-dump d all custom 1000 final.dump id xu yu zu vx vy vz omegax omegay omegaz
-dump_modify d sort id format float %.16e
-run 1000
-"""
-
-
-def test_plain_wall_under_kokkos_matches_plain(tmp_path):
-    """A bed settling on exadem/wall/plane (no /kk variant yet: the plain wall runs on the
-    host copy of the Kokkos atoms) with exadem/sphere/kk, fix gravity/kk, nve/sphere/kk."""
-    reference, _ = final_state(tmp_path / "plain", WALL_SCENE)
-    state, log = final_state(tmp_path / "kk", WALL_SCENE, extra=kokkos_args(1))
-    assert "pair exadem/sphere/kk:" in log
-    assert reference["zu"].min() < 1.0    # the bed reached the wall
-    assert max_diff(reference, state) < 1e-8
+@pytest.mark.parametrize("command,name", [
+    ("pair_style exadem/sphere/kk", "pair exadem/sphere/kk"),
+    ("fix w all exadem/wall/plane/kk point 0 0 0 normal 0 0 1 kn 1e4 kt 3e3 mu 0.5 damp 0.1",
+     "fix w exadem/wall/plane/kk"),
+    ("fix w all exadem/wall/cylinder/kk axis z center 2 2 0 radius 2 kn 1e4 kt 3e3 mu 0.5 damp 0.1",
+     "fix w exadem/wall/cylinder/kk")])
+def test_kokkos_style_without_kokkos_is_an_error(command, name):
+    """In a LAMMPS started without -k on (this process's)."""
+    msg = error_of("units lj\natom_style sphere\nregion box block 0 4 0 4 0 4\ncreate_box 1 box\n"
+                   + command + "\n")
+    assert f"{name} needs the KOKKOS package enabled" in msg

@@ -1,0 +1,276 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: common part of the exadem wall fixes on Kokkos
+------------------------------------------------------------------------- */
+
+#include "fix_exadem_wall_kokkos.h"
+
+#include "exadem_kokkos.h"
+#include "exadem_wall_contact.h"
+#include "fix_exadem_wall_cylinder.h"
+#include "fix_exadem_wall_plane.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "error.h"
+#include "memory_kokkos.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using ExaDEM::Vec3;
+
+/* ----------------------------------------------------------------------
+   The contact loop: one atom per work item, each against every surface. Only
+   the atom's own work item writes its force, torque and history.
+------------------------------------------------------------------------- */
+
+template <class DeviceType, class Surface, bool ROLLING, bool VATOM> struct ExaDEMWallLoop {
+  typedef DeviceType device_type;
+  typedef ExaDEMWallSums value_type;
+  typedef ArrayTypes<DeviceType> AT;
+  typename AT::t_x_array_randomread x;
+  typename AT::t_v_array_randomread v, omega;
+  typename AT::t_f_array f, torque;
+  typename AT::t_float_1d_randomread radius, rmass;
+  typename AT::t_int_1d_randomread mask;
+  typename AT::t_float_2d history;
+  typename AT::t_virial_array vatom;
+  Surface wall;
+  Vec3 ref;
+  ExaDEM::ContactParams law;
+  double dt;
+  int groupbit, nsurf, nhist;
+  bool update_history;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, ExaDEMWallSums &sum) const
+  {
+    if (!(mask(i) & groupbit)) return;
+    const Vec3 xi = {x(i, 0), x(i, 1), x(i, 2)};
+    for (int s = 0; s < nsurf; s++) {
+      double *h = &history(i, s * nhist);
+      Vec3 n;
+      const double dn = wall.overlap(xi, radius(i), s, false, n);
+      if (!ExaDEM::wall_in_play(law, dn, h)) continue;
+      const Vec3 vi = {v(i, 0), v(i, 1), v(i, 2)};
+      const Vec3 wi = {omega(i, 0), omega(i, 1), omega(i, 2)};
+      ExaDEM::WallContactForce out;
+      ExaDEM::wall_contact(law, wall, s, xi, radius(i), dn, n, xi, vi, wi, rmass(i), dt,
+                           update_history, ROLLING, false, h, out);
+      f(i, 0) += out.force.x;
+      f(i, 1) += out.force.y;
+      f(i, 2) += out.force.z;
+      torque(i, 0) += out.torque.x;
+      torque(i, 1) += out.torque.y;
+      torque(i, 2) += out.torque.z;
+      sum.energy += out.energy;
+      double vir[6];
+      ExaDEM::wall_load_and_virial(out, xi, ref, sum.load, vir);
+      for (int k = 0; k < 6; k++) {
+        sum.virial[k] += vir[k];
+        if (VATOM) vatom(i, k) += vir[k];
+      }
+    }
+  }
+};
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType, class PlainWall>
+FixExaDEMWallKokkos<DeviceType, PlainWall>::FixExaDEMWallKokkos(LAMMPS *lmp, int narg, char **arg) :
+    PlainWall(require_kokkos(lmp, fmt::format("fix {} {}", arg[0], arg[2])), narg, arg)
+{
+  // messages name this style (a suffix, -sf kk, gives it only after construction)
+  if (!utils::strmatch(this->style, "/kk"))
+    this->where += std::is_same<DeviceType, LMPHostType>::value &&
+            !std::is_same<DeviceType, LMPDeviceType>::value
+        ? "/kk/host"
+        : "/kk";
+  this->kokkosable = 1;
+  this->atomKK = (AtomKokkos *) this->atom;
+  this->execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  this->datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | MASK_MASK |
+      RMASS_MASK | RADIUS_MASK;
+  this->datamask_modify = F_MASK | TORQUE_MASK;
+
+  // the history becomes a Kokkos view (the plain fix's host rows alias its host side)
+  this->memory->destroy(this->history);
+  this->history = nullptr;
+  grow_arrays(this->atom->nmax);
+  for (int i = 0; i < this->atom->nmax; i++) set_arrays(i);
+}
+
+template <class DeviceType, class PlainWall>
+FixExaDEMWallKokkos<DeviceType, PlainWall>::~FixExaDEMWallKokkos()
+{
+  if (this->copymode) return;
+  this->memoryKK->destroy_kokkos(k_history, this->history);
+  this->history = nullptr;
+}
+
+// Restart files name the plain style, so plain and /kk runs read each other's: the
+// name is set after the suffix is given and before the restart data are matched.
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_constructor()
+{
+  std::string plain = this->style;
+  plain = plain.substr(0, plain.find("/kk"));
+  delete[] this->style;
+  this->style = utils::strdup(plain);
+}
+
+// the plain fix's set-up work reads host data: the masses for the collision
+// time, the positions for the side each atom starts on
+template <class DeviceType, class PlainWall> void FixExaDEMWallKokkos<DeviceType, PlainWall>::init()
+{
+  this->atomKK->sync(Host, MASK_MASK | RMASS_MASK);
+  PlainWall::init();
+  if (this->avec)
+    this->error->all(FLERR, "{} is for spheres (atom_style sphere/kk); polyhedra use the plain"
+                     " style", this->where);
+}
+
+template <class DeviceType, class PlainWall> void FixExaDEMWallKokkos<DeviceType, PlainWall>::setup(int vflag)
+{
+  this->atomKK->sync(Host, X_MASK | MASK_MASK | RADIUS_MASK | TAG_MASK);
+  PlainWall::setup(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_force(int vflag)
+{
+  this->v_init(vflag);
+  this->reduced = 0;
+  this->move_to(this->update->ntimestep);
+
+  AtomKokkos *atomKK = this->atomKK;
+  atomKK->sync(this->execution_space, this->datamask_read);
+  atomKK->modified(this->execution_space, this->datamask_modify);
+  k_history.template sync<DeviceType>();
+  k_history.template modify<DeviceType>();
+
+  typedef decltype(this->surface()) Surface;
+  const int nlocal = this->atom->nlocal;
+  const bool vatom_asked = this->vflag_atom;
+  if (vatom_asked) d_vatom = typename ArrayTypes<DeviceType>::t_virial_array("exadem/wall:vatom", nlocal);
+
+  // one loop type per choice of rolling resistance and per-atom virial
+  auto run = [&](auto rolling, auto vatom) {
+    ExaDEMWallLoop<DeviceType, Surface, decltype(rolling)::value, decltype(vatom)::value> loop;
+    loop.x = atomKK->k_x.template view<DeviceType>();
+    loop.v = atomKK->k_v.template view<DeviceType>();
+    loop.omega = atomKK->k_omega.template view<DeviceType>();
+    loop.f = atomKK->k_f.template view<DeviceType>();
+    loop.torque = atomKK->k_torque.template view<DeviceType>();
+    loop.radius = atomKK->k_radius.template view<DeviceType>();
+    loop.rmass = atomKK->k_rmass.template view<DeviceType>();
+    loop.mask = atomKK->k_mask.template view<DeviceType>();
+    loop.history = k_history.template view<DeviceType>();
+    loop.vatom = d_vatom;
+    loop.wall = this->surface();
+    loop.ref = this->reference_point();
+    loop.law = this->law;
+    loop.dt = this->update->dt;
+    loop.groupbit = this->groupbit;
+    loop.nsurf = this->nsurfaces();
+    loop.nhist = this->nhist;
+    loop.update_history = !this->update->setupflag;
+    ExaDEMWallSums sums;
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, nlocal), loop, sums);
+    return sums;
+  };
+  using yes = std::true_type;
+  using no = std::false_type;
+  const bool rolling = this->nhist == ExaDEM::WALL_HISTORY_ROLLING;
+  ExaDEMWallSums sums;
+  if (rolling)
+    sums = vatom_asked ? run(yes(), yes()) : run(yes(), no());
+  else
+    sums = vatom_asked ? run(no(), yes()) : run(no(), no());
+
+  this->energy = sums.energy;
+  for (int k = 0; k < 6; k++) this->wall_load[k] = sums.load[k];
+  if (this->vflag_global)
+    for (int k = 0; k < 6; k++) this->virial[k] += sums.virial[k];
+  if (vatom_asked) {    // (only on the steps a per-atom virial is asked for)
+    auto h_vatom = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_vatom);
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) this->vatom[i][k] += h_vatom(i, k);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per-atom history on the host: sorting, migration, restart files
+------------------------------------------------------------------------- */
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::grow_arrays(int nmax)
+{
+  k_history.sync_host();
+  this->memoryKK->grow_kokkos(k_history, this->history, nmax, this->nvalues, "exadem/wall:history");
+  k_history.modify_host();
+}
+
+// only a polyhedron's vertices widen the history, and polyhedra are refused
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::resize_history(int width)
+{
+  this->error->one(FLERR, "{}: {} history values per atom are those of polyhedra (this style has"
+                   " {}); polyhedra use the plain style", this->where, width, this->nvalues);
+}
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int delflag)
+{
+  k_history.sync_host();
+  PlainWall::copy_arrays(i, j, delflag);
+  k_history.modify_host();
+}
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_arrays(int i)
+{
+  k_history.sync_host();
+  PlainWall::set_arrays(i);
+  k_history.modify_host();
+}
+
+template <class DeviceType, class PlainWall>
+int FixExaDEMWallKokkos<DeviceType, PlainWall>::pack_exchange(int i, double *buf)
+{
+  k_history.sync_host();
+  return PlainWall::pack_exchange(i, buf);
+}
+
+template <class DeviceType, class PlainWall>
+int FixExaDEMWallKokkos<DeviceType, PlainWall>::unpack_exchange(int nlocal, double *buf)
+{
+  k_history.sync_host();
+  const int n = PlainWall::unpack_exchange(nlocal, buf);
+  k_history.modify_host();
+  return n;
+}
+
+template <class DeviceType, class PlainWall>
+int FixExaDEMWallKokkos<DeviceType, PlainWall>::pack_restart(int i, double *buf)
+{
+  k_history.sync_host();
+  return PlainWall::pack_restart(i, buf);
+}
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::unpack_restart(int nlocal, int nth)
+{
+  k_history.sync_host();
+  PlainWall::unpack_restart(nlocal, nth);
+  k_history.modify_host();
+}
+
+namespace LAMMPS_NS {
+template class FixExaDEMWallKokkos<LMPDeviceType, FixExaDEMWallPlane>;
+template class FixExaDEMWallKokkos<LMPDeviceType, FixExaDEMWallCylinder>;
+#ifdef LMP_KOKKOS_GPU
+template class FixExaDEMWallKokkos<LMPHostType, FixExaDEMWallPlane>;
+template class FixExaDEMWallKokkos<LMPHostType, FixExaDEMWallCylinder>;
+#endif
+}    // namespace LAMMPS_NS

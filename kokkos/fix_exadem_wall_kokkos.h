@@ -1,0 +1,72 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: common part of the exadem wall fixes on Kokkos (not a style)
+
+   FixExaDEMWallKokkos<DeviceType, PlainWall> is the plain wall fix PlainWall
+   (its arguments, geometry, motion, restart data and reports) with the contact
+   loop run where the atoms live: the per-atom history is a Kokkos view whose
+   host side the plain fix's migration and restart code uses, the wall's
+   surface (exadem_wall_surfaces.h) is handed to the device by value each step,
+   and the contact itself is exadem_wall_contact.h's, as in the plain fix.
+   Energy, wall load and virial come back in one reduction.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIX_EXADEM_WALL_KOKKOS_H
+#define LMP_FIX_EXADEM_WALL_KOKKOS_H
+
+#include "kokkos_type.h"
+
+namespace LAMMPS_NS {
+
+// What one step of the loop sums over the atoms.
+struct ExaDEMWallSums {
+  double energy, load[6], virial[6];
+  KOKKOS_INLINE_FUNCTION ExaDEMWallSums() : energy(0.0)
+  {
+    for (int k = 0; k < 6; k++) load[k] = virial[k] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const ExaDEMWallSums &o)
+  {
+    energy += o.energy;
+    for (int k = 0; k < 6; k++) {
+      load[k] += o.load[k];
+      virial[k] += o.virial[k];
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile ExaDEMWallSums &o) volatile
+  {
+    energy += o.energy;
+    for (int k = 0; k < 6; k++) {
+      load[k] += o.load[k];
+      virial[k] += o.virial[k];
+    }
+  }
+};
+
+template <class DeviceType, class PlainWall> class FixExaDEMWallKokkos : public PlainWall {
+ public:
+  FixExaDEMWallKokkos(class LAMMPS *, int, char **);
+  ~FixExaDEMWallKokkos() override;
+  void post_constructor() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+
+ protected:
+  void resize_history(int) override;
+
+ private:
+  DAT::tdual_float_2d k_history;
+  typename ArrayTypes<DeviceType>::t_virial_array d_vatom;    // when per-atom virial is asked
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,33 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: fix exadem/wall/plane/kk (/kk/device, /kk/host)
+
+   fix exadem/wall/plane with its contact loop on Kokkos
+   (fix_exadem_wall_kokkos.h): the same arguments, physics and restart data.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(exadem/wall/plane/kk,FixExaDEMWallPlaneKokkos<LMPDeviceType>);
+FixStyle(exadem/wall/plane/kk/device,FixExaDEMWallPlaneKokkos<LMPDeviceType>);
+FixStyle(exadem/wall/plane/kk/host,FixExaDEMWallPlaneKokkos<LMPHostType>);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_EXADEM_WALL_PLANE_KOKKOS_H
+#define LMP_FIX_EXADEM_WALL_PLANE_KOKKOS_H
+
+#include "fix_exadem_wall_plane.h"
+#include "fix_exadem_wall_kokkos.h"
+
+namespace LAMMPS_NS {
+
+template <class DeviceType>
+class FixExaDEMWallPlaneKokkos : public FixExaDEMWallKokkos<DeviceType, FixExaDEMWallPlane> {
+ public:
+  using FixExaDEMWallKokkos<DeviceType, FixExaDEMWallPlane>::FixExaDEMWallKokkos;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

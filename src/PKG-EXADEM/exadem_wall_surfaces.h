@@ -1,0 +1,78 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: the geometry of the wall fixes, as small value types
+
+   Each describes a wall as it stands at the present step, and answers three
+   questions for the contact of exadem_wall_contact.h: the overlap of a ball
+   with surface s and the unit normal from the wall towards it (now, or one
+   step back for the velocity-Verlet corrections), the velocity of the wall's
+   material at a point, and the wall's angular velocity. The plain fixes and
+   their Kokkos variants ask the same objects, on the host or a device.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_WALL_SURFACES_H
+#define LMP_EXADEM_WALL_SURFACES_H
+
+#include "exadem_contact_law.h"
+
+#include <cmath>
+
+namespace ExaDEM {
+
+// An infinite plane through point with unit normal (towards the particles),
+// translating with velocity; one step back it stood at point - dt velocity.
+struct PlaneSurface {
+  Vec3 point, normal, velocity;
+  double dt;
+
+  EXADEM_INLINE double overlap(Vec3 x, double r, int, bool previous, Vec3 &n) const
+  {
+    const Vec3 at = previous ? point - dt * velocity : point;
+    n = normal;
+    return r - dot(x - at, normal);
+  }
+  EXADEM_INLINE Vec3 velocity_at(Vec3) const { return velocity; }
+  EXADEM_INLINE Vec3 omega() const { return {0.0, 0.0, 0.0}; }
+};
+
+// A circular cylinder of radius about the unit axis through center, spinning
+// at omega (right-handed) about it; particles inside (a drum) or outside (a
+// post). Surface 0 is the mantle; with caps, surfaces 1 and 2 are the flat end
+// plates across the axis at cap_lo and cap_hi from center, facing into the
+// drum (particles inside the drum are within their disks). The surfaces are
+// axisymmetric: one step back they stood where they stand now.
+struct CylinderSurface {
+  Vec3 axis, center;
+  double radius, spin;
+  bool inside;
+  double cap_lo, cap_hi;
+
+  EXADEM_INLINE double overlap(Vec3 x, double r, int s, bool, Vec3 &n) const
+  {
+    const Vec3 d = x - center;
+    const double along = dot(d, axis);
+    if (s == 1) {
+      n = axis;
+      return r - (along - cap_lo);
+    }
+    if (s == 2) {
+      n = -axis;
+      return r - (cap_hi - along);
+    }
+    // inside, the ball reaches out to rho + r from the axis; outside, in to rho - r
+    const Vec3 perp = d - along * axis;
+    const double rho = std::sqrt(dot(perp, perp));
+    if (!(rho > 0.0)) {    // on the axis: no defined normal
+      n = {0.0, 0.0, 0.0};
+      return inside ? r - radius : INFINITY;
+    }
+    const Vec3 out = (1.0 / rho) * perp;
+    n = inside ? -out : out;
+    return inside ? rho + r - radius : radius + r - rho;
+  }
+  EXADEM_INLINE Vec3 velocity_at(Vec3 q) const { return cross(spin * axis, q - center); }
+  EXADEM_INLINE Vec3 omega() const { return spin * axis; }
+};
+
+}    // namespace ExaDEM
+
+#endif
