@@ -56,11 +56,13 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
 
   // the per-neighbor data as host arrays (firstflag, firstvalue), for host code
   void sync_to_host();
+  // the most partners of atoms 0..n-1 (public: a CUDA device lambda's enclosing
+  // function cannot be private)
+  int max_partner_count(int n);
 
  private:
   void grow_partners(int nmax, int capacity);
   int unpack_partners(int i, const double *buf);
-  int max_partner_count(int n);
   int capacity;    // partners an atom's rows hold (grown on demand)
   int npairs_max;  // neighbor pairs the per-neighbor views hold
 

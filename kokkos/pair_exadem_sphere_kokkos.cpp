@@ -19,6 +19,7 @@
 #include "update.h"
 
 #include <Kokkos_ScatterView.hpp>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
@@ -361,24 +362,42 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
 }
 
 /* ----------------------------------------------------------------------
-   The contact outputs read the neighbor list on the host, which the Kokkos
-   list does not keep: refused until they read the Kokkos views.
+   The contact outputs on the host. compute exadem/contacts reads a host copy of
+   the Kokkos list and of the history (made on the steps it is invoked);
+   compute pair/local, which needs single(), is refused.
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
 double PairExaDEMSphereKokkos<DeviceType>::single(int, int, int, int, double, double, double, double &)
 {
-  error->all(FLERR, "{}: compute pair/local is not available with the Kokkos style; run the"
-             " plain exadem/sphere for it", label);
+  error->all(FLERR, "{}: compute pair/local is not available with the Kokkos style; use"
+             " compute exadem/contacts, or the plain exadem/sphere", label);
   return 0.0;
 }
 
 template <class DeviceType>
-int PairExaDEMSphereKokkos<DeviceType>::contacts(int, double **) const
+int PairExaDEMSphereKokkos<DeviceType>::contacts(int groupbit, double **rows) const
 {
-  error->all(FLERR, "compute exadem/contacts: not available with {} yet; run the plain"
-             " exadem/sphere for the contact network", label);
-  return 0;
+  if (!list || !fix_history_kk) return 0;
+  atomKK->sync(Host, X_MASK | RADIUS_MASK | MASK_MASK | TYPE_MASK | TAG_MASK);
+  fix_history_kk->sync_to_host();
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  auto h_ilist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_ilist);
+  auto h_numneigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_numneigh);
+  auto h_neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_neighbors);
+  // each atom's neighbors in a row of their own (a GPU list keeps them strided)
+  const int inum = list->inum;
+  std::vector<int> offset(atom->nlocal + 1, 0), packed;
+  std::vector<int *> firstneigh(atom->nlocal, nullptr);
+  for (int ii = 0; ii < inum; ii++) offset[h_ilist(ii) + 1] = h_numneigh(h_ilist(ii));
+  for (int i = 0; i < atom->nlocal; i++) offset[i + 1] += offset[i];
+  packed.resize(offset[atom->nlocal]);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = h_ilist(ii);
+    for (int jj = 0; jj < h_numneigh(i); jj++) packed[offset[i] + jj] = h_neighbors(i, jj);
+    firstneigh[i] = packed.data() + offset[i];
+  }
+  return contacts_from(inum, h_ilist.data(), h_numneigh.data(), firstneigh.data(), groupbit, rows);
 }
 
 namespace LAMMPS_NS {

@@ -17,7 +17,10 @@
 
 #include <cmath>
 
-#if defined(KOKKOS_INLINE_FUNCTION)
+// Host and device functions in a CUDA build, whichever headers came first.
+#if defined(__CUDACC__)
+#define EXADEM_INLINE __host__ __device__ inline
+#elif defined(KOKKOS_INLINE_FUNCTION)
 #define EXADEM_INLINE KOKKOS_INLINE_FUNCTION
 #else
 #define EXADEM_INLINE inline

@@ -20,7 +20,9 @@
 #include "exadem_contact_law.h"
 
 // Inlined into each loop that calls it (it is most of the loop).
-#if defined(KOKKOS_FORCEINLINE_FUNCTION)
+#if defined(__CUDACC__)
+#define EXADEM_PAIR_INLINE __host__ __device__ __forceinline__
+#elif defined(KOKKOS_FORCEINLINE_FUNCTION)
 #define EXADEM_PAIR_INLINE KOKKOS_FORCEINLINE_FUNCTION
 #else
 #define EXADEM_PAIR_INLINE inline __attribute__((always_inline))

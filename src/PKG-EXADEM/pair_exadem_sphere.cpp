@@ -524,19 +524,25 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
 int PairExaDEMSphere::contacts(int groupbit, double **rows) const
 {
   if (!list || !fix_history) return 0;
+  return contacts_from(list->inum, list->ilist, list->numneigh, list->firstneigh, groupbit, rows);
+}
+
+int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numneigh,
+                                    int *const *firstneigh, int groupbit, double **rows) const
+{
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask, *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   int count = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
     if (!(mask[i] & groupbit)) continue;
-    const int *jlist = list->firstneigh[i];
+    const int *jlist = firstneigh[i];
     const int *touch = fix_history->firstflag[i];
     const double *history = fix_history->firstvalue[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
       // with newton off a pair with a ghost is listed on both ranks: keep one

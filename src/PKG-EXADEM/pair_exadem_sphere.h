@@ -53,6 +53,11 @@ class PairExaDEMSphere : public Pair {
   const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
 
  protected:
+  // contacts() over a neighbor list given by its arrays (the plain list's, or a host
+  // copy of a Kokkos list) and the history fix's host rows
+  int contacts_from(int inum, const int *ilist, const int *numneigh, int *const *firstneigh,
+                    int groupbit, double **rows) const;
+
   double dt;
   int freeze_group_bit;
   int ntypes_alloc;

@@ -150,9 +150,42 @@ def kokkos_error(script, workdir):
     return res.stdout + res.stderr
 
 
-def test_contact_output_is_refused_with_a_clear_error(tmp_path):
-    script = scene("plain") + "compute c all exadem/contacts\ndump d all local 10 c.dump c_c[1]\nrun 10\n"
-    assert "exadem/contacts: not available with pair exadem/sphere/kk" in kokkos_error(script, tmp_path)
+def contact_table(path):
+    """The last frame of a dump local of the 13 columns of compute exadem/contacts, each
+    contact as seen from its lower atom ID (the other atom's view reverses the normal and
+    the tangential force), sorted."""
+    lines = path.read_text().splitlines()
+    start = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES"))
+    rows = np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
+    swap = rows[:, 0] > rows[:, 1]
+    rows[swap, 0], rows[swap, 1] = rows[swap, 1].copy(), rows[swap, 0].copy()
+    rows[np.ix_(swap, [4, 5, 6, 10, 11, 12])] *= -1.0
+    return rows[np.lexsort((rows[:, 1], rows[:, 0]))]
+
+
+@pytest.mark.parametrize("nprocs,newton", [(1, "off"), (2, "off"), (2, "on")])
+def test_contact_output_matches_plain(tmp_path, nprocs, newton):
+    """compute exadem/contacts under the /kk style (a host copy of the Kokkos list and
+    history, on the steps it is invoked): the plain style's rows, each contact once."""
+    from test_output import CONTACT_SCENE
+    columns = " ".join(f"c_c[{k}]" for k in range(1, 14))
+    script = CONTACT_SCENE.format(newton=newton) + f"dump d all local 300 contacts.dump {columns}\n" \
+        "dump_modify d format float %.15e\nrun 300\n"
+    tables = {}
+    for name, extra in (("plain", ()), ("kk", kokkos_args(2))):
+        (tmp_path / name).mkdir()
+        run_lmp(script, tmp_path / name, nprocs if name == "kk" else 1, extra)
+        tables[name] = contact_table(tmp_path / name / "contacts.dump")
+    plain, kk = tables["plain"], tables["kk"]
+    assert len(plain) > 50 and plain.shape == kk.shape
+    assert (plain[:, :2] == kk[:, :2]).all()
+    scale = np.abs(plain).max(axis=0) + 1e-300
+    assert (np.abs(kk - plain).max(axis=0) <= 1e-8 * scale).all()
+
+
+def test_pair_local_is_refused_with_a_clear_error(tmp_path):
+    script = scene("plain") + "compute p all pair/local dist force\ndump d all local 10 p.dump c_p[1] c_p[2]\nrun 10\n"
+    assert "compute pair/local is not available with the Kokkos style" in kokkos_error(script, tmp_path)
 
 
 @pytest.mark.parametrize("command,name", [
