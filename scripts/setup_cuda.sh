@@ -15,12 +15,15 @@
 # Environment (besides setup.sh's):
 #   EXADEM_CUDA_BUILD  build directory          (default: <repo>/build-cuda)
 #   EXADEM_CUDA_ARCH   Kokkos architecture name (default: AMPERE80)
+#   EXADEM_CUDA_MPI    build with MPI (default: on; off makes a one-rank lmp that needs no
+#                      Open MPI on the GPU host: the bundle then carries everything it needs)
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${EXADEM_CACHE:-$HOME/.cache/pkg-exadem}
 build=${EXADEM_CUDA_BUILD:-$repo/build-cuda}
 arch=${EXADEM_CUDA_ARCH:-AMPERE80}
+mpi=${EXADEM_CUDA_MPI:-on}
 jobs=${EXADEM_JOBS:-$(nproc)}
 step() { printf '\n== [setup-cuda] %s\n' "$*"; }
 
@@ -67,7 +70,7 @@ step "building LAMMPS + PKG-EXADEM with Kokkos CUDA in $build"
 lammps_src=$(ls -d "$cache"/src/lammps-*/ | head -n1); lammps_src=${lammps_src%/}
 mkdir -p "$build"
 cmake -S "$repo" -B "$build" -G Ninja -DLAMMPS_ROOT="$lammps_src" -DEXADEM_KOKKOS=on \
-  -DEXADEM_CUDA=on -DEXADEM_TESTS=off -DCMAKE_BUILD_TYPE=Release \
+  -DEXADEM_CUDA=on -DEXADEM_TESTS=off -DBUILD_MPI="$mpi" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="$wrapper" -DCMAKE_C_COMPILER=gcc-11 \
   -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache \
   -DKokkos_DIR="$kokkos_prefix/lib/cmake/Kokkos" -DPython_EXECUTABLE=/usr/bin/python3 \
@@ -79,9 +82,13 @@ step "packing lmp and its libraries"
 bundle=$build/lmp-cuda
 rm -rf "$bundle"; mkdir -p "$bundle/lib"
 cp "$build/lmp" "$bundle/"
-cp -L "$build"/liblammps.so.0 "$kokkos_prefix"/lib/libkokkos*.so* "$bundle/lib/" 2>/dev/null || true
-for lib in $(ldd "$build/lmp" "$build/liblammps.so.0" | awk '/cudart|libcuda[^.]|mpi|gfortran|hwloc|event|pmix/ {print $3}' | sort -u); do
-  cp -L "$lib" "$bundle/lib/"
+# every library the loader resolves, but the C library's own (the host has those) and
+# the GPU driver (it comes with the host's driver)
+for lib in $(ldd "$build/lmp" "$build/liblammps.so.0" | awk '$3 ~ /^\// {print $3}' | sort -u); do
+  case $(basename "$lib") in
+    libc.so*|libm.so*|libpthread.so*|libdl.so*|librt.so*|ld-linux*|libcuda.so*) ;;
+    *) cp -L "$lib" "$bundle/lib/" ;;
+  esac
 done
 printf '#!/bin/sh\nhere=$(cd "$(dirname "$0")" && pwd)\nLD_LIBRARY_PATH="$here/lib:${LD_LIBRARY_PATH:-}" exec "$here/lmp" "$@"\n' \
   > "$bundle/run-lmp"
