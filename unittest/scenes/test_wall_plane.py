@@ -334,3 +334,20 @@ def test_wall_needs_rotating_spheres():
     msg = error_of("units lj\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
                    f"fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 {LAW}\n")
     assert msg is not None and "atom_style atomic lacks radius/rmass/omega/torque" in msg, msg
+
+
+def test_minimize_finds_the_static_overlap():
+    """Energy minimization sees the wall: a sphere pressed on it by a constant force F
+    (fix addforce, with its potential energy) ends at the overlap F / kn."""
+    kn, push = 1e4, 20.0
+    lmp = sphere_on_wall(z0=R - 0.03, dt=1e-3, law=f"kn {kn} kt 3e3 mu 0.5 damp 0.5")
+    commands(lmp, f"""
+fix push all addforce 0 0 {-push}
+fix_modify push energy yes
+min_style cg
+min_modify dmax 0.001
+minimize 0.0 1e-10 1000 10000
+""")
+    overlap = R - lmp.extract_atom("x")[0][2]
+    lmp.close()
+    assert abs(overlap - push / kn) < 1e-6 * push / kn
