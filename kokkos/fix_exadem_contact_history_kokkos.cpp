@@ -213,7 +213,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::pre_
 
   maxpartner = 0;
   for (int i = 0; i < nlocal_neigh; i++) maxpartner = MAX(maxpartner, npartner[i]);
-  maxexchange = (dnum + 1) * maxpartner + 1;
+  update_exchange_size();
   // atoms added since the lists were built have no partners
   for (int i = nlocal_neigh; i < atom->nlocal; i++) npartner[i] = 0;
 }

@@ -14,6 +14,18 @@ FixExaDEMContactHistory::FixExaDEMContactHistory(LAMMPS *lmp, int narg, char **a
 {
 }
 
+void FixExaDEMContactHistory::pre_exchange()
+{
+  FixNeighHistory::pre_exchange();
+  update_exchange_size();
+}
+
+void FixExaDEMContactHistory::update_exchange_size()
+{
+  const int room = (maxpartner / 8 + 1) * 8;
+  maxexchange = MAX(maxexchange, (dnum + 1) * room + 1);
+}
+
 void FixExaDEMContactHistory::write_restart(FILE *fp)
 {
   // Between runs post_run() has stored the history per atom already, and the

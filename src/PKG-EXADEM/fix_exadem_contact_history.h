@@ -24,7 +24,15 @@ namespace LAMMPS_NS {
 class FixExaDEMContactHistory : public FixNeighHistory {
  public:
   FixExaDEMContactHistory(class LAMMPS *, int, char **);
+  void pre_exchange() override;
   void write_restart(FILE *) override;
+
+ protected:
+  // The largest exchange data of an atom, for maxpartner partners: never shrinking,
+  // with room to spare. LAMMPS's Kokkos communication (comm_kokkos.cpp of this
+  // version) enlarges its send buffer by half whenever a fix's size rises, however
+  // little, so a size that follows the partner count up and down grows it without bound.
+  void update_exchange_size();
 };
 
 }    // namespace LAMMPS_NS
