@@ -26,7 +26,7 @@ mkdir -p "$cache"
 # --- 1. system packages --------------------------------------------------
 pkgs=(build-essential cmake ninja-build ccache dpkg-dev xz-utils
       libopenmpi-dev openmpi-bin libeigen3-dev libccd-dev libgtest-dev
-      python3-dev python3-pytest python3-numpy python3-matplotlib)
+      python3-dev python3-pytest python3-numpy python3-matplotlib liggghts)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

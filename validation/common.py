@@ -1,0 +1,155 @@
+"""Shared machinery of the validation cases: the two codes, dumps, comparisons, markdown."""
+import dataclasses
+import math
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+HERE = pathlib.Path(__file__).resolve().parent
+REPO = HERE.parent
+
+
+def exadem_lmp():
+    """The LAMMPS binary with PKG-EXADEM: $EXADEM_BUILD/lmp, default <repo>/build/lmp."""
+    build = pathlib.Path(os.environ.get("EXADEM_BUILD", REPO / "build"))
+    lmp = build / "lmp"
+    if not lmp.is_file():
+        raise RuntimeError(f"LAMMPS with PKG-EXADEM not found at {lmp} (set EXADEM_BUILD)")
+    return lmp
+
+
+def liggghts_bin():
+    """The LIGGGHTS binary: $LIGGGHTS, else `liggghts` on the PATH."""
+    exe = os.environ.get("LIGGGHTS") or shutil.which("liggghts")
+    if not exe or not pathlib.Path(exe).is_file():
+        raise RuntimeError("LIGGGHTS not found: install the Debian package liggghts "
+                           "(binary /usr/bin/liggghts) or set LIGGGHTS to its binary")
+    return pathlib.Path(exe)
+
+
+def _clean_env():
+    # An MPI singleton of a calling process (the LAMMPS Python module in pytest) must not
+    # leak into the codes started here.
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    env.setdefault("OMP_NUM_THREADS", "1")
+    return env
+
+
+def run_code(code, script, workdir, timeout=300):
+    """Run an input script (text) in workdir with 'exadem' (lmp) or 'liggghts'."""
+    workdir = pathlib.Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    (workdir / "in.run").write_text(script)
+    if code == "exadem":
+        cmd = [str(exadem_lmp()), "-nocite", "-in", "in.run", "-log", "log.run", "-screen", "none"]
+    elif code == "liggghts":
+        cmd = [str(liggghts_bin()), "-in", "in.run", "-log", "log.run", "-screen", "none"]
+    else:
+        raise ValueError(code)
+    res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                         stdin=subprocess.DEVNULL, env=_clean_env())
+    log = (workdir / "log.run").read_text() if (workdir / "log.run").exists() else ""
+    # an error message in the log fails the run as well as the exit status
+    if res.returncode != 0 or "ERROR" in log:
+        raise RuntimeError(f"{code} failed in {workdir} ({res.returncode}):\n"
+                           f"{res.stdout[-2000:]}\n{res.stderr[-2000:]}\n{log[-3000:]}")
+    return log
+
+
+def run_many(jobs, workers=None):
+    """Run (code, script, workdir) jobs, two at a time by default (they are serial codes)."""
+    workers = workers or min(2, os.cpu_count() or 1)
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(run_code, *job) for job in jobs]
+        return [f.result() for f in futures]
+
+
+def read_dump_frames(path):
+    """All frames of a text 'dump custom' (same columns each frame, every atom each frame).
+
+    Returns (steps, {column: array[frame, atom]}) with atoms sorted by id.
+    """
+    lines = pathlib.Path(path).read_text().splitlines()
+    steps, frames, cols = [], [], None
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            steps.append(int(lines[i + 1]))
+            n = int(lines[i + 3])
+            j = i + 4
+            while not lines[j].startswith("ITEM: ATOMS"):
+                j += 1
+            cols = lines[j].split()[2:]
+            rows = np.array([[float(v) for v in l.split()] for l in lines[j + 1:j + 1 + n]])
+            frames.append(rows[np.argsort(rows[:, cols.index("id")])])
+            i = j + 1 + n
+        else:
+            i += 1
+    data = np.array(frames)
+    return np.array(steps), {c: data[:, :, k] for k, c in enumerate(cols)}
+
+
+@dataclasses.dataclass
+class Check:
+    """One quantitative comparison: |value - reference| <= tol (absolute, in the units shown)."""
+    test: str
+    what: str
+    value: float
+    reference: float
+    tol: float
+    label: str = ""        # e.g. "ExaDEM vs analytic"
+    where: str = ""        # e.g. the timestep and the impact it is the worst of
+
+    @property
+    def ratio(self):
+        return abs(self.error) / self.tol if self.tol > 0 else math.inf
+
+    @property
+    def error(self):
+        return self.value - self.reference
+
+    @property
+    def passed(self):
+        return bool(np.isfinite(self.value) and abs(self.error) <= self.tol)
+
+
+@dataclasses.dataclass
+class CaseResult:
+    name: str
+    markdown: str                       # the case's section of the report
+    checks: list
+    figures: list = dataclasses.field(default_factory=list)
+
+    @property
+    def failures(self):
+        return [c for c in self.checks if not c.passed]
+
+
+def fmt(x, digits=5):
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return "-"
+    if isinstance(x, (int, np.integer)):
+        return str(x)
+    return f"{x:.{digits}g}"
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(fmt(v) if not isinstance(v, str) else v for v in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def checks_table(checks):
+    rows = [(c.label, c.what, c.where, fmt(c.value, 6), fmt(c.reference, 6), f"{c.error:+.3g}",
+             f"{c.tol:.3g}", f"{c.ratio:.2f}", "pass" if c.passed else "**FAIL**") for c in checks]
+    return md_table(["comparison", "quantity", "where (worst case)", "value", "reference",
+                     "difference", "tolerance", "\\|diff\\|/tol", "result"], rows)
+
+
+def python_info():
+    return f"Python {sys.version.split()[0]}, numpy {np.__version__}"
