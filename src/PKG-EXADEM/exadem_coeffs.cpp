@@ -126,11 +126,45 @@ void report_time_scale(LAMMPS *lmp, const std::string &who, const std::string &w
 {
   if (lmp->comm->me != 0) return;
   const double dt = lmp->update->dt;
-  utils::logmesg(lmp, "{}: {} {} = {:.6g}{}, timestep = {}/{:.4g}\n", who, what, symbol, t, detail,
-                 symbol, t / dt);
+  // For a collision: velocity Verlet errs on the oscillator's restitution and
+  // duration by at most (w0 dt)^2 / 2 with the onset and end corrections of the law
+  // (about a third of that measured, validation/impacts).
+  std::string accuracy;
+  if (symbol == "t_c")
+    accuracy = fmt::format(": restitution and contact time within {:.2g}% ((pi dt/t_c)^2/2)",
+                           50.0 * (M_PI * dt / t) * (M_PI * dt / t));
+  utils::logmesg(lmp, "{}: {} {} = {:.6g}{}, timestep = {}/{:.4g}{}\n", who, what, symbol, t,
+                 detail, symbol, t / dt, accuracy);
   if (t / dt < 10.0)
     lmp->error->warning(FLERR, "{}: timestep {:.6g} > {}/10 = {:.6g} ({} {} = {:.6g}): {}", who, dt,
                         symbol, t / 10.0, what, symbol, t, advice);
+}
+
+void check_stable_timestep(LAMMPS *lmp, const std::string &who, const std::string &what,
+                           double stable_dt, bool warn_only)
+{
+  const double dt = lmp->update->dt;
+  if (!(dt > stable_dt)) return;
+  const std::string msg = fmt::format(
+      "{}: timestep {:.6g} is beyond the stability limit {:.6g} of {}: the contacts would "
+      "gain energy at every step until the run blows up; lower the timestep{}", who, dt,
+      stable_dt, what, warn_only ? " (running anyway: 'stability warn')" : ", or insist with the keyword 'stability warn'");
+  if (warn_only) {
+    if (lmp->comm->me == 0) lmp->error->warning(FLERR, msg);
+  } else {
+    lmp->error->all(FLERR, msg);
+  }
+}
+
+int parse_stability_keyword(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg,
+                            bool &warn_only)
+{
+  if (strcmp(arg[iarg], "stability") != 0) return 0;
+  if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "check") != 0 && strcmp(arg[iarg + 1], "warn") != 0))
+    lmp->error->all(FLERR, "{}: keyword 'stability' expects check or warn, got '{}'", where,
+                    iarg + 1 < narg ? arg[iarg + 1] : "nothing");
+  warn_only = arg[iarg + 1][0] == 'w';
+  return 2;
 }
 
 void require_sphere_atoms(LAMMPS *lmp, const std::string &where)

@@ -42,10 +42,21 @@ ContactParams parse_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &
 
 // On rank 0: logs a time scale of the contacts ('what', e.g. "shortest collision
 // time", its symbol, e.g. "t_c", and a detail such as the types) with the ratio to
-// the timestep, and warns when the timestep exceeds a tenth of it (what to do: advice).
+// the timestep and, for a collision time, the accuracy that ratio gives; warns when
+// the timestep exceeds a tenth of it (what to do: advice).
 void report_time_scale(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &what,
                        const std::string &symbol, const std::string &detail, double t,
                        const std::string &advice);
+
+// Stops (or, with warn_only, warns) when the timestep is beyond the stability limit
+// stable_dt of the contacts ('what' says which), where the integration blows up.
+void check_stable_timestep(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &what,
+                           double stable_dt, bool warn_only);
+
+// A 'stability check|warn' keyword at arg[iarg] (pair styles, walls): sets warn_only
+// and returns the words used (2), or 0 when arg[iarg] is another keyword.
+int parse_stability_keyword(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg,
+                            char **arg, int iarg, bool &warn_only);
 
 // Stops with an error naming the command when the atom style lacks what a
 // rotating sphere needs (radius, rmass, omega, torque).

@@ -97,6 +97,20 @@ EXADEM_INLINE double collision_time(const ContactParams &p, double meff)
   return M_PI / std::sqrt(wdsq);
 }
 
+// Largest timestep the integration of a contact is stable at. Velocity Verlet on a
+// spring of angular frequency w is stable for w dt < 2; the stiffest mode is the
+// normal spring (kn / m_eff) or the tangential one, whose effective mass for solid
+// spheres is 2/7 m_eff (sliding and turning together: 3.5 kt / m_eff). The dashpot,
+// with the extrapolated normal velocity, is stable for c dt / m_eff < 1.
+EXADEM_INLINE double stable_timestep(const ContactParams &p, double meff)
+{
+  const double stiffest = p.kn > 3.5 * p.kt ? p.kn : 3.5 * p.kt;
+  double limit = 2.0 / std::sqrt(stiffest / meff);
+  const double c = damping_coefficient(p, meff);
+  if (c * limit > meff) limit = meff / c;
+  return limit;
+}
+
 // Normal force magnitude (positive: repulsive): Hooke spring plus viscous dashpot,
 // F = kn dn - c vn  (Cundall & Strack 1979), less the cohesive force fc if any.
 // vn = dot(vrel, n) < 0 while approaching.

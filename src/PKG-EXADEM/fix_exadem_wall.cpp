@@ -103,6 +103,8 @@ void FixExaDEMWall::report_collision_time()
   if (!std::isfinite(tc)) tc = M_PI * std::sqrt(least / law.kn);    // beyond critical damping
   ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", "", tc,
                             "contacts are poorly resolved");
+  ExaDEM::check_stable_timestep(lmp, where, "the contacts with the wall",
+                                ExaDEM::stable_timestep(law, least), stability_warn);
 }
 
 // (the layout is vertex-major: a wider history keeps the values of the first vertices)
@@ -120,7 +122,8 @@ void FixExaDEMWall::resize_history(int width)
 
 int FixExaDEMWall::parse_law_keyword(int narg, char **arg, int iarg)
 {
-  return ExaDEM::parse_contact_keyword(lmp, where, narg, arg, iarg, spec);
+  const int used = ExaDEM::parse_stability_keyword(lmp, where, narg, arg, iarg, stability_warn);
+  return used ? used : ExaDEM::parse_contact_keyword(lmp, where, narg, arg, iarg, spec);
 }
 
 void FixExaDEMWall::finish_law()

@@ -85,7 +85,8 @@ class FixExaDEMWall : public Fix {
  private:
   ExaDEM::ContactSpec spec;
   double energy_all, wall_load_all[6];
-  bool registered;    // with the atom's callbacks
+  bool registered;         // with the atom's callbacks
+  bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   class FixExaDEMShapes *shapes;
 
   void check_start_side();

@@ -5,6 +5,7 @@
 #include "pair_exadem_polyhedron.h"
 
 #include "atom_vec_polyhedron.h"
+#include "exadem_coeffs.h"
 #include "fix_exadem_shapes.h"
 
 #include "atom.h"
@@ -64,10 +65,14 @@ PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
 
 void PairExaDEMPolyhedron::settings(int narg, char **arg)
 {
+  stability_warn = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (ExaDEM::parse_stability_keyword(lmp, "pair_style exadem/polyhedron", narg, arg, iarg,
+                                        stability_warn))
+      continue;
     if (strcmp(arg[iarg], "max_contacts") != 0 || iarg + 1 >= narg)
-      error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K",
-                 arg[iarg]);
+      error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K"
+                 " or stability check|warn", arg[iarg]);
     max_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     if (max_contacts < 1)
       error->all(FLERR, "pair_style exadem/polyhedron: max_contacts must be >= 1, got {}", arg[iarg + 1]);

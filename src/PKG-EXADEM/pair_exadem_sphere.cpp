@@ -276,7 +276,15 @@ void PairExaDEMSphere::allocate()
 
 void PairExaDEMSphere::settings(int narg, char **arg)
 {
-  if (narg > 0) error->all(FLERR, "pair_style exadem/sphere takes no arguments, got '{}'", arg[0]);
+  stability_warn = false;
+  for (int iarg = 0; iarg < narg;) {
+    const int used = ExaDEM::parse_stability_keyword(lmp, "pair_style exadem/sphere", narg, arg,
+                                                     iarg, stability_warn);
+    if (!used)
+      error->all(FLERR, "pair_style exadem/sphere: unknown argument '{}'; expected stability "
+                 "check|warn", arg[iarg]);
+    iarg += used;
+  }
   check_atom_style();
 }
 
@@ -419,7 +427,7 @@ void PairExaDEMSphere::report_collision_time()
 
   // the collision time, and with rolling resistance the half period of the rolling
   // spring, pi sqrt(I_eff / kr): the timestep must resolve both
-  double tc = INFINITY, troll = INFINITY;
+  double tc = INFINITY, troll = INFINITY, stable = INFINITY;
   int ti = 0, tj = 0, ri = 0, rj = 0;
   auto reduced = [](double a, double b) { return a * b / (a + b); };
   for (int i = 1; i <= ntypes; i++)
@@ -431,6 +439,7 @@ void PairExaDEMSphere::report_collision_time()
       // At or beyond critical damping the contact never ends; the undamped
       // period still sets the integration limit.
       if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
+      stable = MIN(stable, ExaDEM::stable_timestep(p, meff));
       if (t < tc) {
         tc = t;
         ti = i;
@@ -453,6 +462,14 @@ void PairExaDEMSphere::report_collision_time()
     ExaDEM::report_time_scale(lmp, label, "shortest rolling-spring half period", "t_r",
                               fmt::format(" (types {} {})", ri, rj), troll,
                               "lower kr or the timestep");
+  // the rolling spring, of angular frequency pi / t_r, is stable for dt < 2 t_r / pi
+  if (std::isfinite(stable) && 2.0 * troll / M_PI < stable) {
+    ExaDEM::check_stable_timestep(lmp, label, fmt::format("the rolling springs (types {} {})", ri, rj),
+                                  2.0 * troll / M_PI, stability_warn);
+  } else if (std::isfinite(stable)) {
+    ExaDEM::check_stable_timestep(lmp, label, "the contacts (normal and tangential springs, dashpot)",
+                                  stable, stability_warn);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

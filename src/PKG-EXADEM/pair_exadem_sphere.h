@@ -82,6 +82,7 @@ class PairExaDEMSphere : public Pair {
   // the fix style that keeps the history (the /kk styles keep it in Kokkos views)
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }
   void report_collision_time();
+  bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   const char *label;    // "pair_style NAME", for messages
 };
 

@@ -12,6 +12,7 @@ create_box 2 box
 create_atoms 1 single 1 1 1
 create_atoms 2 single 2 2 2
 fix 1 all nve/sphere
+timestep 0.0005
 """
 
 GOOD = "kn 1e5 kt 3e4 mu 0.5 restitution 0.8"
@@ -63,9 +64,9 @@ pair_style exadem/sphere
     assert msg is not None and "atom_style atomic lacks radius/rmass/omega/torque" in msg, msg
 
 
-def test_pair_style_takes_no_arguments():
+def test_unknown_pair_style_argument_is_named():
     msg = error_of(BOX + "pair_style exadem/sphere 1.0\n")
-    assert msg is not None and "takes no arguments" in msg, msg
+    assert msg is not None and "unknown argument '1.0'; expected stability check|warn" in msg, msg
 
 
 def test_ghost_velocities_required():

@@ -203,7 +203,7 @@ def test_bad_omega_variables_are_named():
 def test_stiff_wall_warns_with_its_collision_time(tmp_path):
     log = run_lmp(ONE + "set atom * diameter 1.0 density 1.0\ncomm_modify vel yes\n"
                   "fix d all exadem/wall/cylinder axis z center 0 0 1 radius 3 kn 1e8 kt 1e7 mu 0.5 damp 0.1\n"
-                  "timestep 1e-3\nrun 0\n", tmp_path)
-    # m = pi/6: t_c = pi / sqrt(kn/m (1 - z^2)) = 2.28e-4
+                  "timestep 1e-4\nrun 0\n", tmp_path)
+    # m = pi/6: t_c = pi / sqrt(kn/m (1 - z^2)) = 2.28e-4 (stable up to 2 / sqrt(kn/m) = 1.45e-4)
     assert "collision time with the wall t_c = 0.00022" in log, log
-    assert "WARNING: fix d exadem/wall/cylinder: timestep 0.001 > t_c/10" in log, log
+    assert "WARNING: fix d exadem/wall/cylinder: timestep 0.0001 > t_c/10" in log, log
