@@ -214,12 +214,8 @@ run {int(60.0 / dt)}
     assert np.abs(turn / omega - 1.0).max() < 0.02
 
 
-def test_deep_overlap_separates_within_the_energy_bound():
-    """Two spheres created half a radius into each other fly apart no faster than the
-    spring's stored energy allows."""
-    kn, dn = 1e4, 0.5 * R
-    meff = MASS / 2
-    dt = collision_time(kn, meff, 0.2) / 20
+def two_spheres(distance, dt, extra="", steps=0):
+    """Two unit spheres on the x axis, distance apart (center to center), kn 1e4."""
     lmp = new_lammps()
     commands(lmp, f"""
 units lj
@@ -230,16 +226,25 @@ comm_modify vel yes
 region box block -5 5 -5 5 -5 5 units box
 create_box 1 box
 create_atoms 1 single 0 0 0 units box
-create_atoms 1 single {2 * R - dn} 0 0 units box
+create_atoms 1 single {distance} 0 0 units box
 set atom * diameter 1.0 density 1.0
+{extra}
 pair_style exadem/sphere
-pair_coeff * * kn {kn} kt {2 / 7 * kn} mu 0.5 damp 0.2
+pair_coeff * * kn 1e4 kt {2 / 7 * 1e4} mu 0.5 damp 0.2
 fix 1 all nve/sphere
 timestep {dt}
 thermo_style custom step ke pe
-thermo_modify norm no
-run 500
+run {steps}
 """)
+    return lmp
+
+
+def test_deep_overlap_separates_within_the_energy_bound():
+    """Two spheres created half a radius into each other fly apart no faster than the
+    spring's stored energy allows."""
+    kn, dn = 1e4, 0.5 * R
+    meff = MASS / 2
+    lmp = two_spheres(2 * R - dn, collision_time(kn, meff) / 20, steps=500)
     v = lmp.numpy.extract_atom("v")[:2].copy()
     x = lmp.numpy.extract_atom("x")[:2].copy()
     assert finite_state(lmp)
@@ -251,34 +256,11 @@ run 500
 
 
 def test_near_zero_relative_velocity():
-    """Touching spheres sliding past each other at 1e-12: finite forces, the friction
-    within its cone, no spurious motion."""
-    kn = 1e4
-    lmp = new_lammps()
-    commands(lmp, f"""
-units lj
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-region box block -5 5 -5 5 -5 5 units box
-create_box 1 box
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single {2 * R - 1e-9} 0 0 units box
-set atom * diameter 1.0 density 1.0
-velocity all set 0 0 0
-set atom 2 vy 1e-12
-pair_style exadem/sphere
-pair_coeff * * kn {kn} kt {2 / 7 * kn} mu 0.5 damp 0.2
-compute c all exadem/contacts
-fix 1 all nve/sphere
-timestep {collision_time(kn, MASS / 2) / 50}
-thermo_style custom step ke pe
-thermo_modify norm no
-run 200
-""")
+    """Touching spheres sliding past each other at 1e-12: finite forces, no spurious
+    motion (the spring of a 1e-9 overlap pushes them apart at a speed of order w0 1e-9)."""
+    lmp = two_spheres(2 * R - 1e-9, collision_time(1e4, MASS / 2) / 50, steps=200,
+                      extra="velocity all set 0 0 0\nset atom 2 vy 1e-12")
     assert finite_state(lmp)
     v = lmp.numpy.extract_atom("v")[:2].copy()
     lmp.close()
-    # the spring of 1e-9 pushes them apart at a speed of order w0 * 1e-9
     assert np.abs(v).max() < 1e-6
