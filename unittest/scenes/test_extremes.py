@@ -264,3 +264,82 @@ def test_near_zero_relative_velocity():
     v = lmp.numpy.extract_atom("v")[:2].copy()
     lmp.close()
     assert np.abs(v).max() < 1e-6
+
+
+def tiny_cube(z_above, law, dt, quat=(1, 0, 0, 0), v=0.0, gravity=0.0, radius=1e-4):
+    """A unit cube of Minkowski radius 1e-4 above a frozen slab of the same radius, its
+    lowest point z_above over the slab's surface."""
+    reach = {True: math.sqrt(3) / 2, False: 0.5}[quat != (1, 0, 0, 0)]
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -4 4 -4 4 -2 6
+create_box 2 box
+create_atoms 2 single 0 0 0
+create_atoms 1 single 0.3 0.2 {0.5 + 2 * radius + reach + z_above}
+exadem/shape 1 cube 1.0 radius {radius} density 1.0
+exadem/shape 2 box 6 6 1 radius {radius} density 1.0
+exadem/orient all quat 1 0 0 0
+group floor type 2
+group cube type 1
+exadem/orient cube quat {quat[0]} {quat[1]} {quat[2]} {quat[3]}
+velocity cube set 0 0 {-v}
+pair_style exadem/polyhedron
+pair_coeff * * {law}
+neighbor 0.1 bin
+fix frz floor freeze
+fix 1 cube nve/polyhedron
+compute q all property/atom qw qi qj qk
+timestep {dt}
+""")
+    if gravity:
+        lmp.command(f"fix g cube gravity {gravity} vector 0 0 -1")
+    return lmp
+
+
+def body_energy(lmp):
+    """Kinetic energy of the cube (atom 2): translation and rotation (omega . L / 2)."""
+    m = lmp.numpy.extract_atom("rmass")[1]
+    v = lmp.numpy.extract_atom("v")[1]
+    w, L = lmp.numpy.extract_atom("omega")[1], lmp.numpy.extract_atom("angmom")[1]
+    return 0.5 * m * float(v @ v) + 0.5 * float(w @ L)
+
+
+def test_tiny_minkowski_radius_rests_with_the_analytic_overlap():
+    """A cube of radius 1e-4 on its face: the 4 corners carry m g, overlap m g / (4 kn)
+    (a quarter of the radius), no rotation."""
+    kn, g = 1e4, 1.0
+    mass = 1.0 + 6e-4 + 3 * math.pi * 1e-8 + 4 / 3 * math.pi * 1e-12    # the rounded volume
+    overlap = mass * g / (4 * kn)
+    dt = math.pi * math.sqrt(mass / kn) / 50
+    lmp = tiny_cube(0.0, f"kn {kn} kt {kn * 2 / 7} mu 0.5 damp 0.5", dt, gravity=g)
+    lmp.command("run 20000")
+    x = lmp.numpy.extract_atom("x")[1].copy()
+    q = lmp.numpy.extract_compute("q", 1, 2)[1].copy()
+    assert finite_state(lmp)
+    lmp.close()
+    sunk = (0.5 + 2e-4 + 0.5) - x[2]
+    assert abs(sunk / overlap - 1) < 1e-4
+    assert abs(abs(q[0]) - 1) < 1e-12
+
+
+def test_tiny_minkowski_radius_elastic_corner_impact():
+    """Dropped on a corner at a speed whose peak overlap is a fifth of the radius,
+    without damping or friction: the energy of the impact is kept."""
+    from test_polyhedron_contacts import CORNER
+    kn, v = 1e6, 0.02
+    dt = math.pi * math.sqrt(1.0 / kn) / 60
+    lmp = tiny_cube(1e-4, f"kn {kn} kt 0 mu 0 damp 0", dt, quat=CORNER, v=v)
+    lmp.command("run 0")
+    e0 = body_energy(lmp)
+    lmp.command(f"run {int(2e-2 / v / dt)}")
+    e1 = body_energy(lmp)
+    vz = lmp.numpy.extract_atom("v")[1][2]
+    assert finite_state(lmp)
+    lmp.close()
+    assert vz > 0    # rebounded
+    assert abs(e1 / e0 - 1) < 2e-3
