@@ -337,6 +337,11 @@ void PairExaDEMSphere::init_style()
   check_atom_style();
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "{} requires ghost velocities: use comm_modify vel yes", label);
+  // With newton on, the history of pairs with ghosts goes back to the ghosts' owners
+  // by a variable-size reverse communication, which comm_style tiled lacks here.
+  if (comm->style == 1 && force->newton_pair)
+    error->all(FLERR, "{}: comm_style tiled needs newton off (LAMMPS's tiled communication "
+               "cannot send the contact history of pairs with ghosts back to their owners)", label);
 
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++)

@@ -128,3 +128,9 @@ def test_restart_with_other_rolling_setting_is_named(tmp_path, monkeypatch):
     first.close()
     msg = error_of(f"read_restart r.restart\ncomm_modify vel yes\npair_coeff * * {GOOD}\nrun 0\n")
     assert msg is not None and "the restart file's contact history has 8 values per pair" in msg, msg
+
+
+def test_tiled_communication_with_newton_on_is_named():
+    msg = error_of(BOX.replace("comm_modify vel yes", "comm_modify vel yes\ncomm_style tiled")
+                   + f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
+    assert msg is not None and "comm_style tiled needs newton off" in msg, msg

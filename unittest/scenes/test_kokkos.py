@@ -56,6 +56,17 @@ def test_kokkos_two_ranks_match_plain(plain, tmp_path, newton):
     assert max_diff(reference, state) < 1e-8
 
 
+def test_kokkos_tiled_rcb_two_ranks_match_plain(plain, tmp_path):
+    """comm_style tiled with recursive-bisection balancing every 100 steps: atoms and
+    their contact history move between irregular subdomains."""
+    pair, reference, _ = plain
+    script = scene(pair, comm_style="tiled", balance="fix lb all balance 100 1.0 rcb") \
+        + DUMP.format(every=600, name="final.dump") + "run 600\n"
+    state, log = final_state(tmp_path / "rcb", script, nprocs=2, extra=kokkos_args(1))
+    assert "pair exadem/sphere/kk:" in log
+    assert max_diff(reference, state) < 1e-8
+
+
 @pytest.mark.parametrize("first,second", [("plain", "kk"), ("kk", "plain"), ("kk", "kk")])
 def test_restart_read_across_plain_and_kokkos(plain, tmp_path, first, second):
     """300 steps by one, write_restart, 300 more by the other: as 600 steps of the plain

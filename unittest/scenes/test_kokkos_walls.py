@@ -136,6 +136,19 @@ def test_kokkos_walls_two_ranks_match_plain(plain, tmp_path):
     assert_thermo_matches(ref_thermo, thermo_rows(log))
 
 
+def test_kokkos_walls_tiled_rcb_two_ranks_match_plain(plain, tmp_path):
+    """comm_style tiled (with newton off: see test_errors), recursive-bisection
+    balancing every 100 steps."""
+    name, reference, _ = plain
+    script = full_run(name).replace("comm_modify     vel yes\n",
+                                    "comm_modify     vel yes\nnewton          off\ncomm_style      tiled\n")
+    script = script.replace("fix             1 all nve/sphere\n",
+                            "fix             1 all nve/sphere\nfix             lb all balance 100 1.0 rcb\n")
+    assert "comm_style      tiled" in script and "balance 100" in script
+    state, _ = run_scene(tmp_path / "rcb", script, nprocs=2, extra=kokkos_args(1))
+    assert max_diff(reference, state) < 1e-8
+
+
 def test_plain_wall_under_kokkos_matches_plain(plain, tmp_path):
     """A plain wall fix (suffix off around it) among /kk styles runs on the host copy of
     the Kokkos atoms, with the same result."""
