@@ -2,10 +2,13 @@
 """bench/chute: LAMMPS's 32,000-sphere chute (bench/in.chute) with exadem/sphere and with
 gran/hooke/history: same kn, damping, friction, timestep; same binary; alternating runs.
 
-Usage: bench/chute/run.py [--steps N] [--rounds R] [--kokkos]
+Usage: bench/chute/run.py [--steps N] [--rounds R] [--kokkos] [--features]
 Prints timesteps/s of both, their ratio and the max RSS of each run. With --kokkos, the
 /kk styles (-k on -sf kk) on 1 and 2 OpenMP threads are timed beside the plain ones:
-exadem/sphere/kk against gran/hooke/history/kk, and 2 threads against 1.
+exadem/sphere/kk against gran/hooke/history/kk, and 2 threads against 1. With --features,
+exadem/sphere with cohesion and rolling resistance on at negligible strength is timed
+beside it: what those features cost when on, and so what the scenes that leave them off
+do not pay (the loop is compiled once per choice of features).
 """
 import argparse
 import pathlib
@@ -21,6 +24,8 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--steps", type=int, default=1000)
 ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--kokkos", action="store_true", help="also time the /kk styles on 1 and 2 threads")
+ap.add_argument("--features", action="store_true",
+                help="also time exadem/sphere with cohesion and rolling on at negligible strength")
 opt = ap.parse_args()
 
 data = benchlib.lammps_root() / "bench" / "data.chute"
@@ -29,6 +34,8 @@ cases = {
     "exadem/sphere": (common + ["-var", "pair", "exadem"], None),
     "gran/hooke/history": (common + ["-var", "pair", "gran"], None),
 }
+if opt.features:
+    cases["exadem/sphere +coh+roll"] = (common + ["-var", "pair", "exadem_features"], None)
 if opt.kokkos:
     for threads in (1, 2):
         kk = ["-k", "on", "t", str(threads), "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"]
@@ -44,6 +51,10 @@ for name, (med, all_rates, rss) in res.items():
           f"  max RSS {rss:6.1f} MB")
 print(f"ratio exadem/sphere / gran/hooke/history: speed {ours[0] / ref[0]:.3f}x, "
       f"max RSS {ours[2] / ref[2]:.3f}")
+if opt.features:
+    on = res["exadem/sphere +coh+roll"][0]
+    print(f"cohesion and rolling on (negligible strength) / off: speed {on / ours[0]:.3f}x "
+          f"(off saves {1 - on / ours[0]:.1%})")
 if opt.kokkos:
     kk = {name: res[name][0] for name in res}
     print(f"ratio exadem/sphere/kk / gran/hooke/history/kk, 2 threads: "
