@@ -2,4 +2,5 @@
 
 exadem.shapes: Rockable/ExaDEM .shp files, generated shapes, mass properties of rounded bodies.
 exadem.drum: LAMMPS text dumps, and the dynamic angle of repose of a rotating drum.
+exadem.speed_accuracy: error against cost over timestep, skin and stiffness (runs LAMMPS).
 """

@@ -1,0 +1,152 @@
+"""Tests of exadem.speed_accuracy: the --quick sweep runs LAMMPS with PKG-EXADEM and the
+physics of the trade holds (about 40 s on one core).
+
+    cd python && /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/test_speed_accuracy.py
+
+LAMMPS: $EXADEM_BUILD/lmp, default <repo>/build/lmp (the tests fail without it).
+"""
+import csv
+import math
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+from exadem import speed_accuracy as SA  # noqa: E402
+
+REPO = HERE.parents[1]
+LMP = pathlib.Path(os.environ.get("EXADEM_BUILD", REPO / "build")) / "lmp"
+
+
+# ------------------------------------------------------------------------------------------
+# no LAMMPS needed
+# ------------------------------------------------------------------------------------------
+
+def test_impact_theory():
+    m, kn = 2.0, 50.0
+    th = SA.impact_theory(kn, m, 0.0)                    # undamped: half a period, e = 1
+    assert th["e"] == 1.0
+    assert math.isclose(th["tc"], math.pi * math.sqrt(m / kn), rel_tol=1e-14)
+    zeta = 0.3
+    G = 2 * zeta * math.sqrt(kn / m)
+    th = SA.impact_theory(kn, m, G)
+    assert math.isclose(th["e"], math.exp(-math.pi * zeta / math.sqrt(1 - zeta ** 2)),
+                        rel_tol=1e-13)
+
+
+def test_front():
+    pts = [(1.0, 5.0), (2.0, 3.0), (3.0, 4.0), (4.0, 1.0), (0.5, 9.0)]
+    assert SA.front(pts) == [4, 0, 1, 3]                 # (3, 4) is beaten by (2, 3)
+
+
+def test_parse_log():
+    log = ("pair exadem/sphere: shortest collision time t_c = 0.0161219 (types 1 1), "
+           "timestep = t_c/20: restitution ...\n"
+           "Loop time of 1.5 on 1 procs for 100 steps with 10 atoms\n"
+           "Neighbor list builds = 7\nDangerous builds = 0\n"
+           "Loop time of 0.5 on 1 procs for 50 steps with 10 atoms\n")
+    p = SA.parse_log(log)
+    assert (p["loop"], p["steps"], p["particle_steps"]) == (2.0, 150, 1500)
+    assert (p["builds"], p["dangerous"], p["printed_tc_over_dt"]) == (7, 0, 20.0)
+
+
+# ------------------------------------------------------------------------------------------
+# the quick sweep
+# ------------------------------------------------------------------------------------------
+
+def _num(v):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    if not LMP.is_file():
+        pytest.fail(f"LAMMPS with PKG-EXADEM not found at {LMP} (set EXADEM_BUILD, or run scripts/setup.sh)")
+    out = tmp_path_factory.mktemp("speed_accuracy")
+    env = dict(os.environ, EXADEM_BUILD=str(LMP.parent))
+    res = subprocess.run([sys.executable, "-m", "exadem.speed_accuracy", "--quick", "--out", str(out)],
+                         cwd=HERE.parent, capture_output=True, text=True, timeout=600, env=env)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    with open(out / "speed_accuracy.csv") as fh:
+        rows = [{k: _num(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+    return out, rows
+
+
+def _sel(rows, scene, **kw):
+    out = [r for r in rows if r["scene"] == scene and all(r[k] == v for k, v in kw.items())]
+    return sorted(out, key=lambda r: r["n"])
+
+
+def test_outputs(quick):
+    out, rows = quick
+    for name in ("speed_accuracy.png", "speed_accuracy.csv", "speed_accuracy.md"):
+        assert (out / name).stat().st_size > 0
+    assert {r["scene"] for r in rows} == {"impact/wall", "impact/pair", "packet", "drum"}
+    assert "Speed and accuracy" in (out / "speed_accuracy.md").read_text()
+
+
+@pytest.mark.parametrize("kind", ["wall", "pair"])
+def test_restitution_second_order(quick, kind):
+    rows = _sel(quick[1], f"impact/{kind}", kn_factor=1.0)
+    n = np.array([r["n"] for r in rows])
+    err = np.array([abs(r["e_err"]) for r in rows])
+    assert list(n) == [5, 10, 20, 50, 100]
+    assert np.all(np.diff(err) < 0), err                 # falls as dt shrinks
+    # second order: slope of log|err| against log dt over t_c/10 .. t_c/100
+    k = n >= 10
+    slope = -np.polyfit(np.log(n[k]), np.log(err[k]), 1)[0]
+    assert 1.6 < slope < 2.4, slope
+    # within the package's stated bound (pi dt/t_c)^2 / 2 at t_c/20 and finer
+    for r in rows:
+        if r["n"] >= 20:
+            assert abs(r["e_err"]) < 0.5 * (math.pi / r["n"]) ** 2
+
+
+@pytest.mark.parametrize("kind", ["wall", "pair"])
+def test_contact_time(quick, kind):
+    rows = quick[1]
+    full = _sel(rows, f"impact/{kind}", kn_factor=1.0)
+    err = [abs(r["tc_err"]) for r in full]
+    assert all(a > b for a, b in zip(err, err[1:])), err
+    # a softer law at the same dt/t_c: the same relative errors (the law has no other
+    # time scale), and a contact sqrt(f) times longer than the stiff material's
+    ref = next(r for r in full if r["n"] == 20)
+    for r in _sel(rows, f"impact/{kind}", n=20.0):
+        if r["kn_factor"] == 1:
+            continue
+        assert math.isclose(r["e_err"], ref["e_err"], rel_tol=0.05)
+        assert math.isclose(1 + r["tc_err_vs_full"], math.sqrt(r["kn_factor"]), rel_tol=0.01)
+        assert r["steps_per_tc_full"] == pytest.approx(20 / math.sqrt(r["kn_factor"]))
+
+
+def test_energy_drift_falls_with_dt(quick):
+    rows = _sel(quick[1], "packet", kn_factor=1.0)
+    drift = [r["drift_rms"] for r in rows]
+    assert len(rows) >= 4
+    assert all(a > b for a, b in zip(drift, drift[1:])), drift
+    assert next(r for r in rows if r["n"] == 50)["drift_rms"] < 1e-3
+
+
+def test_drum(quick):
+    rows = _sel(quick[1], "drum")
+    ref = next(r for r in rows if r["n"] == 100 and r["kn_factor"] == 1)
+    fine = next(r for r in rows if r["n"] == 50 and r["kn_factor"] == 1)
+    assert 15 < ref["angle"] < 45                       # a measured, plausible angle
+    assert abs(fine["angle"] - ref["angle"]) < 3.0, (fine["angle"], ref["angle"])
+    for r in rows:
+        assert r["dangerous"] == 0
+        # dt = t_c / N with the pair style's own t_c (that of the lightest pair present,
+        # at most a few percent longer than the nominal 1.8 mm pair's)
+        assert 1.0 <= r["printed_tc_over_dt"] / r["n"] < 1.05
+        # fewer steps per simulated second: a larger dt or a softer kn runs faster
+        if r is not ref:
+            assert r["phys_per_wall"] > ref["phys_per_wall"]
