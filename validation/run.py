@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Validation of PKG-EXADEM against LIGGGHTS 3.8 and analytic solutions.
 
-    /usr/bin/python3 validation/run.py [--case impacts] [--quick] [--keep DIR]
+    /usr/bin/python3 validation/run.py [--case impacts|pouring] [--quick] [--keep DIR]
 
 Runs each case in both codes, compares, and writes validation/report.md with the figures
 in validation/figures/. Exit status 1 when a comparison is out of its tolerance.
@@ -23,7 +23,7 @@ import common  # noqa: E402
 
 # Each case is a module of this folder with run(quick, workdir, figures) -> common.CaseResult
 # (figures: the folder for its PNG files, next to the report).
-CASES = ["impacts"]
+CASES = ["impacts", "pouring"]
 
 
 def versions():
@@ -38,7 +38,12 @@ def _versions(cwd):
         head = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, timeout=60,
                               stdin=subprocess.DEVNULL, cwd=cwd).stdout.splitlines()
         out.append(next((l.strip() for l in head if l.startswith("Large-scale")), "") or str(lmp))
-        out[-1] = f"{out[-1]} ({lmp})"
+        # inside the repository, the path relative to it (the report is committed)
+        try:
+            where = lmp.resolve().relative_to(pathlib.Path(__file__).resolve().parents[1])
+        except ValueError:
+            where = lmp
+        out[-1] = f"{out[-1]} ({where})"
     except Exception as err:      # reported, not fatal here: the case will fail with it
         out.append(f"LAMMPS: {err}")
     try:
@@ -56,7 +61,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", action="append", choices=CASES,
                     help="case to run (repeatable; default: all)")
-    ap.add_argument("--quick", action="store_true", help="reduced sets (seconds)")
+    ap.add_argument("--quick", action="store_true", help="reduced sets (under a minute each)")
     ap.add_argument("--keep", metavar="DIR", help="keep the runs' inputs and dumps in DIR")
     ap.add_argument("--report", default=str(HERE / "report.md"),
                     help="report path (figures go to figures/ beside it)")
