@@ -26,19 +26,29 @@ mkdir -p "$cache"
 # --- 1. system packages --------------------------------------------------
 pkgs=(build-essential cmake ninja-build ccache dpkg-dev xz-utils
       libopenmpi-dev openmpi-bin libeigen3-dev libccd-dev libgtest-dev
-      python3-dev python3-pytest python3-numpy python3-matplotlib liggghts)
-missing=()
-for p in "${pkgs[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  step "installing Debian packages: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq "${missing[@]}"
-else
-  step "Debian packages present"
-fi
+      python3-dev python3-pytest python3-numpy python3-matplotlib)
+# LIGGGHTS 3.8, the reference code of validation/ (without its recommended ParaView)
+refs=(liggghts)
+# install_missing WHAT [apt-get options] -- packages: those not installed yet
+install_missing() {
+  local what=$1; shift
+  local opts=()
+  while [ "$1" != -- ]; do opts+=("$1"); shift; done; shift
+  local missing=() p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    step "installing $what: ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq "${opts[@]}" "${missing[@]}"
+  else
+    step "$what present"
+  fi
+}
+install_missing "Debian packages" -- "${pkgs[@]}"
+install_missing "reference codes" --no-install-recommends -- "${refs[@]}"
 
 # --- 2. source packages, through a private apt configuration --------------
 # One deb-src line with the system's mirror and keyring; the system's own
