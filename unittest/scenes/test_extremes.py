@@ -267,38 +267,12 @@ def test_near_zero_relative_velocity():
 
 
 def tiny_cube(z_above, law, dt, quat=(1, 0, 0, 0), v=0.0, gravity=0.0, radius=1e-4):
-    """A unit cube of Minkowski radius 1e-4 above a frozen slab of the same radius, its
-    lowest point z_above over the slab's surface."""
-    reach = {True: math.sqrt(3) / 2, False: 0.5}[quat != (1, 0, 0, 0)]
-    lmp = new_lammps()
-    commands(lmp, f"""
-units lj
-atom_style polyhedron
-atom_modify map array
-boundary p p f
-comm_modify vel yes
-region box block -4 4 -4 4 -2 6
-create_box 2 box
-create_atoms 2 single 0 0 0
-create_atoms 1 single 0.3 0.2 {0.5 + 2 * radius + reach + z_above}
-exadem/shape 1 cube 1.0 radius {radius} density 1.0
-exadem/shape 2 box 6 6 1 radius {radius} density 1.0
-exadem/orient all quat 1 0 0 0
-group floor type 2
-group cube type 1
-exadem/orient cube quat {quat[0]} {quat[1]} {quat[2]} {quat[3]}
-velocity cube set 0 0 {-v}
-pair_style exadem/polyhedron
-pair_coeff * * {law}
-neighbor 0.1 bin
-fix frz floor freeze
-fix 1 cube nve/polyhedron
-compute q all property/atom qw qi qj qk
-timestep {dt}
-""")
-    if gravity:
-        lmp.command(f"fix g cube gravity {gravity} vector 0 0 -1")
-    return lmp
+    """A unit cube of Minkowski radius 1e-4 over a frozen slab of the same radius
+    (test_polyhedron_contacts' scene), its lowest point z_above over the slab's surface."""
+    from test_polyhedron_contacts import cube_on_floor
+    reach = math.sqrt(3) / 2 if quat != (1, 0, 0, 0) else 0.5    # corner down, or face
+    return cube_on_floor(0.5 + 2 * radius + reach + z_above, law, dt, quat=quat, v=(0, 0, -v),
+                         gravity=(gravity, 0, 0, -1) if gravity else None, radius=radius)
 
 
 def body_energy(lmp):

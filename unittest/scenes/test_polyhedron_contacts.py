@@ -15,8 +15,10 @@ MASS = RHO * VOLUME
 KN = 1e4
 
 
-def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None, zhi=6):
-    """A cube (type 1) above a frozen 6 x 6 x 1 slab (type 2) whose top is at z = 0.5 + r."""
+def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None, zhi=6,
+                  radius=R):
+    """A unit cube (type 1) above a frozen 6 x 6 x 1 slab (type 2) whose top is at
+    z = 0.5 + radius, both of Minkowski radius radius."""
     lmp = new_lammps()
     commands(lmp, f"""
 units lj
@@ -28,8 +30,8 @@ region box block -4 4 -4 4 -2 {zhi}
 create_box 2 box
 create_atoms 2 single 0 0 0
 create_atoms 1 single 0.3 0.2 {z0}
-exadem/shape 1 cube {A} radius {R} density {RHO}
-exadem/shape 2 box 6 6 1 radius {R} density 1.0
+exadem/shape 1 cube {A} radius {radius} density {RHO}
+exadem/shape 2 box 6 6 1 radius {radius} density 1.0
 exadem/orient all quat 1 0 0 0
 group floor type 2
 group cube type 1

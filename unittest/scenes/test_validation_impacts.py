@@ -5,55 +5,32 @@ onset phases and incident angles at dt = t_c/20 and t_c/100, and asserts every c
 (each code against the analytic solutions, and the codes against each other) within the
 tolerance the case derives for it. LIGGGHTS is required: without it the tests fail.
 """
-import pathlib
-import sys
-
 import pytest
 
 from conftest import report
+from validation_cases import assert_all, checks_of, run_quick
 
-VALIDATION = pathlib.Path(__file__).resolve().parents[2] / "validation"
-sys.path.insert(0, str(VALIDATION))
-
-import common    # noqa: E402  (validation/common.py)
-import impacts   # noqa: E402  (validation/impacts.py)
+import impacts    # noqa: E402  (validation/impacts.py, on the path through validation_cases)
 
 
 @pytest.fixture(scope="module")
 def quick_case(tmp_path_factory):
-    """The reduced case, run once; its error message instead when it cannot run (the tests
-    then fail with it)."""
-    try:
-        common.liggghts_bin()
-        common.exadem_lmp()
-        return impacts.run(quick=True, workdir=tmp_path_factory.mktemp("impacts"))
-    except RuntimeError as err:
-        return str(err)
-
-
-def _checks(case, test):
-    if isinstance(case, str):
-        pytest.fail(case)
-    checks = [c for c in case.checks if c.test == test]
-    assert checks, f"no comparisons for test {test}"
-    return checks
+    return run_quick(impacts, tmp_path_factory.mktemp("impacts"))
 
 
 @pytest.mark.parametrize("test", ["1", "2", "3", "4", "5"])
 def test_impacts_within_tolerance(quick_case, test):
-    checks = _checks(quick_case, test)
+    checks = checks_of(quick_case, test)
     worst = max(checks, key=lambda c: c.ratio)
     report(f"validation impacts test {test}: {len(checks)} comparisons, worst |diff|/tol "
            f"{worst.ratio:.2f} ({worst.label}, {worst.what}, {worst.where})")
-    bad = [f"{c.label} {c.what} [{c.where}]: {c.value:.6g} vs {c.reference:.6g}, "
-           f"tolerance {c.tol:.3g}" for c in checks if not c.passed]
-    assert not bad, "\n".join(bad)
+    assert_all(checks)
 
 
 def test_impacts_cover_both_regimes(quick_case):
     """The reduced oblique sets keep impacts on both sides of the sliding threshold, so the
     analytic comparisons (gross sliding) and the code comparisons (sticking) both run."""
-    checks = _checks(quick_case, "3") + _checks(quick_case, "5")
+    checks = checks_of(quick_case, "3") + checks_of(quick_case, "5")
     labels = {c.label for c in checks}
     assert {"PKG-EXADEM vs analytic", "LIGGGHTS vs analytic", "PKG-EXADEM vs LIGGGHTS"} <= labels
     for scene, _ in impacts.scenes(quick=True)[2:]:

@@ -8,82 +8,56 @@ allowance for the laws' differences), and that the physics shows in both codes: 
 packing is looser and less connected at the higher friction, and its values lie in the
 range poured packings have. LIGGGHTS is required: without it the tests fail.
 """
-import pathlib
-import sys
-
 import pytest
 
 from conftest import report
+from validation_cases import assert_all, checks_of, run_quick
 
-VALIDATION = pathlib.Path(__file__).resolve().parents[2] / "validation"
-sys.path.insert(0, str(VALIDATION))
+import pouring    # noqa: E402  (validation/pouring.py, on the path through validation_cases)
 
-import common    # noqa: E402  (validation/common.py)
-import pouring   # noqa: E402  (validation/pouring.py)
 
 MUS = pouring.scene(quick=True).mus
 
 
 @pytest.fixture(scope="module")
 def quick_case(tmp_path_factory):
-    """The reduced case, run once; its error message instead when it cannot run (the tests
-    then fail with it)."""
-    try:
-        common.liggghts_bin()
-        common.exadem_lmp()
-        return pouring.run(quick=True, workdir=tmp_path_factory.mktemp("pouring"))
-    except RuntimeError as err:
-        return str(err)
-
-
-def _checks(case, test):
-    if isinstance(case, str):
-        pytest.fail(case)
-    checks = [c for c in case.checks if c.test == test]
-    assert checks, f"no comparisons for {test}"
-    return checks
-
-
-def _assert_all(checks):
-    bad = [f"{c.label} {c.what} [{c.where}]: {c.value:.6g} vs {c.reference:.6g}, "
-           f"tolerance {c.tol:.3g}" for c in checks if not c.passed]
-    assert not bad, "\n".join(bad)
+    return run_quick(pouring, tmp_path_factory.mktemp("pouring"))
 
 
 @pytest.mark.parametrize("mu", MUS)
 def test_pouring_codes_agree(quick_case, mu):
-    checks = _checks(quick_case, f"mu={mu}")
+    checks = checks_of(quick_case, f"mu={mu}")
     assert {c.what for c in checks} == {what for _, what in pouring.QUANTITIES}
     for c in checks:
         report(f"validation pouring mu={mu} {c.what}: PKG-EXADEM {c.value:.4f}, LIGGGHTS "
                f"{c.reference:.4f}, |diff| {abs(c.error):.4f}, tolerance {c.tol:.4f}")
-    _assert_all(checks)
+    assert_all(checks)
 
 
 def test_pouring_friction_loosens_the_packing(quick_case):
     """phi and Z drop from mu = 0.1 to 0.5 in each code, beyond three standard errors."""
-    checks = _checks(quick_case, "friction")
+    checks = checks_of(quick_case, "friction")
     assert {c.label for c in checks} == {"PKG-EXADEM", "LIGGGHTS"}
     assert len(checks) == 4
     for c in checks:
         assert c.value > 0, f"{c.label} {c.what}: {c.value:.4g}"
         report(f"validation pouring {c.label} {c.what}: {c.value:.4f} ({c.where})")
-    _assert_all(checks)
+    assert_all(checks)
 
 
 def test_pouring_values_plausible(quick_case):
     """phi between random loose and random close packing, Z without rattlers between the
     isostatic limits (4 frictional, 6 frictionless, plus the overlaps' contacts)."""
-    checks = _checks(quick_case, "plausible")
+    checks = checks_of(quick_case, "plausible")
     assert len(checks) == 2 * 2 * len(MUS)
-    _assert_all(checks)
+    assert_all(checks)
 
 
 def test_pouring_settled_and_contacts_consistent(quick_case):
     """The packings are at rest at the end, and each code's own contact list is the one
     the measurement finds from the positions."""
-    checks = _checks(quick_case, "settled") + _checks(quick_case, "contacts")
+    checks = checks_of(quick_case, "settled") + checks_of(quick_case, "contacts")
     for c in checks:
         if c.test == "settled" and "kinetic" in c.what:
             report(f"validation pouring {c.label} {c.what}: {c.value:.3g} ({c.where})")
-    _assert_all(checks)
+    assert_all(checks)
