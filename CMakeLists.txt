@@ -6,6 +6,7 @@ set(LAMMPS_ROOT "" CACHE PATH "LAMMPS source tree (the Debian source package, un
 option(EXADEM_KOKKOS "Build LAMMPS's KOKKOS package and our /kk styles (external Kokkos)" ON)
 option(EXADEM_CUDA "The /kk styles on GPUs: Kokkos_DIR must name a Kokkos built with CUDA (scripts/setup_cuda.sh)" OFF)
 option(EXADEM_TESTS "Build the GoogleTest unit tests" ON)
+option(EXADEM_POLYHEDRA "Build the polyhedron code (atom style polyhedron, its pair style, integrator, shapes, VTK dump); OFF: spheres only" ON)
 
 if(NOT EXISTS "${LAMMPS_ROOT}/cmake/CMakeLists.txt")
   message(FATAL_ERROR "LAMMPS_ROOT='${LAMMPS_ROOT}' is not a LAMMPS source tree; run scripts/setup.sh")
@@ -19,6 +20,9 @@ if(EXADEM_CUDA)
   if(NOT exadem_kokkos_has_cuda)
     message(FATAL_ERROR "EXADEM_CUDA: the Kokkos at Kokkos_DIR=${Kokkos_DIR} has no CUDA backend")
   endif()
+endif()
+if(EXADEM_TESTS AND NOT EXADEM_POLYHEDRA)
+  message(FATAL_ERROR "EXADEM_TESTS needs EXADEM_POLYHEDRA on (the unit tests cover the shape code)")
 endif()
 
 set(EXADEM_PKG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/PKG-EXADEM)

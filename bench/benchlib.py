@@ -18,9 +18,9 @@ def lammps_root():
     return pathlib.Path(re.search(r"^LAMMPS_ROOT:PATH=(.*)$", cache, re.M).group(1))
 
 
-def run_once(args, cwd, env=None, mpi=1):
-    """Runs lmp once; returns (timesteps per second, output text)."""
-    cmd = [str(LMP), "-nocite", "-log", "none", "-echo", "none", *args]
+def run_once(args, cwd, env=None, mpi=1, lmp=None):
+    """Runs lmp (default LMP) once; returns (timesteps per second, output text)."""
+    cmd = [str(lmp or LMP), "-nocite", "-log", "none", "-echo", "none", *args]
     if mpi > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
     proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -35,9 +35,9 @@ def run_once(args, cwd, env=None, mpi=1):
     return rate, out
 
 
-def max_rss_mb(args, cwd, env=None):
-    """Max resident set size of one serial lmp run, in MB."""
-    cmd = [str(LMP), "-nocite", "-log", "none", "-echo", "none", "-screen", "none", *args]
+def max_rss_mb(args, cwd, env=None, lmp=None):
+    """Max resident set size of one serial lmp (default LMP) run, in MB."""
+    cmd = [str(lmp or LMP), "-nocite", "-log", "none", "-echo", "none", "-screen", "none", *args]
     proc = subprocess.Popen(cmd, cwd=cwd, env={**os.environ, **(env or {})})
     _, status, usage = os.wait4(proc.pid, 0)
     if status != 0:
@@ -46,15 +46,17 @@ def max_rss_mb(args, cwd, env=None):
 
 
 def compare(cases, cwd, rounds=3):
-    """cases: {name: (args, env)}; runs them alternately `rounds` times.
+    """cases: {name: (args, env)} or {name: (args, env, lmp)} (another binary than LMP);
+    runs them alternately `rounds` times.
     Returns {name: (median timesteps/s, list of all, max RSS MB)}."""
     rates = {name: [] for name in cases}
     for r in range(rounds):
-        for name, (args, env) in cases.items():
-            rate, _ = run_once(args, cwd, env)
+        for name, (args, env, *lmp) in cases.items():
+            rate, _ = run_once(args, cwd, env, lmp=lmp[0] if lmp else None)
             rates[name].append(rate)
             print(f"  round {r + 1}: {name:28s} {rate:9.2f} timesteps/s", flush=True)
     out = {}
-    for name, (args, env) in cases.items():
-        out[name] = (statistics.median(rates[name]), rates[name], max_rss_mb(args, cwd, env))
+    for name, (args, env, *lmp) in cases.items():
+        out[name] = (statistics.median(rates[name]), rates[name],
+                     max_rss_mb(args, cwd, env, lmp=lmp[0] if lmp else None))
     return out

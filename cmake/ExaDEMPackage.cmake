@@ -7,10 +7,39 @@
 
 # A second directory (KK_DIR, the *_kokkos variants) joins both steps when KOKKOS is on.
 
+# The polyhedron code: left out, sources and style headers, when EXADEM_POLYHEDRA is off
+# (a spheres-only package; the walls' polyhedron branch is compiled out by
+# EXADEM_SPHERES_ONLY).
+set(EXADEM_POLYHEDRON_FILES
+  atom_vec_polyhedron pair_exadem_polyhedron fix_nve_polyhedron fix_exadem_shapes
+  exadem_shape exadem_shape_command exadem_shape_io exadem_shape_mesh
+  exadem_orient_command compute_exadem_feature_counts dump_exadem_vtk)
+
+# Paths of the polyhedron files in DIR with extension EXT, into VAR.
+function(exadem_polyhedron_paths var dir ext)
+  set(paths)
+  foreach(name ${EXADEM_POLYHEDRON_FILES})
+    list(APPEND paths ${dir}/${name}${ext})
+  endforeach()
+  set(${var} ${paths} PARENT_SCOPE)
+endfunction()
+
 function(exadem_register_styles pkg_dir kk_dir)
   list(APPEND CMAKE_MODULE_PATH ${LAMMPS_ROOT}/cmake/Modules)
   include(StyleHeaderUtils)
   RegisterStyles(${pkg_dir})
+  if(NOT EXADEM_POLYHEDRA)
+    # out of the style lists RegisterStyles filled (those AddStyleHeader appends to)
+    exadem_polyhedron_paths(skipped ${pkg_dir} .h)
+    foreach(styles ANGLE ATOM_VEC BODY BOND COMMAND COMPUTE DIHEDRAL DUMP FIX IMPROPER
+                   INTEGRATE KSPACE MINIMIZE NBIN NPAIR NSTENCIL NTOPO PAIR READER REGION)
+      get_property(headers GLOBAL PROPERTY ${styles})
+      if(headers)
+        list(REMOVE_ITEM headers ${skipped})
+        set_property(GLOBAL PROPERTY ${styles} "${headers}")
+      endif()
+    endforeach()
+  endif()
   if(PKG_KOKKOS)
     RegisterStyles(${kk_dir})
   endif()
@@ -18,6 +47,10 @@ endfunction()
 
 function(exadem_add_to_lammps pkg_dir kk_dir)
   file(GLOB sources CONFIGURE_DEPENDS ${pkg_dir}/[^.]*.cpp)
+  if(NOT EXADEM_POLYHEDRA)
+    exadem_polyhedron_paths(skipped ${pkg_dir} .cpp)
+    list(REMOVE_ITEM sources ${skipped})
+  endif()
   if(PKG_KOKKOS)
     file(GLOB kk_sources CONFIGURE_DEPENDS ${kk_dir}/[^.]*.cpp)
     list(APPEND sources ${kk_sources})
@@ -30,6 +63,10 @@ function(exadem_add_to_lammps pkg_dir kk_dir)
   target_link_libraries(lammps PRIVATE Eigen3::Eigen)
   # Debug info for the package's own code (profiles and backtraces; no cost at run time).
   set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS "-g;-fno-tree-slp-vectorize")
+  if(NOT EXADEM_POLYHEDRA)
+    # on our sources only: LAMMPS's own keep their command lines (and ccache entries)
+    set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_DEFINITIONS EXADEM_SPHERES_ONLY)
+  endif()
 
   set(header ${CMAKE_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
   file(READ ${header} text)

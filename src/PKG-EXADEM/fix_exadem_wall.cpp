@@ -4,10 +4,14 @@
 
 #include "fix_exadem_wall.h"
 
-#include "atom_vec_polyhedron.h"
 #include "exadem_wall_contact.h"
 #include "exadem_wall_surfaces.h"
+// EXADEM_SPHERES_ONLY: the package built without its polyhedron code (EXADEM_POLYHEDRA
+// off); avec stays null and the polyhedron branches below are left out.
+#ifndef EXADEM_SPHERES_ONLY
+#include "atom_vec_polyhedron.h"
 #include "fix_exadem_shapes.h"
+#endif
 
 #include "atom.h"
 #include "comm.h"
@@ -79,11 +83,13 @@ int FixExaDEMWall::setmask()
 
 void FixExaDEMWall::init()
 {
+  int most = 1;
+#ifndef EXADEM_SPHERES_ONLY
   avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
   shapes = avec ? FixExaDEMShapes::of(lmp, true) : nullptr;
-  int most = 1;
   if (shapes)
     for (const ExaDEM::Shape &sh : shapes->all()) most = MAX(most, sh.nvertices());
+#endif
   if (shapes && law.kr > 0.0)
     error->all(FLERR, "{}: rolling resistance is for spheres; polyhedra resist rolling by their shape",
                where);
@@ -275,6 +281,9 @@ double FixExaDEMWall::contact_balls(int i, std::vector<Vec3> &balls) const
     balls.push_back(xi);
     return atom->radius[i];
   }
+#ifdef EXADEM_SPHERES_ONLY
+  return 0.0;    // (not reached: no polyhedra)
+#else
   const ExaDEM::Shape *sh = shapes->shape_of_type(atom->type[i]);
   double rot[3][3];
   MathExtra::quat_to_mat(avec->quat[i], rot);
@@ -283,6 +292,7 @@ double FixExaDEMWall::contact_balls(int i, std::vector<Vec3> &balls) const
                               rot[1][0] * v.x + rot[1][1] * v.y + rot[1][2] * v.z,
                               rot[2][0] * v.x + rot[2][1] * v.y + rot[2][2] * v.z});
   return sh->radius;
+#endif
 }
 
 /* ---------------------------------------------------------------------- */
