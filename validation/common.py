@@ -104,9 +104,14 @@ class Check:
     tol: float
     label: str = ""        # e.g. "ExaDEM vs analytic"
     where: str = ""        # e.g. the timestep and the impact it is the worst of
+    at_least: bool = False  # one-sided: value >= reference - tol
 
     @property
     def ratio(self):
+        if self.at_least:
+            if self.tol > 0:
+                return max(-self.error, 0.0) / self.tol
+            return 0.0 if self.error >= 0 else math.inf
         return abs(self.error) / self.tol if self.tol > 0 else math.inf
 
     @property
@@ -115,6 +120,8 @@ class Check:
 
     @property
     def passed(self):
+        if self.at_least:
+            return bool(np.isfinite(self.value) and self.error >= -self.tol)
         return bool(np.isfinite(self.value) and abs(self.error) <= self.tol)
 
 
@@ -145,7 +152,8 @@ def md_table(header, rows):
 
 
 def checks_table(checks):
-    rows = [(c.label, c.what, c.where, fmt(c.value, 6), fmt(c.reference, 6), f"{c.error:+.3g}",
+    rows = [(c.label, c.what, c.where, fmt(c.value, 6),
+             (">= " if c.at_least else "") + fmt(c.reference, 6), f"{c.error:+.3g}",
              f"{c.tol:.3g}", f"{c.ratio:.2f}", "pass" if c.passed else "**FAIL**") for c in checks]
     return md_table(["comparison", "quantity", "where (worst case)", "value", "reference",
                      "difference", "tolerance", "\\|diff\\|/tol", "result"], rows)

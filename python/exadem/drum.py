@@ -37,6 +37,10 @@ Python use:
     mean, std, n = drum.steady_stats(table, 0.8)
     drum.plot_cross_section(snaps[-1], fit, frame, "surface.png")
     drum.plot_angles([("run", table)], "angles.png", steady_from=0.8)
+    prof = drum.layer_profile(snaps[0], table[0]["fit"], frame)
+    for s, r in zip(snaps[1:], table[1:]):
+        prof = prof + drum.layer_profile(s, r["fit"], frame)
+    prof.depth()          # flowing-layer depth: where the downslope velocity turns
 """
 import argparse
 import gzip
@@ -48,7 +52,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["Snapshot", "read_dump", "write_dump", "DrumFrame", "SurfaceFit", "surface_profile",
-           "measure", "measure_run", "steady_stats", "plot_cross_section", "plot_angles", "main"]
+           "measure", "measure_run", "steady_stats", "LayerProfile", "layer_profile",
+           "plot_cross_section", "plot_angles", "main"]
 
 
 # ---------------------------------------------------------------------------------------
@@ -374,6 +379,76 @@ def steady_stats(rows, steady_from=0.0):
     if a.size == 0:
         return float("nan"), float("nan"), 0
     return float(a.mean()), float(a.std(ddof=1)) if a.size > 1 else 0.0, int(a.size)
+
+
+
+@dataclass
+class LayerProfile:
+    """Velocity along the free surface against depth, on the normal to the fitted surface
+    through the middle of its chord; sums over snapshots, so that profiles add up."""
+    bin_width: float                   # of the depth bins
+    sums: np.ndarray                   # per depth bin: sum of downslope velocities
+    counts: np.ndarray                 # per depth bin: particle count
+    depth_sums: np.ndarray             # per depth bin: sum of the particles' depths
+
+    @property
+    def depths(self):
+        """The particles' mean depth per bin (the bin center where it is empty)."""
+        mid = (np.arange(len(self.sums)) + 0.5) * self.bin_width
+        return np.where(self.counts > 0, self.depth_sums / np.maximum(self.counts, 1), mid)
+
+    @property
+    def velocity(self):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return np.where(self.counts > 0, self.sums / np.maximum(self.counts, 1), np.nan)
+
+    def __add__(self, other):
+        n = max(len(self.sums), len(other.sums))
+        pad = lambda a: np.pad(a, (0, n - len(a)))
+        return LayerProfile(self.bin_width, pad(self.sums) + pad(other.sums),
+                            pad(self.counts) + pad(other.counts),
+                            pad(self.depth_sums) + pad(other.depth_sums))
+
+    def depth(self):
+        """Flowing-layer depth: where the downslope velocity first changes sign going down
+        from the surface (linear between the bins' mean depths); nan if it never does."""
+        d, v = self.depths, self.velocity
+        ok = np.isfinite(v)
+        d, v = d[ok], v[ok]
+        for k in range(1, len(v)):
+            if v[k - 1] > 0.0 >= v[k]:
+                return float(d[k - 1] + v[k - 1] / (v[k - 1] - v[k]) * (d[k] - d[k - 1]))
+        return float("nan")
+
+
+def layer_profile(snapshot, fit, frame=None, strip=4.0, bin_width=0.5):
+    """Downslope velocity against depth below the fitted surface of one snapshot: the
+    particles within strip/2 mean diameters (along the surface) of the normal through the
+    middle of the chord, in depth bins of bin_width diameters (depth 0: the fitted line,
+    through the centers of the top particles). Downslope: along the surface, toward its
+    low end. Needs velocities in the snapshot."""
+    frame = frame or DrumFrame()
+    v = snapshot.velocities()
+    if v is None:
+        raise ValueError(f"snapshot at step {snapshot.step}: no vx vy vz columns")
+    if not np.isfinite(fit.angle):
+        return LayerProfile(bin_width * fit.diameter, np.zeros(0), np.zeros(0, int), np.zeros(0))
+    u, w, _ = frame.project(snapshot.positions())
+    vu, vw, _ = frame.project_vectors(v)
+    um = 0.5 * (fit.chord[0] + fit.chord[1])
+    mid = np.array([um, fit.intercept + fit.slope * um])
+    down = -np.sign(fit.slope) * np.array([1.0, fit.slope]) / math.hypot(1.0, fit.slope)
+    normal_up = np.array([-fit.slope, 1.0]) / math.hypot(1.0, fit.slope)
+    du, dw = u - mid[0], w - mid[1]
+    along = du * down[0] + dw * down[1]
+    depth = -(du * normal_up[0] + dw * normal_up[1])
+    sel = (np.abs(along) <= 0.5 * strip * fit.diameter) & (depth >= 0.0)
+    width = bin_width * fit.diameter
+    k = (depth[sel] / width).astype(np.int64)
+    n = int(k.max()) + 1 if k.size else 0
+    vd = vu[sel] * down[0] + vw[sel] * down[1]
+    return LayerProfile(width, np.bincount(k, vd, n), np.bincount(k, minlength=n),
+                        np.bincount(k, depth[sel], n))
 
 
 # ---------------------------------------------------------------------------------------

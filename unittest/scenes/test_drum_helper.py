@@ -236,3 +236,36 @@ def test_command_line_table_steady_mean_and_plots(tmp_path, capsys):
     assert (tmp_path / "t.txt").read_text().strip() == out.strip()
     for png in ("a.png", "s.png"):
         assert (tmp_path / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("delta", [3.0, 6.0])
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_flowing_layer_depth_of_a_known_velocity_field(delta, sign):
+    """A bed whose particles move along the surface at V (delta - h) / delta downslope, h
+    their depth below the surface plane (down the slope above delta, up it below, as in
+    a rolling drum): the layer depth found is delta, measured from the fitted surface (the
+    top particles' centres, about half a diameter below the plane), whichever side is high."""
+    angle = 30.0
+    pts, a, b = random_bed(angle, seed=11, tilt_sign=sign)
+    snap = to_snapshot(pts)
+    frame = drum.DrumFrame("y", "-z")
+    fit = drum.measure(snap, frame, radius=R_DRUM)
+    u, w = pts[:, 0], pts[:, 1]
+    h = (a + b * u - w) / math.hypot(1.0, b)          # depth below the plane
+    down = -np.sign(b) * np.array([1.0, b]) / math.hypot(1.0, b)
+    speed = 0.1 * (delta - h) / delta
+    snap.columns["vx"] = speed * down[0]              # u = x, w = z here
+    snap.columns["vy"] = np.zeros(len(pts))
+    snap.columns["vz"] = speed * down[1]
+    prof = drum.layer_profile(snap, fit, frame)
+    top = (a - fit.intercept) / math.hypot(1.0, b)    # the fitted line below the plane
+    assert 0.0 < top < 1.5 * D
+    assert abs(prof.depth() - (delta - top)) < 0.15 * D, (prof.depth(), delta, top)
+    # profiles of snapshots add up: twice the same snapshot, the same depth
+    both = prof + drum.layer_profile(snap, fit, frame)
+    assert both.counts.sum() == 2 * prof.counts.sum()
+    assert abs(both.depth() - prof.depth()) < 1e-12
+    # a bed at rest has no layer
+    for k in ("vx", "vz"):
+        snap.columns[k] = np.zeros(len(pts))
+    assert math.isnan(drum.layer_profile(snap, fit, frame).depth())
