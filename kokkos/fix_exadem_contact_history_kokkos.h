@@ -47,15 +47,20 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
   void unpack_restart(int, int) override;
 
   // Per neighbor pair of the pair style's list, packed atom after atom (neighbor
-  // jj of atom i at k_offset(i) + jj): contact flag and dnum values. Packed, a
-  // scene with few neighbors per atom keeps its history as compact as the plain
-  // fix's pages.
+  // jj of atom i at k_offset(i) + jj): contact flag and dnum values (LAMMPS's
+  // per-neighbor layout, packed; the plain fix keeps values per contact instead:
+  // a pool on a device would need an allocator shared by the threads).
   DAT::tdual_int_1d k_offset;
   DAT::tdual_int_1d k_firstflag;
   DAT::tdual_float_1d k_firstvalue;
 
   // the per-neighbor data as host arrays (firstflag, firstvalue), for host code
   void sync_to_host();
+  // (after sync_to_host) values per neighbor pair here, not in the plain fix's pool
+  const double *contact_values(int i, int jj) const override
+  {
+    return firstflag[i][jj] ? &firstvalue[i][(size_t) dnum * jj] : nullptr;
+  }
   // the most partners of atoms 0..n-1 (public: a CUDA device lambda's enclosing
   // function cannot be private)
   int max_partner_count(int n);

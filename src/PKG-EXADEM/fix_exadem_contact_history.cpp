@@ -4,20 +4,199 @@
 
 #include "fix_exadem_contact_history.h"
 
+#include "atom.h"
 #include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "my_page.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
+#include <cstring>
+
 using namespace LAMMPS_NS;
+
+// the modes of FixNeighHistory's reverse communication (fix_neigh_history.cpp)
+static constexpr int COMM_NPARTNER = 1, COMM_PERPARTNER = 2;
 
 FixExaDEMContactHistory::FixExaDEMContactHistory(LAMMPS *lmp, int narg, char **arg) :
     FixNeighHistory(lmp, narg, arg)
 {
 }
 
+int FixExaDEMContactHistory::open_slot()
+{
+  int slot;
+  if (!free_slots.empty()) {
+    slot = free_slots.back();
+    free_slots.pop_back();
+  } else {
+    slot = (int) chain.size();
+    pool.resize(pool.size() + dnum);
+    chain.push_back(-1);
+  }
+  std::memset(slot_values(slot), 0, dnumbytes);
+  chain[slot] = -1;
+  return slot;
+}
+
+const double *FixExaDEMContactHistory::contact_values(int i, int jj) const
+{
+  const int flag = firstflag[i][jj];
+  return flag ? pool.data() + (size_t) (flag - 1) * dnum : nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   the pool into the per-atom partner lists, before atoms move between ranks
+   (and at the end of a run): each slot goes to both atoms' lists, the second
+   copy as the pair style transfers it. With newton on the lists of
+   ghosts are summed into their owners by reverse communication; with newton
+   off a pair with a ghost is in the neighbor lists of both ranks.
+------------------------------------------------------------------------- */
+
 void FixExaDEMContactHistory::pre_exchange()
 {
-  FixNeighHistory::pre_exchange();
+  if (onesided) error->all(FLERR, "fix EXADEM/HISTORY: one-sided history is not supported");
+  const int nkept = newton_pair ? nall_neigh : nlocal_neigh;    // atoms with partner lists
+  const tagint *tag = atom->tag;
+  const NeighList *list = pair->list;
+
+  auto each_contact = [&](auto &&visit) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const int *flags = firstflag[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++)
+        for (int slot = flags[jj] - 1; slot >= 0; slot = chain[slot])
+          visit(i, jlist[jj] & NEIGHMASK, slot);
+    }
+  };
+
+  ipage_atom->reset();
+  dpage_atom->reset();
+  for (int i = 0; i < nkept; i++) npartner[i] = 0;
+  each_contact([&](int i, int j, int) {
+    npartner[i]++;
+    if (j < nkept) npartner[j]++;
+  });
+  if (newton_pair) {
+    commflag = COMM_NPARTNER;
+    comm->reverse_comm_fix(this, 0);
+  }
+  for (int i = 0; i < nkept; i++) {
+    partner[i] = ipage_atom->get(npartner[i]);
+    valuepartner[i] = dpage_atom->get(dnum * npartner[i]);
+    if (!partner[i] || !valuepartner[i])
+      error->one(FLERR, "Neighbor history overflow, boost neigh_modify one");
+    npartner[i] = 0;
+  }
+  each_contact([&](int i, int j, int slot) {
+    const double *values = slot_values(slot);
+    int m = npartner[i]++;
+    partner[i][m] = tag[j];
+    std::memcpy(&valuepartner[i][dnum * m], values, dnumbytes);
+    if (j >= nkept) return;
+    m = npartner[j]++;
+    partner[j][m] = tag[i];
+    double *mirrored = &valuepartner[j][dnum * m];
+    if (pair->nondefault_history_transfer)
+      pair->transfer_history(const_cast<double *>(values), mirrored);
+    else
+      for (int k = 0; k < dnum; k++) mirrored[k] = -values[k];
+  });
+  if (newton_pair) {
+    commflag = COMM_PERPARTNER;
+    comm->reverse_comm_fix_variable(this);
+  }
+
+  maxpartner = 0;
+  for (int i = 0; i < nlocal_neigh; i++) maxpartner = MAX(maxpartner, npartner[i]);
+  maxexchange = (dnum + 1) * maxpartner + 1;
   update_exchange_size();
+  // atoms added since the lists were built (by fixes' pre_exchange) have none
+  for (int i = nlocal_neigh; i < atom->nlocal; i++) npartner[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   a new neighbor list: a slot for each partner entry of a listed pair, chained
+   per pair, the pool filled in list order (the force loop then reads it in
+   order)
+------------------------------------------------------------------------- */
+
+void FixExaDEMContactHistory::post_neighbor()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  nlocal_neigh = nlocal;
+  nall_neigh = nall;
+  if (maxatom < nall) {
+    memory->sfree(firstflag);
+    memory->sfree(firstvalue);
+    maxatom = nall;
+    firstflag = (int **) memory->smalloc(maxatom * sizeof(int *), "exadem/history:firstflag");
+    firstvalue = (double **) memory->smalloc(maxatom * sizeof(double *), "exadem/history:firstvalue");
+  }
+
+  size_t contacts = 0;
+  for (int i = 0; i < nlocal; i++) contacts += npartner[i];
+  pool.clear();
+  pool.reserve(contacts * dnum);
+  chain.clear();
+  chain.reserve(contacts);
+  free_slots.clear();
+
+  ipage_neigh->reset();
+  const tagint *tag = atom->tag;
+  NeighList *list = pair->list;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    int *flags = firstflag[i] = ipage_neigh->get(jnum);
+    if (!flags) error->one(FLERR, "Neighbor history overflow, boost neigh_modify one");
+    firstvalue[i] = nullptr;    // (values are in the pool)
+    const tagint *partners = partner[i];
+    const int np = npartner[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      // the neighbor build marks the pairs that may touch (sizes); the mark goes
+      bool maybe = true;
+      if (use_bit_flag) {
+        maybe = sbmask(j) || pair->beyond_contact;
+        j &= NEIGHMASK;
+        jlist[jj] = j;
+      }
+      j &= NEIGHMASK;
+      flags[jj] = 0;
+      if (!maybe || np == 0) continue;
+      const tagint jtag = tag[j];
+      int last = -1;
+      for (int m = 0; m < np; m++)
+        if (partners[m] == jtag) {
+          const int slot = open_slot();
+          std::memcpy(slot_values(slot), &valuepartner[i][dnum * m], dnumbytes);
+          if (last < 0)
+            flags[jj] = slot + 1;
+          else
+            chain[last] = slot;
+          last = slot;
+        }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixExaDEMContactHistory::memory_usage()
+{
+  // (FixNeighHistory's count includes its per-neighbor value pages, unused here)
+  double bytes = (double) atom->nmax * (sizeof(int) + sizeof(tagint *) + sizeof(double *));
+  bytes += (double) maxatom * (sizeof(int *) + sizeof(double *));
+  bytes += ipage_atom[0].size() + dpage_atom[0].size() + ipage_neigh[0].size();
+  bytes += (double) pool.capacity() * sizeof(double);
+  bytes += (double) (chain.capacity() + free_slots.capacity()) * sizeof(int);
+  return bytes;
 }
 
 void FixExaDEMContactHistory::update_exchange_size()

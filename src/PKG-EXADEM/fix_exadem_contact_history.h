@@ -1,11 +1,23 @@
 /* -*- c++ -*- ----------------------------------------------------------
    PKG-EXADEM: fix EXADEM/HISTORY (internal, created by the exadem pair styles)
 
-   LAMMPS's neighbor history (fix NEIGH_HISTORY) with one correction: the
-   write_restart command moves atoms between ranks and rebuilds the ghosts
-   before the history is written, so the history must not be copied again from
-   the (now stale) neighbor lists then; the copy taken at the end of the run is
-   current. Restart files written during a run ('restart N') still copy it.
+   LAMMPS's neighbor history (fix NEIGH_HISTORY) with the values stored per
+   contact instead of per neighbor pair: firstflag[i][jj] is 0 for a pair
+   without history, else 1 + the first of its slots in a pool of dnum values
+   per slot; a pair's slots are chained (next_slot), one per contact (a sphere
+   pair has one, a polyhedron pair one per feature contact). Most neighbor
+   pairs do not touch (six in seven in a dense flow), so the pool is much
+   smaller than values for every pair, and a step reads only the contacts'.
+   The pool is rebuilt, in neighbor-list order, at each neighbor list build;
+   a contact that begins takes a free slot (open_slot), one that ends gives it
+   back.
+
+   The per-atom partner lists (migration, restart files) are LAMMPS's, with
+   one entry per slot (a partner may appear more than once); so is their
+   layout in restart files. One correction: the write_restart command
+   moves atoms between ranks and rebuilds the ghosts before the history is
+   written, so the history must not be copied again from the (now stale)
+   neighbor lists then; the copy taken at the end of the run is current.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -19,15 +31,35 @@ FixStyle(EXADEM/HISTORY,FixExaDEMContactHistory);
 
 #include "fix_neigh_history.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixExaDEMContactHistory : public FixNeighHistory {
  public:
   FixExaDEMContactHistory(class LAMMPS *, int, char **);
   void pre_exchange() override;
+  void post_neighbor() override;
   void write_restart(FILE *) override;
+  double memory_usage() override;
+
+  // The history of neighbor jj of atom i, nullptr if the pair has none (for
+  // code off the force loop: the /kk fix keeps it elsewhere).
+  virtual const double *contact_values(int i, int jj) const;
+
+  // The pool: slot s holds dnum values at slot_values(s), and the next slot of
+  // its pair (-1: the last). open_slot() returns a zeroed, unchained slot and
+  // may move the pool (take slot_values again after it).
+  double *slot_values(int slot) { return pool.data() + (size_t) slot * dnum; }
+  int &next_slot(int slot) { return chain[slot]; }
+  int open_slot();
+  void close_slot(int slot) { free_slots.push_back(slot); }
 
  protected:
+  std::vector<double> pool;
+  std::vector<int> chain;
+  std::vector<int> free_slots;
+
   // The largest exchange data of an atom, for maxpartner partners: never shrinking,
   // with room to spare. LAMMPS's Kokkos communication (comm_kokkos.cpp of this
   // version) enlarges its send buffer by half whenever a fix's size rises, however

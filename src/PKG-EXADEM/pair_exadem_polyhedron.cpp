@@ -11,7 +11,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_neigh_history.h"
+#include "fix_exadem_contact_history.h"
 #include "force.h"
 #include "math_extra.h"
 #include "memory.h"
@@ -19,6 +19,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -27,9 +28,10 @@ using ExaDEM::ContactParams;
 using ExaDEM::FeatureContact;
 using ExaDEM::Vec3;
 
-// A history slot per feature contact: its key (0 for a free slot), the
-// tangential spring force on i (3), the normal velocity of the last drift, and
-// the dashpot force of the last step (which the setup of a continued run replays).
+// A history slot per feature contact (the history fix chains a pair's slots):
+// its key, the tangential spring force on i (3), the normal velocity of the last
+// drift, and the dashpot force of the last step (which the setup of a continued
+// run replays).
 static constexpr int SLOT = 6;
 
 // key of a feature pair: kind (0..6, see feature_contacts()) and the features of
@@ -89,7 +91,7 @@ void PairExaDEMPolyhedron::check_atom_style()
 
 int PairExaDEMPolyhedron::history_size() const
 {
-  return max_contacts * SLOT;
+  return SLOT;
 }
 
 void PairExaDEMPolyhedron::init_style()
@@ -191,27 +193,32 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
     FeatureContact c;
   };
   std::vector<Found> found;
-  std::vector<char> used(max_contacts);
+  std::vector<int> kept;    // the slots of one pair's contacts after this step
+  FixExaDEMContactHistory *store = fix_history;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
-    int *touch = fix_history->firstflag[i];
-    double *history = fix_history->firstvalue[i];
+    int *touch = fix_history->firstflag[i];    // 0, or 1 + the pair's first slot
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
     const ExaDEM::BodyView bi = view(i);
 
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      double *hist = history + jj * max_contacts * SLOT;
+      const auto forget = [&]() {    // the pair's contacts have ended
+        if (!touch[jj] || !update_history) return;
+        for (int s = touch[jj] - 1; s >= 0;) {
+          const int after = store->next_slot(s);
+          store->close_slot(s);
+          s = after;
+        }
+        touch[jj] = 0;
+      };
       const Vec3 xj = {x[j][0], x[j][1], x[j][2]};
       const Vec3 del = xi - xj;
       const double radsum = radius[i] + radius[j] + reach;
       if (dot(del, del) >= radsum * radsum) {    // bounding spheres apart
-        if (touch[jj] && update_history) {
-          for (int m = 0; m < max_contacts * SLOT; m++) hist[m] = 0.0;
-          touch[jj] = 0;
-        }
+        forget();
         continue;
       }
       if (!(dot(del, del) > 0.0))
@@ -232,20 +239,18 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         c.dn -= 2.0 * grow;
         found.push_back({kind, fi, fj, c});
       });
-      if (found.empty()) {    // (the slots of a pair that never touched are all free)
-        if (touch[jj] && update_history) {
-          for (int m = 0; m < max_contacts * SLOT; m++) hist[m] = 0.0;
-          touch[jj] = 0;
-        }
+      if (found.empty()) {
+        forget();
         continue;
       }
+      const int first = touch[jj] - 1;    // the pair's slots: a chain from here
 
       const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
                                                  mask[j] & freeze_group_bit);
       const Vec3 vi = {v[i][0], v[i][1], v[i][2]}, vj = {v[j][0], v[j][1], v[j][2]};
       const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
       const Vec3 wj = {omega[j][0], omega[j][1], omega[j][2]};
-      std::fill(used.begin(), used.end(), 0);
+      kept.clear();
       Vec3 fij = {0.0, 0.0, 0.0}, ti = {0.0, 0.0, 0.0}, tj = {0.0, 0.0, 0.0};
       double evdwl = 0.0;
 
@@ -260,20 +265,13 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
           if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, {0.0, 0.0, 0.0});
           continue;
         }
-        // this feature pair's slot, or a free one
+        // this feature pair's slot, if it touched at the last step
         const double key = slot_key(fc.kind, fc.fi, fc.fj);
-        int slot = -1, free_slot = -1;
-        for (int s = 0; s < max_contacts && slot < 0; s++) {
-          if (hist[s * SLOT] == key) slot = s;
-          else if (hist[s * SLOT] == 0.0 && free_slot < 0 && !used[s]) free_slot = s;
-        }
+        int slot = first;
+        while (slot >= 0 && store->slot_values(slot)[0] != key) slot = store->next_slot(slot);
         const bool had = slot >= 0;
-        if (!had) slot = free_slot;
-        if (slot < 0)
-          error->one(FLERR, "pair exadem/polyhedron: atoms {} and {} have more than {} feature "
-                     "contacts; raise max_contacts", atom->tag[i], atom->tag[j], max_contacts);
-        used[slot] = 1;
-        double *h = hist + slot * SLOT;
+        double fresh[SLOT] = {};
+        double *h = had ? store->slot_values(slot) : fresh;
 
         const Vec3 arm_i = c.point - xi, arm_j = c.point - xj;
         const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j);
@@ -284,6 +282,11 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
                                                         had ? h[4] : vn_half, meff, dt,
                                                         {h[1], h[2], h[3]});
         if (update_history) {
+          if (!had) {    // (open_slot may move the pool: h is taken after it)
+            slot = store->open_slot();
+            h = store->slot_values(slot);
+          }
+          kept.push_back(slot);
           h[0] = key;
           h[1] = cf.ft.x;
           h[2] = cf.ft.y;
@@ -301,15 +304,19 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, cf.ft);
         if (i < nlocal) local_counts[count_class(fc.kind)] += (newton_pair || j < nlocal) ? 1.0 : 0.5;
       }
-      // slots of contacts that ended are freed
+      // the pair's chain becomes the slots kept; those of contacts that ended are freed
       if (update_history) {
-        bool any = false;
-        for (int s = 0; s < max_contacts; s++) {
-          if (!used[s] && hist[s * SLOT] != 0.0)
-            for (int m = 0; m < SLOT; m++) hist[s * SLOT + m] = 0.0;
-          any = any || used[s];
+        if ((int) kept.size() > max_contacts)
+          error->one(FLERR, "pair exadem/polyhedron: atoms {} and {}: {} feature contacts > "
+                     "max_contacts {}", atom->tag[i], atom->tag[j], kept.size(), max_contacts);
+        for (int s = first; s >= 0;) {
+          const int after = store->next_slot(s);
+          if (std::find(kept.begin(), kept.end(), s) == kept.end()) store->close_slot(s);
+          s = after;
         }
-        touch[jj] = any;
+        for (size_t k = 0; k < kept.size(); k++)
+          store->next_slot(kept[k]) = k + 1 < kept.size() ? kept[k + 1] : -1;
+        touch[jj] = kept.empty() ? 0 : kept[0] + 1;
       }
 
       f[i][0] += fij.x;
@@ -344,19 +351,13 @@ void PairExaDEMPolyhedron::feature_counts(double *counts)
 
 void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
 {
-  for (int s = 0; s < max_contacts; s++) {
-    const double *a = source + s * SLOT;
-    double *b = target + s * SLOT;
-    b[0] = swapped_key(a[0]);
-    b[1] = -a[1];
-    b[2] = -a[2];
-    b[3] = -a[3];
-    b[4] = a[4];
-    b[5] = a[5];
-  }
+  target[0] = swapped_key(source[0]);
+  for (int k = 1; k <= 3; k++) target[k] = -source[k];
+  target[4] = source[4];
+  target[5] = source[5];
 }
 
-// restart: the settings (max_contacts sets the history layout), then the coefficients
+// restart: the settings, then the coefficients
 void PairExaDEMPolyhedron::write_restart(FILE *fp)
 {
   fwrite(&max_contacts, sizeof(int), 1, fp);

@@ -47,7 +47,7 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   int history_size() const override;
 
  private:
-  int max_contacts;    // feature contacts one pair may have (history slots)
+  int max_contacts;    // feature contacts one pair may have (a bound checked each step)
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
   // per atom (local and ghost): its vertices and face normals in space

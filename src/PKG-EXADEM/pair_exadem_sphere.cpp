@@ -160,8 +160,12 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // touch[jj]: 0, or 1 + the pair's slot in the history fix's pool
   int **firsttouch = fix_history->firstflag;
-  double **firsthistory = fix_history->firstvalue;
+  FixExaDEMContactHistory *store = fix_history;
+  double *slots = store->slot_values(0);
+  // the history a pair without a slot starts from (a slot is opened if it begins)
+  double fresh[ExaDEM::SPHERE_HISTORY_ROLLING] = {};
 
   // Atoms are screened one ahead of the one worked on, and the data of the
   // candidates found are fetched meanwhile (they are scattered in memory).
@@ -176,14 +180,14 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int n = screen_neighbors<COHESION>(jlist, numneigh[i], firsttouch[i], x, radius,
                                                &x[3 * i], radius[i], reach, buf);
       if (n == 0) continue;
-      const double *history = firsthistory[i];
+      const int *touch = firsttouch[i];
       for (int k = 0; k < n; k++) {
         const int j = jlist[buf[k]] & NEIGHMASK;
         __builtin_prefetch(&v[3 * j]);
         __builtin_prefetch(&omega[3 * j]);
         __builtin_prefetch(&f[3 * j], 1);
         __builtin_prefetch(&torque[3 * j], 1);
-        __builtin_prefetch(&history[nhist * buf[k]], 1);
+        if (touch[buf[k]]) __builtin_prefetch(&slots[nhist * (touch[buf[k]] - 1)], 1);
       }
       return n;
     }
@@ -206,7 +210,6 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
     const double mi = rmass[i];
     const bool frozen_i = mask[i] & freeze_bit;
     const ContactParams *prow = coeff_table + type[i] * stride;
-    double *history = firsthistory[i];
 
     Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
 
@@ -218,9 +221,26 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
       const double meff = ExaDEM::effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
       ExaDEM::SpherePairForce out;
+      const int slot = touch[jj] - 1;
+      int touching = slot >= 0;
+      double *hist = touching ? slots + nhist * slot : fresh;
       const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
           prow[type[j]], del, radi, radius[j], dv, wi, wj, meff, dtstep, update_history,
-          eflag_either, touch[jj], history + nhist * jj, out);
+          eflag_either, touching, hist, out);
+      if (touching != (slot >= 0)) {
+        if (touching) {    // a contact began: its history into a slot of its own
+          const int s = store->open_slot();
+          slots = store->slot_values(0);
+          for (int m = 0; m < nhist; m++) {
+            slots[nhist * s + m] = fresh[m];
+            fresh[m] = 0.0;
+          }
+          touch[jj] = s + 1;
+        } else {
+          store->close_slot(slot);
+          touch[jj] = 0;
+        }
+      }
       if (outcome == ExaDEM::PAIR_APART) continue;
       if (outcome == ExaDEM::PAIR_BAD_DISTANCE)
         error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label, atom->tag[i],
@@ -380,7 +400,7 @@ void PairExaDEMSphere::init_style()
 
   if (fix_history == nullptr) {
     auto cmd = fmt::format("{} all {} {}", history_id, history_style(), nhistory);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
+    fix_history = dynamic_cast<FixExaDEMContactHistory *>(modify->replace_fix(history_id + "_DUMMY", cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -521,8 +541,8 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
   const int *jlist = list->firstneigh[i];
   for (int jj = 0; jj < jnum && dn > 0.0; jj++)
     if ((jlist[jj] & NEIGHMASK) == j) {
-      const double *h = &fix_history->firstvalue[i][nhistory * jj];
-      ft = {h[0], h[1], h[2]};
+      const double *h = fix_history->contact_values(i, jj);
+      if (h) ft = {h[0], h[1], h[2]};
       break;
     }
 
@@ -562,8 +582,6 @@ int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numne
     const int i = ilist[ii];
     if (!(mask[i] & groupbit)) continue;
     const int *jlist = firstneigh[i];
-    const int *touch = fix_history->firstflag[i];
-    const double *history = fix_history->firstvalue[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
@@ -573,8 +591,8 @@ int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numne
       const Vec3 del = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double r = std::sqrt(dot(del, del));
       const double dn = radius[i] + radius[j] - r;
-      const double *h = history + nhistory * jj;
-      const bool kept = touch[jj] != 0;
+      const double *h = fix_history->contact_values(i, jj);
+      const bool kept = h != nullptr;
       // in reach, or just apart with the dashpot's settlement still to apply
       if (!(r > 0.0) || !(dn > ExaDEM::interaction_overlap(p) || (kept && h[4] != 0.0))) continue;
       if (rows) {

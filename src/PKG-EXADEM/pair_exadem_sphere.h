@@ -71,13 +71,13 @@ class PairExaDEMSphere : public Pair {
   int restart_nhistory;                // as the restart file read had it (0: none read)
 
   class FixDummy *fix_dummy;
-  class FixNeighHistory *fix_history;
+  class FixExaDEMContactHistory *fix_history;
   std::string history_id;
 
   template <bool COHESION, bool ROLLING> void eval();
   void allocate();
   virtual void check_atom_style();
-  // values per neighbor pair in the history fix
+  // values per contact in the history fix
   virtual int history_size() const;
   // the fix style that keeps the history (the /kk styles keep it in Kokkos views)
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }

@@ -239,12 +239,12 @@ def test_polyhedron_pair_needs_the_atom_style():
 
 
 def test_too_many_feature_contacts_is_an_error():
-    """Two cubes face on face, offset: more contacts than 2 slots allow."""
+    """Two cubes face on face, offset: more feature contacts than max_contacts 2 allows."""
     msg = error_of(BOX + "exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 0 0 0\n"
                    "create_atoms 1 single 0.3 0.2 1.19\ncomm_modify vel yes\n"
                    "pair_style exadem/polyhedron max_contacts 2\n"
                    "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1\nfix 1 all nve/polyhedron\nrun 1\n")
-    assert msg is not None and "have more than 2 feature contacts" in msg, msg
+    assert msg is not None and "4 feature contacts > max_contacts 2" in msg, msg
 
 
 def test_cube_rests_on_a_plane_wall():
