@@ -58,7 +58,8 @@ static inline int count_class(int kind)
 }
 
 PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
-    PairExaDEMSphere(lmp), max_contacts(16), shapes(nullptr), avec(nullptr), counted_step(-1)
+    PairExaDEMSphere(lmp), max_contacts(16), shapes(nullptr), avec(nullptr), counted_step(-1),
+    deep_contacts(0), deep_warned(false)
 {
   single_enable = 0;
   label = "pair exadem/polyhedron";
@@ -96,6 +97,7 @@ int PairExaDEMPolyhedron::history_size() const
 
 void PairExaDEMPolyhedron::init_style()
 {
+  deep_warned = false;    // (a warning per run)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (params(i, j).kr > 0.0)
@@ -105,9 +107,15 @@ void PairExaDEMPolyhedron::init_style()
   avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
   shapes = FixExaDEMShapes::of(lmp, true);
   int minimal = 0;
+  core_inradius.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(t);
     if (s && !(s->radius > 0.0)) minimal = t;
+    // the largest ball about the mass center inside the core (0 without faces)
+    double inner = s && s->nfaces() > 0 ? INFINITY : 0.0;
+    for (int k = 0; s && k < s->nfaces(); k++)
+      inner = MIN(inner, dot(s->vertices[s->face(k)[0]], s->face_normals[k]));
+    core_inradius[t] = MAX(inner, 0.0);
   }
   if (minimal)
     error->all(FLERR, "pair exadem/polyhedron: the shape of type {} has Minkowski radius 0: the "
@@ -177,6 +185,7 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   for (double &c : local_counts) c = 0.0;
+  if (neighbor->ago == 0) check_deep_contacts();    // (collective: every rank builds together)
   if (list->inum == 0) return;
   place_bodies();
 
@@ -224,6 +233,9 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
       if (!(dot(del, del) > 0.0))
         error->one(FLERR, "pair exadem/polyhedron: atoms {} and {} at the same or a NaN position",
                    atom->tag[i], atom->tag[j]);
+      // cores in each other beyond their inner balls: features miss such contacts
+      const double inner = core_inradius[type[i]] + core_inradius[type[j]];
+      if (dot(del, del) < inner * inner) deep_contacts++;
 
       // With cohesion, features attract out to a gap dncut: they are looked for with
       // both radii grown by dncut/2 (the contact point, mid-overlap, is unchanged)
@@ -337,6 +349,23 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fij.x, fij.y, fij.z, del.x, del.y, del.z);
     }
   }
+}
+
+// Cores that overlap deeply have no well-defined contact normal: the feature
+// tests see the rounded surfaces only, and the bodies may pass through each
+// other. Said once per run, at a neighbor list build.
+void PairExaDEMPolyhedron::check_deep_contacts()
+{
+  bigint total = 0;
+  MPI_Allreduce(&deep_contacts, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  deep_contacts = 0;
+  if (total == 0 || deep_warned) return;
+  deep_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "pair exadem/polyhedron: {} pair evaluations since the last neighbor "
+                   "list build found two bodies closer than the balls inside their cores: their contact is "
+                   "ill-defined and they may pass through each other (check the timestep against "
+                   "the collision time, kn against the load, the initial positions)", total);
 }
 
 // summed over the ranks when asked (by compute exadem/feature/counts, on every rank)

@@ -55,8 +55,15 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   std::vector<int> vertex_at, normal_at, inward_at;
   bigint counted_step;
   double local_counts[4];
+  // per type: the radius of the ball about the mass center inside the core; pair
+  // evaluations closer than two such balls since the last check, here; whether
+  // this run has warned of them
+  std::vector<double> core_inradius;
+  bigint deep_contacts;
+  bool deep_warned;
 
   void place_bodies();
+  void check_deep_contacts();
   ExaDEM::BodyView view(int i) const;
 };
 

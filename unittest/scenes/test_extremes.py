@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import commands, new_lammps, report
+from conftest import commands, new_lammps, report, run_lmp
 
 R = 0.5
 MASS = 4.0 / 3.0 * math.pi * R**3    # density 1
@@ -317,3 +317,46 @@ def test_tiny_minkowski_radius_elastic_corner_impact():
     lmp.close()
     assert vz > 0    # rebounded
     assert abs(e1 / e0 - 1) < 2e-3
+
+
+DEEP_CUBES = """units lj
+atom_style polyhedron
+atom_modify map array
+region box block -5 5 -5 5 -5 5
+create_box 1 box
+exadem/shape 1 cube 1 radius 0.1
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.05 0.03 {z}
+comm_modify vel yes
+pair_style exadem/polyhedron
+pair_coeff * * kn 1e4 kt 2857 mu 0.5 damp 0.1
+fix 1 all nve/polyhedron
+compute ke all ke
+thermo_style custom step c_ke
+thermo_modify format float %.12g
+timestep 0.0005
+thermo 1000
+run 3000
+"""
+
+
+@pytest.mark.parametrize("z", [0.9, 0.7])
+def test_polyhedra_in_each_other_warn_and_stay_finite(tmp_path, z):
+    """Two unit cubes of rounding 0.1 created with their cores in each other (centres
+    z apart, closer than their inner balls of radius 0.5): the feature tests see only the
+    rounded surfaces, so the contact is ill-defined; the run says so, and it stays finite
+    with the kinetic energy below the elastic energy the overlap could hold."""
+    log = run_lmp(DEEP_CUBES.format(z=z), tmp_path)
+    assert "closer than the balls inside their cores" in log, log[-2000:]
+    ke = [float(l.split()[1]) for l in log.splitlines() if l.split()[:1] in (["1000"], ["2000"], ["3000"])]
+    assert len(ke) == 3 and all(np.isfinite(ke))
+    dn = 1.2 - z                       # overlap of the rounded faces, on the axis
+    bound = 8 * 1e4 * dn * dn / 2      # 8 corner contacts of a face on a face, each kn dn^2/2
+    report(f"cubes with cores {1.0 - z:.1f} in each other: kinetic energy {max(ke):.4g}, "
+           f"bound {bound:.4g}")
+    assert max(ke) < bound
+
+
+def test_polyhedra_in_contact_do_not_warn(tmp_path):
+    log = run_lmp(DEEP_CUBES.format(z=1.15), tmp_path)
+    assert "closer than the balls inside their cores" not in log
