@@ -49,18 +49,24 @@ struct Placed {
   Vec3 x;
   Quat q;
   double radius;
-  std::vector<Vec3> vertex, normal, inward;
+  std::vector<Vec3> vertex, normal;
+  double matrix[9];    // row-major: body frame to space
   Placed(const Shape &s, Vec3 pos, Quat rot, double r_override = -1.0) :
       shape(&s), x(pos), q(rot), radius(r_override >= 0 ? r_override : s.radius)
   {
     for (const Vec3 &v : s.vertices) vertex.push_back(pos + rotate(rot, v));
     for (const Vec3 &n : s.face_normals) normal.push_back(rotate(rot, n));
-    for (const Vec3 &m : s.edge_inward) inward.push_back(rotate(rot, m));
+    const Vec3 cols[3] = {rotate(rot, {1, 0, 0}), rotate(rot, {0, 1, 0}), rotate(rot, {0, 0, 1})};
+    for (int c = 0; c < 3; c++) {
+      matrix[c] = cols[c].x;
+      matrix[3 + c] = cols[c].y;
+      matrix[6 + c] = cols[c].z;
+    }
   }
   BodyView view() const
   {
     const Shape &s = *shape;
-    return {vertex.data(), normal.data(), inward.data(), s.edges.data(), s.edge_faces.data(),
+    return {vertex.data(), normal.data(), s.edge_inward.data(), matrix, s.edges.data(), s.edge_faces.data(),
             s.face_offsets.empty() ? nullptr : s.face_offsets.data(), s.face_vertices.data(),
             s.vertex_edge_offsets.data(), s.vertex_edges.data(), s.nvertices(), s.nedges(),
             s.nfaces(), radius, x, s.bounding_radius - s.radius + radius};

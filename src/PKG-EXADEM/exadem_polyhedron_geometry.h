@@ -36,7 +36,9 @@ namespace ExaDEM {
 struct BodyView {
   const Vec3 *vertex;          // nv
   const Vec3 *face_normal;     // nf
-  const Vec3 *edge_inward;     // 2 per edge: into each adjacent face, across the edge (0: none)
+  const Vec3 *edge_inward;     // 2 per edge: into each adjacent face, across the edge (0: none),
+                               // in the body frame (rarely needed: turned where used)
+  const double *rot;           // 9, row-major: body frame to space
   const int *edges;            // 2 per edge
   const int *edge_faces;       // 2 per edge: the faces beside it, -1 for none
   const int *face_offsets;     // nf + 1
@@ -94,8 +96,13 @@ EXADEM_INLINE bool in_vertex_cone(const BodyView &b, int v, Vec3 d, double tol)
 EXADEM_INLINE bool in_edge_wedge(const BodyView &b, int e, Vec3 d, double tol)
 {
   const double dl = length(d);
-  for (int s = 0; s < 2; s++)
-    if (dot(d, b.edge_inward[2 * e + s]) > tol * dl) return false;
+  const double *r = b.rot;
+  for (int s = 0; s < 2; s++) {
+    const Vec3 m = b.edge_inward[2 * e + s];
+    const Vec3 w = {r[0] * m.x + r[1] * m.y + r[2] * m.z, r[3] * m.x + r[4] * m.y + r[5] * m.z,
+                    r[6] * m.x + r[7] * m.y + r[8] * m.z};
+    if (dot(d, w) > tol * dl) return false;
+  }
   return true;
 }
 

@@ -131,22 +131,21 @@ void PairExaDEMPolyhedron::place_bodies()
   const int nall = atom->nlocal + atom->nghost;
   vertex_at.resize(nall + 1);
   normal_at.resize(nall + 1);
-  inward_at.resize(nall + 1);
-  vertex_at[0] = normal_at[0] = inward_at[0] = 0;
+  vertex_at[0] = normal_at[0] = 0;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
     vertex_at[i + 1] = vertex_at[i] + s->nvertices();
     normal_at[i + 1] = normal_at[i] + s->nfaces();
-    inward_at[i + 1] = inward_at[i] + 2 * s->nedges();
   }
   space_vertex.resize(vertex_at[nall]);
   space_normal.resize(normal_at[nall]);
-  space_inward.resize(inward_at[nall]);
+  space_rot.resize(9 * (size_t) nall);
   double **x = atom->x, **quat = avec->quat;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
     double rot[3][3];
     MathExtra::quat_to_mat(quat[i], rot);
+    for (int k = 0; k < 9; k++) space_rot[9 * (size_t) i + k] = rot[k / 3][k % 3];
     auto turn = [&](const Vec3 &b) {
       return Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
                   rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
@@ -155,7 +154,6 @@ void PairExaDEMPolyhedron::place_bodies()
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
     for (int v = 0; v < s->nvertices(); v++) space_vertex[vertex_at[i] + v] = xi + turn(s->vertices[v]);
     for (int f = 0; f < s->nfaces(); f++) space_normal[normal_at[i] + f] = turn(s->face_normals[f]);
-    for (int e = 0; e < 2 * s->nedges(); e++) space_inward[inward_at[i] + e] = turn(s->edge_inward[e]);
   }
 }
 
@@ -164,7 +162,8 @@ ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
   const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
   return {space_vertex.data() + vertex_at[i],
           space_normal.data() + normal_at[i],
-          space_inward.data() + inward_at[i],
+          s.edge_inward.data(),
+          space_rot.data() + 9 * (size_t) i,
           s.edges.data(),
           s.edge_faces.data(),
           s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
@@ -403,6 +402,6 @@ void PairExaDEMPolyhedron::read_restart(FILE *fp)
 double PairExaDEMPolyhedron::memory_usage()
 {
   return PairExaDEMSphere::memory_usage() +
-      (double) (space_vertex.capacity() + space_normal.capacity() + space_inward.capacity()) *
-      sizeof(Vec3);
+      (double) (space_vertex.capacity() + space_normal.capacity()) * sizeof(Vec3) +
+      (double) space_rot.capacity() * sizeof(double);
 }

@@ -50,9 +50,11 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
-  // per atom (local and ghost): its vertices and face normals in space
-  std::vector<ExaDEM::Vec3> space_vertex, space_normal, space_inward;
-  std::vector<int> vertex_at, normal_at, inward_at;
+  // per atom (local and ghost): its vertices and face normals in space, and its
+  // rotation (9 values: the edges' inward vectors are turned where a test needs one)
+  std::vector<ExaDEM::Vec3> space_vertex, space_normal;
+  std::vector<double> space_rot;
+  std::vector<int> vertex_at, normal_at;
   bigint counted_step;
   double local_counts[4];
   // per type: the radius of the ball about the mass center inside the core; pair
