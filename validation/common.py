@@ -94,6 +94,62 @@ def read_dump_frames(path):
     return np.array(steps), {c: data[:, :, k] for k, c in enumerate(cols)}
 
 
+@dataclasses.dataclass(frozen=True)
+class SphereLaw:
+    """Slightly polydisperse glass spheres and the linear spring-dashpot law both codes
+    run (the cases derive their parameters from it): normal dashpot -m_eff G v_n with G
+    set by the restitution e of two spheres of the mean diameter, no tangential dashpot."""
+    d: float = 4.0e-3          # mean diameter (m)
+    spread: float = 0.10       # diameters uniform in d (1 - spread, 1 + spread)
+    rho: float = 2500.0        # density (kg/m^3), glass
+    kn: float = 2000.0         # normal stiffness (N/m)
+    kt_over_kn: float = 2.0 / 7.0
+    e: float = 0.5             # sets G: the restitution of two spheres of diameter d
+    g: float = 9.81
+    tc_div: int = 30           # dt = t_c / tc_div, t_c of the two lightest spheres
+
+    @property
+    def kt(self):
+        return self.kn * self.kt_over_kn
+
+    def mass(self, diam):
+        return self.rho * math.pi / 6.0 * diam ** 3
+
+    @property
+    def m(self):
+        return self.mass(self.d)
+
+    def gamman_for(self, e):
+        """G (1/s) of the dashpot -m_eff G v_n that gives e for two spheres of diameter d."""
+        l = math.log(e)
+        zeta = -l / math.sqrt(math.pi ** 2 + l * l)
+        return 2.0 * zeta * math.sqrt(self.kn / (self.m / 2.0))
+
+    @property
+    def gamman(self):
+        return self.gamman_for(self.e)
+
+    @property
+    def e_shift(self):
+        """The largest change of a collision's restitution between the two codes' dashpots
+        (LIGGGHTS's acts for whole steps at the ends of a contact): (1 + e) G dt."""
+        return (1.0 + self.e) * self.gamman * self.dt
+
+    def tc(self, meff):
+        w0 = math.sqrt(self.kn / meff)
+        return math.pi / (w0 * math.sqrt(1.0 - (self.gamman / (2.0 * w0)) ** 2))
+
+    @property
+    def dt(self):
+        return self.tc(self.mass(self.d * (1 - self.spread)) / 2.0) / self.tc_div
+
+    @property
+    def mean_volume(self):
+        """Mean sphere volume of the diameter distribution (uniform in diameter)."""
+        a, b = 1 - self.spread, 1 + self.spread
+        return math.pi / 6.0 * self.d ** 3 * (b ** 4 - a ** 4) / (4 * (b - a))
+
+
 @dataclasses.dataclass
 class Check:
     """One quantitative comparison: |value - reference| <= tol (absolute, in the units shown)."""

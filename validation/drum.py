@@ -35,65 +35,16 @@ FRAME = drumlib.DrumFrame(axis="z", gravity="-y")
 
 
 @dataclasses.dataclass(frozen=True)
-class Params:
-    d: float = 4.0e-3          # mean diameter (m)
-    spread: float = 0.10       # diameters uniform in d (1 - spread, 1 + spread)
-    rho: float = 2500.0        # density (kg/m^3), glass
-    kn: float = 2000.0         # normal stiffness (N/m)
-    kt_over_kn: float = 2.0 / 7.0
-    e: float = 0.5             # sets G: the restitution of two spheres of diameter d
+class Params(common.SphereLaw):
     mu: float = 0.5            # between spheres
     mu_wall: float = 1.0       # on the wall: above tan(angle), or the bed slips as a block
-    g: float = 9.81
-    tc_div: int = 30           # dt = t_c / tc_div, t_c of the two lightest spheres
     radius: float = 0.07       # drum radius (m): 17.5 d
     slices: int = 4            # lattice layers along the axis; the period is slices * 1.25 d
     fill: float = 0.40         # fraction of the drum's cross-section the bed fills (phi 0.6)
 
     @property
-    def kt(self):
-        return self.kn * self.kt_over_kn
-
-    def mass(self, diam):
-        return self.rho * math.pi / 6.0 * diam ** 3
-
-    @property
-    def m(self):
-        return self.mass(self.d)
-
-    @property
-    def gamman(self):
-        """G (1/s) of the dashpot -m_eff G v_n that gives e for two spheres of diameter d."""
-        return self.gamman_for(self.e)
-
-    def tc(self, meff):
-        w0 = math.sqrt(self.kn / meff)
-        return math.pi / (w0 * math.sqrt(1.0 - (self.gamman / (2.0 * w0)) ** 2))
-
-    @property
-    def dt(self):
-        return self.tc(self.mass(self.d * (1 - self.spread)) / 2.0) / self.tc_div
-
-    def gamman_for(self, e):
-        """G giving the restitution e for two spheres of diameter d."""
-        l = math.log(e)
-        zeta = -l / math.sqrt(math.pi ** 2 + l * l)
-        return 2.0 * zeta * math.sqrt(self.kn / (self.m / 2.0))
-
-    @property
-    def e_shift(self):
-        """The largest change of a collision's restitution between the two codes' dashpots
-        (LIGGGHTS's acts for whole steps at the ends of a contact): (1 + e) G dt."""
-        return (1.0 + self.e) * self.gamman * self.dt
-
-    @property
     def length(self):
         return self.slices * 1.25 * self.d
-
-    @property
-    def mean_volume(self):
-        a, b = 1 - self.spread, 1 + self.spread
-        return math.pi / 6.0 * self.d ** 3 * (b ** 4 - a ** 4) / (4 * (b - a))
 
     def froude(self, omega):
         return omega ** 2 * self.radius / self.g

@@ -28,54 +28,17 @@ LABEL = {"exadem": "PKG-EXADEM", "liggghts": "LIGGGHTS"}
 # ---------------------------------------------------------------- parameters
 
 @dataclasses.dataclass(frozen=True)
-class Params:
+class Params(common.SphereLaw):
     d: float = 2.0e-3          # mean diameter (m)
-    spread: float = 0.10       # diameters uniform in d (1 - spread, 1 + spread)
-    rho: float = 2500.0        # density (kg/m^3), glass
     kn: float = 1000.0         # normal stiffness (N/m)
-    kt_over_kn: float = 2.0 / 7.0
-    e: float = 0.5             # sets G: the restitution of two spheres of diameter d
-    g: float = 9.81
-    tc_div: int = 50           # dt = t_c / tc_div, t_c of the two lightest spheres
+    tc_div: int = 50
     spacing: float = 1.25      # lattice spacing of the initial state (units of d)
     v_rand: float = 0.05       # std of each initial velocity component (units of sqrt(g d))
     quench_tau: float = 2e-3   # m / gamma of the final viscous quench (s), sphere of diameter d
 
     @property
-    def kt(self):
-        return self.kn * self.kt_over_kn
-
-    @property
     def gamma_quench(self):
         return self.m / self.quench_tau
-
-    def mass(self, diam):
-        return self.rho * math.pi / 6.0 * diam ** 3
-
-    @property
-    def m(self):
-        return self.mass(self.d)
-
-    @property
-    def gamman(self):
-        """G (1/s) of the dashpot -m_eff G v_n that gives e for two spheres of diameter d."""
-        l = math.log(self.e)
-        zeta = -l / math.sqrt(math.pi ** 2 + l * l)
-        return 2.0 * zeta * math.sqrt(self.kn / (self.m / 2.0))
-
-    def tc(self, meff):
-        w0 = math.sqrt(self.kn / meff)
-        return math.pi / (w0 * math.sqrt(1.0 - (self.gamman / (2.0 * w0)) ** 2))
-
-    @property
-    def dt(self):
-        return self.tc(self.mass(self.d * (1 - self.spread)) / 2.0) / self.tc_div
-
-    @property
-    def mean_volume(self):
-        """Mean sphere volume of the diameter distribution (uniform in diameter)."""
-        a, b = 1 - self.spread, 1 + self.spread
-        return math.pi / 6.0 * self.d ** 3 * (b ** 4 - a ** 4) / (4 * (b - a))
 
     def restitution(self, meff):
         w0 = math.sqrt(self.kn / meff)

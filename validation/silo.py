@@ -34,58 +34,11 @@ LABEL = {"exadem": "PKG-EXADEM", "liggghts": "LIGGGHTS"}
 
 
 @dataclasses.dataclass(frozen=True)
-class Params:
-    d: float = 4.0e-3          # mean diameter of the grains (m); the floor spheres have d
-    spread: float = 0.10       # grain diameters uniform in d (1 - spread, 1 + spread)
-    rho: float = 2500.0        # density (kg/m^3), glass
-    kn: float = 2000.0         # normal stiffness (N/m)
-    kt_over_kn: float = 2.0 / 7.0
-    e: float = 0.5             # sets G: the restitution of two spheres of diameter d
-    mu: float = 0.5
-    g: float = 9.81
-    tc_div: int = 30           # dt = t_c / tc_div, t_c of the two lightest spheres
+class Params(common.SphereLaw):
+    mu: float = 0.5            # grains and floor
     width: float = 24.0        # silo width (periodic), units of d
     length: float = 5.0        # slot length (periodic), units of d
     height: float = 30.0       # height of the settled bed (packing fraction 0.6), units of d
-
-    @property
-    def kt(self):
-        return self.kn * self.kt_over_kn
-
-    def mass(self, diam):
-        return self.rho * math.pi / 6.0 * diam ** 3
-
-    @property
-    def m(self):
-        return self.mass(self.d)
-
-    def gamman_for(self, e):
-        l = math.log(e)
-        zeta = -l / math.sqrt(math.pi ** 2 + l * l)
-        return 2.0 * zeta * math.sqrt(self.kn / (self.m / 2.0))
-
-    @property
-    def gamman(self):
-        """G (1/s) of the dashpot -m_eff G v_n that gives e for two spheres of diameter d."""
-        return self.gamman_for(self.e)
-
-    @property
-    def e_shift(self):
-        """The largest change of a collision's restitution between the two codes' dashpots."""
-        return (1.0 + self.e) * self.gamman * self.dt
-
-    def tc(self, meff):
-        w0 = math.sqrt(self.kn / meff)
-        return math.pi / (w0 * math.sqrt(1.0 - (self.gamman / (2.0 * w0)) ** 2))
-
-    @property
-    def dt(self):
-        return self.tc(self.mass(self.d * (1 - self.spread)) / 2.0) / self.tc_div
-
-    @property
-    def mean_volume(self):
-        a, b = 1 - self.spread, 1 + self.spread
-        return math.pi / 6.0 * self.d ** 3 * (b ** 4 - a ** 4) / (4 * (b - a))
 
 
 P = Params()
