@@ -1,8 +1,9 @@
 """The rotating drum: dynamic angle of repose and flowing-layer depth, PKG-EXADEM and LIGGGHTS.
 
-A slice of a long drum (periodic along its axis z, gravity -y), about 1000 slightly
+A slice of a long drum (periodic along its axis z, gravity -y), about 2200 slightly
 polydisperse spheres, linear spring-dashpot law with the same kn, kt, mu and normal
-damping -m_eff G v_n in both codes, between spheres and on the wall. The bed settles in
+damping -m_eff G v_n in both codes, between spheres and on the wall (which has its own
+friction coefficient). The bed settles in
 the drum at rest, the drum turns at three speeds in the rolling regime (Froude numbers
 0.01 to 0.06), and after a start-up both codes' snapshots are measured the same way
 (python/exadem/drum.py): the angle of the free surface, the downslope velocity against
