@@ -149,6 +149,23 @@ class SphereLaw:
         a, b = 1 - self.spread, 1 + self.spread
         return math.pi / 6.0 * self.d ** 3 * (b ** 4 - a ** 4) / (4 * (b - a))
 
+    def table_rows(self, n, what="spheres"):
+        """The report's parameter rows for the spheres (n of them) and the law."""
+        return [(what, f"{n}, diameter {self.d:g} m (uniform +-{self.spread:.0%}), density "
+                       f"{self.rho:g} kg/m^3"),
+                ("kn, kt", f"{self.kn:g}, {self.kt:g} N/m ({self.kt_over_kn:.4g} kn)"),
+                ("normal damping G", f"{self.gamman:.6g} 1/s (e = {self.e:g} for two spheres of "
+                                     "diameter d)"),
+                ("tangential damping", "none"),
+                ("timestep", f"{self.dt:.4g} s = t_c/{self.tc_div} of the two lightest spheres")]
+
+
+def case_head(title, text, elapsed, parameters):
+    """A case's report section up to its tolerances: title, description, run time and the
+    parameter table; the lines to continue."""
+    return [f"## {title}", "", text, "", f"Run time {elapsed:.0f} s.", "", "### Parameters", "",
+            md_table(["parameter", "value"], parameters), "", "### Tolerances", ""]
+
 
 @dataclasses.dataclass
 class Check:

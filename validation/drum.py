@@ -290,20 +290,15 @@ def _figures(p, sc, results, figures):
 
 
 def _markdown(p, sc, n, rows, checks, elapsed):
-    par = [("spheres", f"{n}, diameter {p.d:g} m (uniform +-{p.spread:.0%}), density {p.rho:g} kg/m^3"),
+    par = p.table_rows(n) + [
+           ("mu", f"{p.mu:g} between spheres, {p.mu_wall:g} on the wall"),
            ("drum", f"radius {p.radius:g} m ({p.radius / p.d:.1f} d), periodic along its axis, "
                     f"period {p.length:g} m ({p.length / p.d:g} d), bed {p.fill:.0%} of the cross-section"),
-           ("kn, kt", f"{p.kn:g}, {p.kt:g} N/m (2/7 kn)"),
-           ("mu", f"{p.mu:g} between spheres, {p.mu_wall:g} on the wall"),
-           ("normal damping G", f"{p.gamman:.6g} 1/s (e = {p.e:g} for two spheres of diameter d)"),
-           ("tangential damping", "none"),
-           ("timestep", f"{p.dt:.4g} s = t_c/{p.tc_div} of the two lightest spheres"),
            ("drum speeds", ", ".join(f"{w:g} rad/s (Froude {p.froude(w):.3f})" for w in sc.omegas)),
            ("run", f"settle {sc.settle:g} s at rest, start-up {sc.spinup:g} s, measured "
                    f"{sc.measure:g} s, a snapshot every {sc.frame:g} s")]
-    lines = [
-        "## Case `drum`: the rotating drum",
-        "",
+    lines = common.case_head(
+        "Case `drum`: the rotating drum",
         "A slice of a long drum, periodic along its axis (no end walls), in PKG-EXADEM "
         "(`pair_style exadem/sphere`, `fix exadem/wall/cylinder ... omega W`) and LIGGGHTS "
         "(`pair_style gran model hooke/stiffness tangential history`, `fix wall/gran ... primitive "
@@ -318,15 +313,7 @@ def _markdown(p, sc, n, rows, checks, elapsed):
         "profile), and the co-rotation of the spheres at the wall within "
         f"{WALL_SECTOR:g} deg of the bed's deepest point (their speed about the axis over "
         "omega times their distance from it: 1 when the wall carries the bed without slip).",
-        "",
-        f"Run time {elapsed:.0f} s.",
-        "",
-        "### Parameters",
-        "",
-        common.md_table(["parameter", "value"], par),
-        "",
-        "### Tolerances",
-        "",
+        elapsed, par) + [
         f"* Angle and layer depth, PKG-EXADEM against LIGGGHTS: {K_SIGMA:g} times the standard "
         "error of the difference of the two time means (each from the spread of "
         f"{sc.blocks} consecutive blocks of the measured time), plus an allowance for what the two "

@@ -294,21 +294,16 @@ def _figures(p, sc, results, fits, figures):
 
 
 def _markdown(p, sc, n, rows, fits, checks, elapsed):
-    par = [("grains", f"{n}, diameter {p.d:g} m (uniform +-{p.spread:.0%}), density {p.rho:g} kg/m^3"),
+    par = p.table_rows(n, "grains") + [
+           ("mu", f"{p.mu:g} (grains and floor)"),
            ("silo", f"width {p.width:g} d and slot length {p.length:g} d (both periodic), bed "
                     f"about {p.height:g} d high, floor of fixed spheres of diameter d"),
            ("slot widths D", ", ".join(f"{s:g} d" for s in sc.slots)),
-           ("kn, kt", f"{p.kn:g}, {p.kt:g} N/m (2/7 kn)"),
-           ("mu", f"{p.mu:g} (grains and floor)"),
-           ("normal damping G", f"{p.gamman:.6g} 1/s (e = {p.e:g} for two spheres of diameter d)"),
-           ("tangential damping", "none"),
-           ("timestep", f"{p.dt:.4g} s = t_c/{p.tc_div} of the two lightest spheres"),
            ("run", f"settle {sc.settle:g} s on the closed floor, then at most {sc.discharge:g} s "
                    "of discharge; the mass in the silo every 5 ms")]
     fit_rows = [(LABEL[c], k, cb, rho_b) for c, (k, cb, rho_b) in fits.items()]
-    lines = [
-        "## Case `silo`: discharge through a slot against Beverloo's law",
-        "",
+    lines = common.case_head(
+        "Case `silo`: discharge through a slot against Beverloo's law",
         "A flat-bottomed silo in PKG-EXADEM (`pair_style exadem/sphere`) and LIGGGHTS "
         "(`pair_style gran model hooke/stiffness tangential history`) from the same data file: "
         "the floor is a layer of spheres that are not integrated (no `fix freeze` in either code, "
@@ -318,15 +313,7 @@ def _markdown(p, sc, n, rows, fits, checks, elapsed):
         "with the region above the floor, is followed in both codes' thermo output. The flow "
         f"rate is the slope of that mass while {WINDOW[0]:.0%} to {WINDOW[1]:.0%} of the bed has "
         "left; its standard error is that of the slopes of the window's four quarters.",
-        "",
-        f"Run time {elapsed:.0f} s.",
-        "",
-        "### Parameters",
-        "",
-        common.md_table(["parameter", "value"], par),
-        "",
-        "### Tolerances",
-        "",
+        elapsed, par) + [
         f"* Flow rate, PKG-EXADEM against LIGGGHTS: {K_SIGMA:g} times the standard error of the "
         f"difference plus {RATE_ALLOWANCE:.0%} for the laws' differences (the dashpots differ "
         f"in a collision's restitution by up to (1+e) G dt = {p.e_shift:.3f}; a discharge rate is "
