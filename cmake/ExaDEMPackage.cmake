@@ -62,7 +62,11 @@ function(exadem_add_to_lammps pkg_dir kk_dir)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   target_link_libraries(lammps PRIVATE Eigen3::Eigen)
   # Debug info for the package's own code (profiles and backtraces; no cost at run time).
-  set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS "-g;-fno-tree-slp-vectorize")
+  # No errno from sqrt and no floating-point traps (LAMMPS enables none): the compiler
+  # may then evaluate both sides of a branch of the contact law and vectorize over
+  # contacts (pair exadem/sphere's batches). Results are unchanged.
+  set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS
+    "-g;-fno-tree-slp-vectorize;-fno-math-errno;-fno-trapping-math")
   if(NOT EXADEM_POLYHEDRA)
     # on our sources only: LAMMPS's own keep their command lines (and ccache entries)
     set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_DEFINITIONS EXADEM_SPHERES_ONLY)

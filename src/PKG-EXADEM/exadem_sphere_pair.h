@@ -41,6 +41,75 @@ struct SpherePairForce {
 
 enum SpherePairOutcome { PAIR_APART = 0, PAIR_FORCE = 1, PAIR_BAD_DISTANCE = -1 };
 
+// A pair in contact, 0 < rsq < (radi + radj)^2 (rsq = |del|^2): the rest of
+// sphere_pair() below, which calls it, and the batches of exadem/sphere's loop.
+// touch: whether the pair has history (hist) from the last step. The caller
+// raises the pair's flag when update_history is set.
+template <bool ROLLING>
+EXADEM_PAIR_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double rsq, double radi,
+                                       double radj, Vec3 dv, Vec3 wi, Vec3 wj, double meff,
+                                       double dt, bool update_history, bool energy, bool touch,
+                                       double *hist, SpherePairForce &out)
+{
+  const double radsum = radi + radj;
+  const double r = std::sqrt(rsq);
+  const Vec3 n = (1.0 / r) * del;
+  const double dn = radsum - r;
+
+  // One step back the overlap differs by at most |dv| dt: look only when it may
+  // have been open then (only its sign matters).
+  double dn_prev = dn;
+  if (dn * dn < dot(dv, dv) * dt * dt) {
+    const Vec3 del_prev = del - dt * dv;
+    dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
+  }
+
+  // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
+  const double arm_i = radi - 0.5 * dn;
+  const double arm_j = radj - 0.5 * dn;
+  const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
+
+  // a contact without history (overlapping from the start) has no last velocity
+  const double vn_half_last = touch ? hist[3] : dot(vrel, n);
+  ContactForce c =
+      contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, {hist[0], hist[1], hist[2]});
+  const bool replay = !update_history && touch;
+  if (update_history) {
+    hist[0] = c.ft.x;
+    hist[1] = c.ft.y;
+    hist[2] = c.ft.z;
+    hist[3] = c.vn_half;
+    hist[4] = c.fn - static_normal_force(p, dn);    // the dashpot's part
+  } else if (replay) {
+    // setup: the contact as the last step left it
+    c.fn = static_normal_force(p, dn) + hist[4];
+    c.ft = {hist[0], hist[1], hist[2]};
+    c.force = c.fn * n + c.ft;
+  }
+
+  Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
+  if (ROLLING && p.kr > 0.0) {
+    mroll = {hist[5], hist[6], hist[7]};
+    if (!replay) mroll = rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dt, mroll);
+    if (update_history) {
+      hist[5] = mroll.x;
+      hist[6] = mroll.y;
+      hist[7] = mroll.z;
+    }
+  }
+
+  // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
+  const Vec3 nxft = cross(n, c.ft);
+  out.force = c.force;
+  out.torque_i = ROLLING ? mroll - arm_i * nxft : -arm_i * nxft;
+  out.torque_j = ROLLING ? -(arm_j * nxft + mroll) : -(arm_j * nxft);
+  out.evdwl = 0.0;
+  if (energy) {
+    out.evdwl = elastic_energy(p, dn, c.ft);
+    if (ROLLING) out.evdwl += rolling_energy(p, mroll);
+  }
+}
+
 // Pair i-j at del = x_i - x_j with radii radi, radj, relative velocity dv = v_i - v_j,
 // spins wi, wj. touch: the pair's flag (kept in contact or one step after it);
 // hist: its history. update_history is false for a setup evaluation, which
@@ -83,13 +152,13 @@ EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi
   }
 
   if (!(rsq > 0.0)) return PAIR_BAD_DISTANCE;    // also true for a NaN distance
-  const double r = std::sqrt(rsq);
-  const Vec3 n = (1.0 / r) * del;
-  const double dn = radsum - r;
 
-  if (COHESION && dn <= 0.0) {
+  if (COHESION && rsq >= radsum * radsum) {
     // apart, within the cohesion distance: the attraction, and the settlement
     // of an overlap that ended during the last drift
+    const double r = std::sqrt(rsq);
+    const Vec3 n = (1.0 / r) * del;
+    const double dn = radsum - r;
     double fsettle = hist[4];
     if (update_history) {
       const Vec3 del_prev = del - dt * dv;
@@ -104,58 +173,9 @@ EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi
     return PAIR_FORCE;
   }
 
-  // One step back the overlap differs by at most |dv| dt: look only when it may
-  // have been open then.
-  double dn_prev = dn;
-  if (dn * dn < dot(dv, dv) * dt * dt) {
-    const Vec3 del_prev = del - dt * dv;
-    dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-  }
-
-  // Contact point at the middle of the overlap: lever arms along -n (i) and +n (j).
-  const double arm_i = radi - 0.5 * dn;
-  const double arm_j = radj - 0.5 * dn;
-  const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
-
-  // a contact without history (overlapping from the start) has no last velocity
-  const double vn_half_last = touch ? hist[3] : dot(vrel, n);
-  ContactForce c =
-      contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, {hist[0], hist[1], hist[2]});
-  const bool replay = !update_history && touch;
-  if (update_history) {
-    hist[0] = c.ft.x;
-    hist[1] = c.ft.y;
-    hist[2] = c.ft.z;
-    hist[3] = c.vn_half;
-    hist[4] = c.fn - static_normal_force(p, dn);    // the dashpot's part
-  } else if (replay) {
-    // setup: the contact as the last step left it
-    c.fn = static_normal_force(p, dn) + hist[4];
-    c.ft = {hist[0], hist[1], hist[2]};
-    c.force = c.fn * n + c.ft;
-  }
-
-  Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
-  if (ROLLING && p.kr > 0.0) {
-    mroll = {hist[5], hist[6], hist[7]};
-    if (!replay) mroll = rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dt, mroll);
-    if (update_history) {
-      hist[5] = mroll.x;
-      hist[6] = mroll.y;
-      hist[7] = mroll.z;
-    }
-  }
+  sphere_contact<ROLLING>(p, del, rsq, radi, radj, dv, wi, wj, meff, dt, update_history, energy,
+                          touch != 0, hist, out);
   if (update_history) touch = 1;
-
-  // torque = arm x ft with arm = -arm_i n on i and +arm_j n on j (force -ft)
-  const Vec3 nxft = cross(n, c.ft);
-  out.force = c.force;
-  out.torque_i = ROLLING ? mroll - arm_i * nxft : -arm_i * nxft;
-  out.torque_j = ROLLING ? -(arm_j * nxft + mroll) : -(arm_j * nxft);
-  if (energy) {
-    out.evdwl = elastic_energy(p, dn, c.ft);
-    if (ROLLING) out.evdwl += rolling_energy(p, mroll);
-  }
   return PAIR_FORCE;
 }
 

@@ -58,6 +58,105 @@ static int screen_neighbors(const int *jlist, int jnum, const int *touch, const 
   return n;
 }
 
+/* ----------------------------------------------------------------------
+   Contacts in batches. A contact's force is a long chain of dependent square
+   roots and divisions; evaluated one after the other, contacts wait on it.
+   The pairs the screening finds in contact are gathered instead, BATCH at a
+   time, into arrays of one value per pair, evaluated by sphere_contact() in a
+   loop the compiler vectorizes (the contacts of a batch are independent), and
+   their forces and history are then scattered back.
+------------------------------------------------------------------------- */
+
+// The batch loop is also compiled for AVX2 and for AVX-512 where the compiler
+// can, and the widest the processor runs is picked when the library loads.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && \
+    !defined(__INTEL_COMPILER) && !defined(__INTEL_LLVM_COMPILER)
+#define EXADEM_VECTOR_CLONES \
+  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+#else
+#define EXADEM_VECTOR_CLONES
+#endif
+
+namespace {
+constexpr int BATCH = 64;
+
+template <int NHIST> struct ContactBatch {
+  int n = 0;
+  int i[BATCH], j[BATCH];
+  int *flag[BATCH];    // the pair's entry in the history fix's flags
+  int slot[BATCH];     // its slot in the pool, -1 for a contact that begins
+  int touched[BATCH];
+  // its coefficients, one array per field (vector loads; a table lookup per
+  // contact would not vectorize)
+  double kn[BATCH], kt[BATCH], mu[BATCH], damp_ratio[BATCH], gamman[BATCH], fc[BATCH],
+      dncut[BATCH], kr[BATCH], mur[BATCH];
+  double del[3][BATCH], dv[3][BATCH], wi[3][BATCH], wj[3][BATCH];
+  double rsq[BATCH], radi[BATCH], radj[BATCH], meff[BATCH];
+  double hist[NHIST][BATCH];
+  double force[3][BATCH], torque_i[3][BATCH], torque_j[3][BATCH], evdwl[BATCH];
+
+  void add_coeffs(int k, const ContactParams &p);
+};
+
+template <int NHIST> void ContactBatch<NHIST>::add_coeffs(int k, const ContactParams &p)
+{
+  kn[k] = p.kn;
+  kt[k] = p.kt;
+  mu[k] = p.mu;
+  damp_ratio[k] = p.damp_ratio;
+  gamman[k] = p.gamman;
+  fc[k] = p.fc;
+  dncut[k] = p.dncut;
+  kr[k] = p.kr;
+  mur[k] = p.mur;
+}
+
+template <bool ROLLING, bool ENERGY, int NHIST>
+EXADEM_VECTOR_CLONES void evaluate_batch(ContactBatch<NHIST> &b, double dt)
+{
+  const int n = b.n;
+  // (the contacts are independent; not 'omp simd', whose per-lane copies of the
+  // locals would be loads in memory the branches of the law cannot be merged over)
+#pragma GCC ivdep
+  for (int k = 0; k < n; k++) {
+    double h[NHIST];
+#pragma GCC unroll 8
+    for (int m = 0; m < NHIST; m++) h[m] = b.hist[m][k];
+    ContactParams p;
+    p.kn = b.kn[k];
+    p.kt = b.kt[k];
+    p.mu = b.mu[k];
+    p.damp_ratio = b.damp_ratio[k];
+    p.gamman = b.gamman[k];
+    p.fc = b.fc[k];
+    p.dncut = b.dncut[k];
+    if (ROLLING) {
+      p.kr = b.kr[k];
+      p.mur = b.mur[k];
+    }
+    ExaDEM::SpherePairForce out;
+    ExaDEM::sphere_contact<ROLLING>(p, {b.del[0][k], b.del[1][k], b.del[2][k]},
+                                    b.rsq[k], b.radi[k], b.radj[k],
+                                    {b.dv[0][k], b.dv[1][k], b.dv[2][k]},
+                                    {b.wi[0][k], b.wi[1][k], b.wi[2][k]},
+                                    {b.wj[0][k], b.wj[1][k], b.wj[2][k]}, b.meff[k], dt, true,
+                                    ENERGY, b.touched[k] != 0, h, out);
+#pragma GCC unroll 8
+    for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
+    b.force[0][k] = out.force.x;
+    b.force[1][k] = out.force.y;
+    b.force[2][k] = out.force.z;
+    b.torque_i[0][k] = out.torque_i.x;
+    b.torque_i[1][k] = out.torque_i.y;
+    b.torque_i[2][k] = out.torque_i.z;
+    b.torque_j[0][k] = out.torque_j.x;
+    b.torque_j[1][k] = out.torque_j.y;
+    b.torque_j[2][k] = out.torque_j.z;
+    if (ENERGY) b.evdwl[k] = out.evdwl;
+  }
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairExaDEMSphere::PairExaDEMSphere(LAMMPS *lmp) : Pair(lmp)
@@ -154,7 +253,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   const ContactParams *coeff_table = coeffs.data();
   const double dtstep = dt;
   const double reach = max_cohesion_distance;
-  const int nhist = nhistory;
+  constexpr int NHIST = ROLLING ? HISTORY_ROLLING : HISTORY_BASE;    // == nhistory
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -167,72 +266,139 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   // the history a pair without a slot starts from (a slot is opened if it begins)
   double fresh[ExaDEM::SPHERE_HISTORY_ROLLING] = {};
 
-  // Atoms are screened one ahead of the one worked on, and the data of the
-  // candidates found are fetched meanwhile (they are scattered in memory).
-  if ((int) candidates.size() < 2 * neighbor->oneatom) candidates.resize(2 * neighbor->oneatom);
-  int *cand = candidates.data();
-  int *cand_next = cand + neighbor->oneatom;
+  // Atoms are screened a chunk ahead of those worked on (CHUNK candidates at
+  // least), and the candidates' data, scattered in memory, are fetched meanwhile.
+  constexpr int CHUNK = 32;
+  const int chunk_capacity = CHUNK + neighbor->oneatom;
+  if ((int) candidates.size() < 2 * chunk_capacity) candidates.resize(2 * chunk_capacity);
+  if ((int) screened.size() < neighbor->oneatom) screened.resize(neighbor->oneatom);
+  Candidate *chunk = candidates.data();
+  Candidate *chunk_next = chunk + chunk_capacity;
+  int *found = screened.data();
 
-  auto screen_from = [&](int &ii, int *buf) {
-    for (; ii < inum; ii++) {
+  auto screen_chunk = [&](int &ii, Candidate *buf) {
+    int n = 0;
+    for (; ii < inum && n < CHUNK; ii++) {
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
-      const int n = screen_neighbors<COHESION>(jlist, numneigh[i], firsttouch[i], x, radius,
-                                               &x[3 * i], radius[i], reach, buf);
-      if (n == 0) continue;
       const int *touch = firsttouch[i];
-      for (int k = 0; k < n; k++) {
-        const int j = jlist[buf[k]] & NEIGHMASK;
+      const int nfound = screen_neighbors<COHESION>(jlist, numneigh[i], touch, x, radius, &x[3 * i],
+                                                    radius[i], reach, found);
+      for (int k = 0; k < nfound; k++) {
+        const int jj = found[k];
+        const int j = jlist[jj] & NEIGHMASK;
         __builtin_prefetch(&v[3 * j]);
         __builtin_prefetch(&omega[3 * j]);
         __builtin_prefetch(&f[3 * j], 1);
         __builtin_prefetch(&torque[3 * j], 1);
-        if (touch[buf[k]]) __builtin_prefetch(&slots[nhist * (touch[buf[k]] - 1)], 1);
+        if (touch[jj]) __builtin_prefetch(&slots[NHIST * (touch[jj] - 1)], 1);
+        buf[n++] = {i, jj, j};
       }
-      return n;
     }
-    return 0;
+    return n;
+  };
+
+  // the pairs in contact, evaluated a batch at a time (see ContactBatch)
+  ContactBatch<NHIST> batch;
+  auto flush = [&]() {
+    if (eflag_either)
+      evaluate_batch<ROLLING, true>(batch, dtstep);
+    else
+      evaluate_batch<ROLLING, false>(batch, dtstep);
+    for (int k = 0; k < batch.n; k++) {
+      int s = batch.slot[k];
+      if (s < 0) {    // a contact began: its history into a slot of its own
+        s = store->open_slot();
+        *batch.flag[k] = s + 1;
+      }
+      slots = store->slot_values(0);
+      for (int m = 0; m < NHIST; m++) slots[NHIST * s + m] = batch.hist[m][k];
+      const int i = batch.i[k], j = batch.j[k];
+      const Vec3 force = {batch.force[0][k], batch.force[1][k], batch.force[2][k]};
+      f[3 * i] += force.x;
+      f[3 * i + 1] += force.y;
+      f[3 * i + 2] += force.z;
+      torque[3 * i] += batch.torque_i[0][k];
+      torque[3 * i + 1] += batch.torque_i[1][k];
+      torque[3 * i + 2] += batch.torque_i[2][k];
+      if (newton_pair || j < nlocal) {
+        f[3 * j] -= force.x;
+        f[3 * j + 1] -= force.y;
+        f[3 * j + 2] -= force.z;
+        torque[3 * j] += batch.torque_j[0][k];
+        torque[3 * j + 1] += batch.torque_j[1][k];
+        torque[3 * j + 2] += batch.torque_j[2][k];
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, eflag_either ? batch.evdwl[k] : 0.0, 0.0, force.x,
+                     force.y, force.z, batch.del[0][k], batch.del[1][k], batch.del[2][k]);
+    }
+    batch.n = 0;
   };
 
   int ii = 0;
-  int ncand = screen_from(ii, cand);
-  while (ii < inum) {
-    int ii_next = ii + 1;
-    const int ncand_next = screen_from(ii_next, cand_next);
-
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    int *touch = firsttouch[i];
-    const double radi = radius[i];
-    const Vec3 xi = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    const Vec3 vi = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
-    const double mi = rmass[i];
-    const bool frozen_i = mask[i] & freeze_bit;
-    const ContactParams *prow = coeff_table + type[i] * stride;
-
-    Vec3 fsum = {0.0, 0.0, 0.0}, tsum = {0.0, 0.0, 0.0};
+  int ncand = screen_chunk(ii, chunk);
+  while (ncand > 0) {
+    const int ncand_next = screen_chunk(ii, chunk_next);
 
     for (int k = 0; k < ncand; k++) {
-      const int jj = cand[k];
-      const int j = jlist[jj] & NEIGHMASK;
-      const Vec3 del = xi - Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
-      const Vec3 dv = vi - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const int i = chunk[k].i, jj = chunk[k].jj, j = chunk[k].j;
+      int *touch = firsttouch[i];
+      const double radi = radius[i], radj = radius[j];
+      const Vec3 del = Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} - Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
+      const Vec3 dv = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
-      const double meff = ExaDEM::effective_mass(mi, rmass[j], frozen_i, mask[j] & freeze_bit);
-      ExaDEM::SpherePairForce out;
+      const double meff =
+          ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_bit, mask[j] & freeze_bit);
+      const int prow = type[i] * stride;
+      const int typej = type[j];
+      const double rsq = dot(del, del);
+      const double radsum = radi + radj;
       const int slot = touch[jj] - 1;
+
+      if (update_history && rsq < radsum * radsum && rsq > 0.0) {
+        const int b = batch.n++;
+        batch.i[b] = i;
+        batch.j[b] = j;
+        batch.flag[b] = &touch[jj];
+        batch.slot[b] = slot;
+        batch.add_coeffs(b, coeff_table[prow + typej]);
+        batch.touched[b] = slot >= 0;
+        batch.del[0][b] = del.x;
+        batch.del[1][b] = del.y;
+        batch.del[2][b] = del.z;
+        batch.dv[0][b] = dv.x;
+        batch.dv[1][b] = dv.y;
+        batch.dv[2][b] = dv.z;
+        batch.wi[0][b] = wi.x;
+        batch.wi[1][b] = wi.y;
+        batch.wi[2][b] = wi.z;
+        batch.wj[0][b] = wj.x;
+        batch.wj[1][b] = wj.y;
+        batch.wj[2][b] = wj.z;
+        batch.rsq[b] = rsq;
+        batch.radi[b] = radi;
+        batch.radj[b] = radj;
+        batch.meff[b] = meff;
+        for (int m = 0; m < NHIST; m++) batch.hist[m][b] = slot >= 0 ? slots[NHIST * slot + m] : 0.0;
+        if (batch.n == BATCH) flush();
+        continue;
+      }
+
+      // apart (a contact that just ended, or within the cohesion distance), or a setup
+      ExaDEM::SpherePairForce out;
       int touching = slot >= 0;
-      double *hist = touching ? slots + nhist * slot : fresh;
+      double *hist = touching ? slots + NHIST * slot : fresh;
       const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
-          prow[type[j]], del, radi, radius[j], dv, wi, wj, meff, dtstep, update_history,
-          eflag_either, touching, hist, out);
+          coeff_table[prow + typej], del, radi, radj, dv, wi, wj, meff, dtstep,
+          update_history, eflag_either, touching, hist, out);
       if (touching != (slot >= 0)) {
         if (touching) {    // a contact began: its history into a slot of its own
           const int s = store->open_slot();
           slots = store->slot_values(0);
-          for (int m = 0; m < nhist; m++) {
-            slots[nhist * s + m] = fresh[m];
+          for (int m = 0; m < NHIST; m++) {
+            slots[NHIST * s + m] = fresh[m];
             fresh[m] = 0.0;
           }
           touch[jj] = s + 1;
@@ -245,8 +411,12 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       if (outcome == ExaDEM::PAIR_BAD_DISTANCE)
         error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label, atom->tag[i],
                    atom->tag[j]);
-      fsum = fsum + out.force;
-      tsum = tsum + out.torque_i;
+      f[3 * i] += out.force.x;
+      f[3 * i + 1] += out.force.y;
+      f[3 * i + 2] += out.force.z;
+      torque[3 * i] += out.torque_i.x;
+      torque[3 * i + 1] += out.torque_i.y;
+      torque[3 * i + 2] += out.torque_i.z;
       if (newton_pair || j < nlocal) {
         f[3 * j] -= out.force.x;
         f[3 * j + 1] -= out.force.y;
@@ -260,17 +430,10 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
                      out.force.z, del.x, del.y, del.z);
     }
 
-    f[3 * i] += fsum.x;
-    f[3 * i + 1] += fsum.y;
-    f[3 * i + 2] += fsum.z;
-    torque[3 * i] += tsum.x;
-    torque[3 * i + 1] += tsum.y;
-    torque[3 * i + 2] += tsum.z;
-
-    std::swap(cand, cand_next);
-    ii = ii_next;
+    std::swap(chunk, chunk_next);
     ncand = ncand_next;
   }
+  flush();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -64,7 +64,11 @@ class PairExaDEMSphere : public Pair {
   std::vector<ExaDEM::ContactParams> coeffs;    // (ntypes+1)^2, symmetric
   std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
   std::vector<double> maxrad_dynamic, maxrad_frozen;
-  std::vector<int> candidates;    // neighbors of one atom that may be in contact
+  struct Candidate {
+    int i, jj, j;    // atoms i and j, and the index of j in i's neighbor list
+  };
+  std::vector<Candidate> candidates;    // neighbor pairs that may be in contact
+  std::vector<int> screened;            // those of one atom, as screen_neighbors() finds them
   bool with_cohesion, with_rolling;    // some type pair has cohesion / rolling resistance
   double max_cohesion_distance;        // largest dncut of the cohesive pairs
   int nhistory;                        // values per contact history
