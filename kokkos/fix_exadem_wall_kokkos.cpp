@@ -91,9 +91,8 @@ FixExaDEMWallKokkos<DeviceType, PlainWall>::FixExaDEMWallKokkos(LAMMPS *lmp, int
       RMASS_MASK | RADIUS_MASK;
   this->datamask_modify = F_MASK | TORQUE_MASK;
 
-  // the history becomes a Kokkos view (the plain fix's host rows alias its host side)
-  this->memory->destroy(this->history);
-  this->history = nullptr;
+  // the history becomes a Kokkos view, a row per atom
+  nvalues = this->nsurfaces() * this->nhist;
   grow_arrays(this->atom->nmax);
   for (int i = 0; i < this->atom->nmax; i++) set_arrays(i);
 }
@@ -102,8 +101,8 @@ template <class DeviceType, class PlainWall>
 FixExaDEMWallKokkos<DeviceType, PlainWall>::~FixExaDEMWallKokkos()
 {
   if (this->copymode) return;
-  this->memoryKK->destroy_kokkos(k_history, this->history);
-  this->history = nullptr;
+  this->memoryKK->destroy_kokkos(k_history, history);
+  history = nullptr;
 }
 
 // Restart files name the plain style, so plain and /kk runs read each other's: the
@@ -207,23 +206,44 @@ template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::grow_arrays(int nmax)
 {
   k_history.sync_host();
-  this->memoryKK->grow_kokkos(k_history, this->history, nmax, this->nvalues, "exadem/wall:history");
+  this->memoryKK->grow_kokkos(k_history, history, nmax, nvalues, "exadem/wall:history");
   k_history.modify_host();
 }
 
-// only a polyhedron's vertices widen the history, and polyhedra are refused
+// only a polyhedron's vertices bring more keys, and polyhedra are refused
 template <class DeviceType, class PlainWall>
-void FixExaDEMWallKokkos<DeviceType, PlainWall>::resize_history(int width)
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_keys(int n)
 {
-  this->error->one(FLERR, "{}: {} history values per atom are those of polyhedra (this style has"
-                   " {}); polyhedra use the plain style", this->where, width, this->nvalues);
+  this->error->one(FLERR, "{}: contacts at {} balls per atom are those of polyhedra (this style "
+                   "has {}); polyhedra use the plain style", this->where, n / this->nsurfaces(), 1);
 }
 
 template <class DeviceType, class PlainWall>
-void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int delflag)
+const double *FixExaDEMWallKokkos<DeviceType, PlainWall>::stored_contact(int i, int key) const
+{
+  const double *h = &history[i][key * this->nhist];
+  return h[5] != 0.0 ? h : nullptr;    // (a contact's flag; a row without it is zeros)
+}
+
+template <class DeviceType, class PlainWall>
+double *FixExaDEMWallKokkos<DeviceType, PlainWall>::new_contact(int i, int key)
+{
+  double *h = &history[i][key * this->nhist];
+  for (int k = 0; k < this->nhist; k++) h[k] = 0.0;
+  return h;
+}
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::clear_contacts(int i)
+{
+  for (int k = 0; k < nvalues; k++) history[i][k] = 0.0;
+}
+
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int)
 {
   k_history.sync_host();
-  PlainWall::copy_arrays(i, j, delflag);
+  for (int k = 0; k < nvalues; k++) history[j][k] = history[i][k];
   k_history.modify_host();
 }
 
@@ -231,8 +251,28 @@ template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_arrays(int i)
 {
   k_history.sync_host();
-  PlainWall::set_arrays(i);
+  clear_contacts(i);
   k_history.modify_host();
+}
+
+template <class DeviceType, class PlainWall>
+int FixExaDEMWallKokkos<DeviceType, PlainWall>::size_restart(int i)
+{
+  k_history.sync_host();
+  return PlainWall::size_restart(i);
+}
+
+template <class DeviceType, class PlainWall>
+int FixExaDEMWallKokkos<DeviceType, PlainWall>::maxsize_restart()
+{
+  k_history.sync_host();
+  return PlainWall::maxsize_restart();
+}
+
+template <class DeviceType, class PlainWall>
+double FixExaDEMWallKokkos<DeviceType, PlainWall>::memory_usage()
+{
+  return (double) this->atom->nmax * nvalues * sizeof(double);
 }
 
 template <class DeviceType, class PlainWall>

@@ -3,8 +3,8 @@
 
    FixExaDEMWallKokkos<DeviceType, PlainWall> is the plain wall fix PlainWall
    (its arguments, geometry, motion, restart data and reports) with the contact
-   loop run where the atoms live: the per-atom history is a Kokkos view whose
-   host side the plain fix's migration and restart code uses, the wall's
+   loop run where the atoms live: the history is a Kokkos view of one row per
+   atom, whose host side the plain fix's migration and restart code uses, the wall's
    surface (exadem_wall_surfaces.h) is handed to the device by value each step,
    and the contact itself is exadem_wall_contact.h's, as in the plain fix.
    Energy, wall load and virial come back in one reduction.
@@ -58,12 +58,21 @@ template <class DeviceType, class PlainWall> class FixExaDEMWallKokkos : public 
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
 
  protected:
-  void resize_history(int) override;
+  // dense: every atom has a row of nsurfaces() contacts (spheres only)
+  const double *stored_contact(int i, int key) const override;
+  double *new_contact(int i, int key) override;
+  void clear_contacts(int i) override;
+  void set_keys(int) override;
 
  private:
   DAT::tdual_float_2d k_history;
+  double **history = nullptr;    // its host side
+  int nvalues;                   // per atom
   typename ArrayTypes<DeviceType>::t_virial_array d_vatom;    // when per-atom virial is asked
 };
 

@@ -28,9 +28,8 @@ using namespace FixConst;
 using ExaDEM::Vec3;
 
 FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), history(nullptr), nhist(ExaDEM::WALL_HISTORY),
-    nvalues(ExaDEM::WALL_HISTORY), energy(0.0), reduced(0), avec(nullptr), energy_all(0.0),
-    registered(false), shapes(nullptr)
+    Fix(lmp, narg, arg), nhist(ExaDEM::WALL_HISTORY), nkeys(1), energy(0.0), reduced(0),
+    avec(nullptr), energy_all(0.0), registered(false), first_contact(nullptr), shapes(nullptr)
 {
   where = fmt::format("fix {} {}", id, style);
   if (!atom->style_match("polyhedron")) ExaDEM::require_sphere_atoms(lmp, where);
@@ -52,8 +51,9 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
 void FixExaDEMWall::allocate_history()
 {
   nhist = law.kr > 0.0 ? ExaDEM::WALL_HISTORY_ROLLING : ExaDEM::WALL_HISTORY;
-  nvalues = nsurfaces() * nhist;
-  maxexchange = nvalues;
+  pool.set_width(nhist);
+  nkeys = nsurfaces();
+  maxexchange = 1 + nkeys * (1 + nhist);
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -67,7 +67,7 @@ FixExaDEMWall::~FixExaDEMWall()
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
   }
-  memory->destroy(history);
+  memory->destroy(first_contact);
 }
 
 int FixExaDEMWall::setmask()
@@ -93,7 +93,7 @@ void FixExaDEMWall::init()
   if (shapes && law.kr > 0.0)
     error->all(FLERR, "{}: rolling resistance is for spheres; polyhedra resist rolling by their shape",
                where);
-  if (nsurfaces() * most * nhist > nvalues) resize_history(nsurfaces() * most * nhist);
+  if (nsurfaces() * most > nkeys) set_keys(nsurfaces() * most);
   report_collision_time();
 }
 
@@ -113,17 +113,10 @@ void FixExaDEMWall::report_collision_time()
                                 ExaDEM::stable_timestep(law, least), stability_warn);
 }
 
-// (the layout is vertex-major: a wider history keeps the values of the first vertices)
-void FixExaDEMWall::resize_history(int width)
+void FixExaDEMWall::set_keys(int n)
 {
-  double **grown = nullptr;
-  memory->create(grown, MAX(atom->nmax, 1), width, "exadem/wall:history");
-  for (int i = 0; i < atom->nmax; i++)
-    for (int k = 0; k < width; k++) grown[i][k] = k < nvalues ? history[i][k] : 0.0;
-  memory->destroy(history);
-  history = grown;
-  nvalues = width;
-  maxexchange = nvalues;
+  nkeys = n;
+  maxexchange = 1 + nkeys * (1 + nhist);
 }
 
 int FixExaDEMWall::parse_law_keyword(int narg, char **arg, int iarg)
@@ -213,15 +206,18 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   double **x = atom->x;
   std::vector<Vec3> balls;
   const double *radius = atom->radius;
+  const double *none = fresh;    // the history of a contact not kept (zeros)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    const int first = first_contact[i];
     if (!avec) {    // a sphere touches with its own ball
       const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
       for (int s = 0; s < nsurf; s++) {
         Vec3 n;
         const double dn = wall.overlap(xi, radius[i], s, false, n);
-        if (ExaDEM::wall_in_play(law, dn, history[i] + s * nhist))
-          contact_at(wall, i, 0, s, xi, radius[i], dn, n, update_history, ref);
+        const int slot = first < 0 ? -1 : pool.find(first, s);
+        if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
+          contact_at(wall, i, s, xi, radius[i], dn, n, update_history, ref);
       }
       continue;
     }
@@ -231,28 +227,38 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
       for (int s = 0; s < nsurf; s++) {
         Vec3 n;
         const double dn = wall.overlap(balls[b], r, s, false, n);
-        if (ExaDEM::wall_in_play(law, dn, history[i] + (b * nsurf + s) * nhist))
-          contact_at(wall, i, b, s, balls[b], r, dn, n, update_history, ref);
+        const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
+        if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
+          contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref);
       }
   }
 }
 
-// The contact of atom i's ball b with surface s in play: out of line, so the loop
-// over the atoms (most of them apart from the wall) stays small.
+// Atom i's contact key (its ball at ball, surface key % nsurfaces()) in play: out
+// of line, so the loop over the atoms (most of them apart from the wall) stays
+// small. A contact whose flag (h[5]) is down after the step keeps no history.
 template <class Surface>
-__attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, int i, int b, int s,
+__attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, int i, int key,
                                                          const Vec3 &ball, double r, double dn,
                                                          const Vec3 &n, bool update_history,
                                                          const Vec3 &ref)
 {
-  double *h = history[i] + (b * nsurfaces() + s) * nhist;
+  int slot = pool.find(first_contact[i], key);
+  double *h = slot < 0 ? fresh : pool.values(slot);
   const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
   const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
   const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
   ExaDEM::WallContactForce out;
-  ExaDEM::wall_contact(law, wall, s, ball, r, dn, n, xi, vi, wi, atom->rmass[i], update->dt,
-                       update_history, nhist == ExaDEM::WALL_HISTORY_ROLLING, avec != nullptr, h,
-                       out);
+  ExaDEM::wall_contact(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, atom->rmass[i],
+                       update->dt, update_history, nhist == ExaDEM::WALL_HISTORY_ROLLING,
+                       avec != nullptr, h, out);
+  if (slot < 0 && h[5] != 0.0) {    // a contact began
+    slot = pool.open(first_contact[i], key);
+    for (int k = 0; k < nhist; k++) pool.values(slot)[k] = fresh[k];
+  } else if (slot >= 0 && h[5] == 0.0) {
+    pool.close(first_contact[i], slot);
+  }
+  for (int k = 0; k < nhist; k++) fresh[k] = 0.0;
   double **f = atom->f, **torque = atom->torque;
   f[i][0] += out.force.x;
   f[i][1] += out.force.y;
@@ -314,46 +320,91 @@ double FixExaDEMWall::compute_vector(int n)
 }
 
 /* ----------------------------------------------------------------------
-   per-atom history
+   the history: per atom, the first of its contacts' slots in the pool. Moved
+   and stored as: the count of contacts, then for each its key and values.
 ------------------------------------------------------------------------- */
 
 double FixExaDEMWall::memory_usage()
 {
-  return (double) atom->nmax * nvalues * sizeof(double);
+  return (double) atom->nmax * sizeof(int) + pool.memory_usage();
 }
 
 void FixExaDEMWall::grow_arrays(int nmax)
 {
-  memory->grow(history, nmax, nvalues, "exadem/wall:history");
+  memory->grow(first_contact, nmax, "exadem/wall:first_contact");
+  for (int i = nfirst; i < nmax; i++) first_contact[i] = -1;
+  nfirst = nmax;
 }
 
-void FixExaDEMWall::copy_arrays(int i, int j, int)
+// delflag: atom j is gone (migrated or deleted) and i moves to its place; else j
+// is overwritten by a copy of i (a sort, which moves every atom once)
+void FixExaDEMWall::copy_arrays(int i, int j, int delflag)
 {
-  for (int k = 0; k < nvalues; k++) history[j][k] = history[i][k];
+  if (delflag) {
+    if (i != j) pool.release(first_contact[j]);
+    first_contact[j] = first_contact[i];
+    if (i != j) first_contact[i] = -1;
+    else pool.release(first_contact[j]);
+  } else {
+    first_contact[j] = first_contact[i];
+  }
 }
 
 void FixExaDEMWall::set_arrays(int i)
 {
-  for (int k = 0; k < nvalues; k++) history[i][k] = 0.0;
+  first_contact[i] = -1;    // (a new atom: the slot's old value belongs to no one)
+}
+
+const double *FixExaDEMWall::stored_contact(int i, int key) const
+{
+  const int s = pool.find(first_contact[i], key);
+  return s < 0 ? nullptr : pool.values(s);
+}
+
+double *FixExaDEMWall::new_contact(int i, int key)
+{
+  return pool.values(pool.open(first_contact[i], key));
+}
+
+void FixExaDEMWall::clear_contacts(int i)
+{
+  first_contact[i] = -1;
 }
 
 int FixExaDEMWall::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < nvalues; k++) buf[k] = history[i][k];
-  return nvalues;
+  int m = 1, n = 0;
+  for (int key = 0; key < nkeys; key++) {
+    const double *h = stored_contact(i, key);
+    if (!h) continue;
+    buf[m++] = key;
+    for (int k = 0; k < nhist; k++) buf[m++] = h[k];
+    n++;
+  }
+  buf[0] = n;
+  return m;
 }
 
 int FixExaDEMWall::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < nvalues; k++) history[nlocal][k] = buf[k];
-  return nvalues;
+  clear_contacts(nlocal);
+  const int n = static_cast<int>(buf[0]);
+  int m = 1;
+  for (int c = 0; c < n; c++) {
+    double *h = new_contact(nlocal, static_cast<int>(buf[m++]));
+    for (int k = 0; k < nhist; k++) h[k] = buf[m++];
+  }
+  return m;
 }
 
+// the count of values first (other fixes skip by it), the values per contact,
+// then those of pack_exchange()
 int FixExaDEMWall::pack_restart(int i, double *buf)
 {
-  buf[0] = nvalues + 1;    // the count first: other fixes skip by it
-  for (int k = 0; k < nvalues; k++) buf[1 + k] = history[i][k];
-  return nvalues + 1;
+  buf[1] = nhist;
+  const int m = 2 + pack_exchange(i, buf + 2);
+  buf[0] = m;
+  return m;
 }
 
 void FixExaDEMWall::unpack_restart(int nlocal, int nth)
@@ -361,23 +412,29 @@ void FixExaDEMWall::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
-  // as many values per vertex as this wall keeps (surfaces, rolling), for any number
-  // of vertices (the shapes are known only at the next init)
-  if (stored % (nsurfaces() * nhist) != 0)
-    error->one(FLERR, "{}: the restart file's wall history has {} values per atom, not a multiple"
-               " of this wall's {} (other surfaces or rolling)", where, stored, nsurfaces() * nhist);
-  if (stored > nvalues) resize_history(stored);
-  m++;
-  for (int k = 0; k < stored; k++) history[nlocal][k] = extra[nlocal][m++];
+  const double *buf = &extra[nlocal][m];
+  if (static_cast<int>(buf[1]) != nhist)
+    error->one(FLERR, "{}: the restart file's wall history has {} values per contact, this wall "
+               "keeps {} (rolling resistance on or off)", where, static_cast<int>(buf[1]), nhist);
+  // keys of vertices beyond those of spheres: the shapes are known at the next init
+  const int n = static_cast<int>(buf[2]);
+  for (int c = 0; c < n; c++) {
+    const int key = static_cast<int>(buf[3 + c * (1 + nhist)]);
+    if (key >= nkeys) set_keys(key - key % nsurfaces() + nsurfaces());
+  }
+  unpack_exchange(nlocal, const_cast<double *>(buf + 2));
 }
 
-int FixExaDEMWall::size_restart(int)
+int FixExaDEMWall::size_restart(int i)
 {
-  return nvalues + 1;
+  int n = 0;
+  for (int key = 0; key < nkeys; key++) n += stored_contact(i, key) != nullptr;
+  return 3 + n * (1 + nhist);
 }
 
 int FixExaDEMWall::maxsize_restart()
 {
-  return nvalues + 1;
+  int most = 3;
+  for (int i = 0; i < atom->nlocal; i++) most = MAX(most, size_restart(i));
+  return most;
 }

@@ -6,14 +6,16 @@
    more surfaces (a drum's mantle and end caps), the overlap and normal of a
    sphere with each, the velocity and angular velocity of the wall, the torque
    reference point. This class evaluates the law, keeps the contact history per
-   atom and surface (migrating with the atom and stored in restart files), and
-   reports energy, load and virial.
+   contact (migrating with the atom and stored in restart files), and reports
+   energy, load and virial.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_EXADEM_WALL_H
 #define LMP_FIX_EXADEM_WALL_H
 
 #include "exadem_coeffs.h"
+#include "exadem_slot_pool.h"
+#include "exadem_wall_contact.h"
 #include "fix.h"
 
 #include <string>
@@ -63,7 +65,7 @@ class FixExaDEMWall : public Fix {
   template <class Surface> void contact_loop(const Surface &wall, bool update_history);
   template <class Surface> tagint atom_behind(const Surface &wall) const;
   template <class Surface>
-  void contact_at(const Surface &wall, int i, int b, int s, const ExaDEM::Vec3 &ball, double r,
+  void contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
                   double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref);
 
   // For the subclass's argument loop: a contact-law keyword at arg[iarg] is parsed
@@ -73,19 +75,31 @@ class FixExaDEMWall : public Fix {
   void finish_law();
   ExaDEM::Vec3 parse_vec3(int narg, char **arg, int iarg);
 
-  // per atom and surface (and polyhedron vertex): the history of exadem_wall_contact.h
-  double **history;
-  int nhist;      // values per contact
-  int nvalues;    // per atom
+  // The history of exadem_wall_contact.h, per contact: atom i's contact with
+  // surface s at its ball b (a polyhedron's vertex; 0 for a sphere) has key
+  // b * nsurfaces() + s. Kept in a pool here (an int per atom without contacts),
+  // in a dense view by the Kokkos variant, which overrides the storage:
+  // stored_contact() is the history of (i, key), null for none; new_contact() a
+  // zeroed one for it; clear_contacts() drops those of an atom that came anew.
+  int nhist;    // values per contact
+  int nkeys;    // keys per atom: surfaces times the most vertices
+  virtual const double *stored_contact(int i, int key) const;
+  virtual double *new_contact(int i, int key);
+  virtual void clear_contacts(int i);
+  virtual void set_keys(int n);    // more keys (polyhedra with more vertices)
+
   double energy, wall_load[6];
   int reduced;
   class AtomVecPolyhedron *avec;      // polyhedra: contacts at the vertex balls
-  virtual void resize_history(int width);    // (each atom's leading values kept)
 
  private:
   ExaDEM::ContactSpec spec;
   double energy_all, wall_load_all[6];
   bool registered;         // with the atom's callbacks
+  int *first_contact;      // per atom: its first slot in the pool, -1 for none
+  int nfirst = 0;          // atoms first_contact holds
+  ExaDEM::SlotPool pool;
+  double fresh[ExaDEM::WALL_HISTORY_ROLLING] = {};    // a contact's history before it has a slot
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   class FixExaDEMShapes *shapes;
 
