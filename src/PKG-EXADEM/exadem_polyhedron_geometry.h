@@ -67,7 +67,9 @@ EXADEM_INLINE FeatureContact contact_between(Vec3 pi, Vec3 pj, double ri, double
 {
   FeatureContact c;
   const Vec3 d = pi - pj;
-  const double dist = length(d);
+  const double dsq = dot(d, d);
+  if (!(dsq < (ri + rj) * (ri + rj))) return c;    // (most pairs: no square root)
+  const double dist = std::sqrt(dsq);
   if (!(dist > 0.0)) return c;    // touching cores: no direction (deep overlap)
   c.dn = ri + rj - dist;
   if (!(c.dn > 0.0)) return c;
@@ -160,6 +162,10 @@ EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const BodyView
   const Vec3 a = i.vertex[i.edges[2 * ei]], b = i.vertex[i.edges[2 * ei + 1]];
   const Vec3 p = j.vertex[j.edges[2 * ej]], q = j.vertex[j.edges[2 * ej + 1]];
   const Vec3 u = b - a, v = q - p, w = a - p;
+  // the lines are at least as far apart as the edges: farther than the reach, no contact
+  const Vec3 uxv = cross(u, v);
+  const double reach = i.radius + j.radius, wn = dot(w, uxv);
+  if (wn * wn >= reach * reach * dot(uxv, uxv)) return c;
   const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
   const double det = uu * vv - uv * uv;
   if (!(det > 1e-12 * uu * vv)) return c;
@@ -173,35 +179,70 @@ EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const BodyView
   return c;
 }
 
-// Vertex vi of i against body j: the one feature of j closest to it, if in
-// reach. Returns the feature pair kind (-1: none) and j's feature index.
-EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView &j, bool with_vv,
-                                      double tol, int &feature, FeatureContact &c)
+// Face planes of body b: p is height_over_face(b, plane, f, p) beyond face f's plane.
+// plane[f] = n_f . (a vertex of f), for the first MAX_PLANES faces; a body with more
+// faces leaves plane null and the heights are taken from the vertices.
+constexpr int MAX_PLANES = 64;
+EXADEM_INLINE const double *face_planes(const BodyView &b, double *plane)
+{
+  if (b.nf > MAX_PLANES) return nullptr;
+  for (int f = 0; f < b.nf; f++)
+    plane[f] = dot(b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]);
+  return plane;
+}
+
+EXADEM_INLINE double height_over_face(const BodyView &b, const double *plane, int f, Vec3 p)
+{
+  if (plane) return dot(p, b.face_normal[f]) - plane[f];
+  return dot(p - b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]);
+}
+
+// Where a point p is against the face planes of body b, the reach being reach:
+// the faces (the first 64, as bits) whose planes it is beyond, those it is beyond by
+// the reach or more, and the face it is farthest beyond (at height hmax).
+struct OverFaces {
+  unsigned long long above, far;
+  double hmax;
+  int fmax;
+};
+
+EXADEM_INLINE OverFaces over_faces(const BodyView &b, const double *plane, Vec3 p, double reach)
+{
+  OverFaces o = {0ull, 0ull, -1e300, -1};
+  for (int f = 0; f < b.nf; f++) {
+    const double h = height_over_face(b, plane, f, p);
+    if (f < 64) {
+      if (h > 0.0) o.above |= 1ull << f;
+      if (h >= reach) o.far |= 1ull << f;
+    }
+    if (h > o.hmax) {
+      o.hmax = h;
+      o.fmax = f;
+    }
+  }
+  return o;
+}
+
+// Vertex vi of i against body j, o being the vertex against j's face planes
+// (over_faces()): the one feature of j closest to it, if in reach. Returns the
+// feature pair kind (-1: none) and j's feature index.
+EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView &j,
+                                      const OverFaces &o, bool with_vv, double tol, int &feature,
+                                      FeatureContact &c)
 {
   const Vec3 p = i.vertex[vi];
   const double reach = i.radius + j.radius;
-  // beyond j's bounding sphere, or beyond one of its face planes by more than the
-  // reach: out of reach
+  // beyond one of j's face planes by the reach, or beyond its bounding sphere:
+  // out of reach
+  if (o.hmax >= reach) return -1;
   const Vec3 dc = p - j.center;
   if (dot(dc, dc) > (j.bound + i.radius) * (j.bound + i.radius)) return -1;
-  double hmax = -1e300;
-  int fmax = -1;
-  unsigned long long above = 0;    // faces whose plane p is beyond (the first 64)
-  for (int f = 0; f < j.nf; f++) {
-    const double h = dot(p - j.vertex[j.face_vertices[j.face_offsets[f]]], j.face_normal[f]);
-    if (h >= reach) return -1;
-    if (h > 0.0 && f < 64) above |= 1ull << f;
-    if (h > hmax) {
-      hmax = h;
-      fmax = f;
-    }
-  }
   // over a face's interior, that face is the one p is farthest beyond (the distance
   // to a convex core bounds every face plane's): only it can be
-  if (hmax > 0.0) {
-    c = vertex_face(i, vi, j, fmax);
+  if (o.hmax > 0.0) {
+    c = vertex_face(i, vi, j, o.fmax);
     if (c.contact) {
-      feature = fmax;
+      feature = o.fmax;
       return VERTEX_FACE;
     }
   }
@@ -209,7 +250,7 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
     // in an edge's wedge p is beyond one of its two faces' planes at least
     const int f1 = j.edge_faces[2 * e], f2 = j.edge_faces[2 * e + 1];
     if (f1 >= 0 && f2 >= 0 && f1 < 64 && f2 < 64 && j.nf <= 64 &&
-        !(above & ((1ull << f1) | (1ull << f2))))
+        !(o.above & ((1ull << f1) | (1ull << f2))))
       continue;
     c = vertex_edge(i, vi, j, e, tol);
     if (c.contact) {
@@ -228,35 +269,19 @@ EXADEM_INLINE int vertex_against_body(const BodyView &i, int vi, const BodyView 
   return -1;
 }
 
-// For each vertex of a (up to max), the faces of b (bits, up to 64) whose planes it
-// is beyond by the reach or more: an edge of a both of whose ends are beyond the
-// same face plane cannot touch b.
-EXADEM_INLINE void beyond_faces(const BodyView &a, const BodyView &b, unsigned long long *bits,
-                                int max)
-{
-  const double reach = a.radius + b.radius;
-  const int nv = a.nv < max ? a.nv : max;
-  for (int v = 0; v < nv; v++) {
-    unsigned long long m = 0;
-    for (int f = 0; f < b.nf && f < 64; f++)
-      if (dot(a.vertex[v] - b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]) >= reach)
-        m |= 1ull << f;
-    bits[v] = m;
-  }
-}
-
 // The edges of body a within reach of b's bounding sphere and not beyond one of its
 // face planes, into out (when a has at most max edges and vertices; otherwise
-// returns a.ne and every edge is to be tried).
-EXADEM_INLINE int near_edges(const BodyView &a, const BodyView &b, int *out, int max)
+// returns a.ne and every edge is to be tried). far: per vertex of a, the faces of b
+// whose planes it is beyond by the reach (over_faces()); an edge both of whose ends
+// are beyond the same face plane cannot touch b.
+EXADEM_INLINE int near_edges(const BodyView &a, const BodyView &b, const OverFaces *over, int *out,
+                             int max)
 {
   if (a.ne > max || a.nv > max) return a.ne;
-  unsigned long long beyond[64];
-  beyond_faces(a, b, beyond, max);
   const double r = b.bound + a.radius;
   int n = 0;
   for (int e = 0; e < a.ne; e++) {
-    if (beyond[a.edges[2 * e]] & beyond[a.edges[2 * e + 1]]) continue;
+    if (over[a.edges[2 * e]].far & over[a.edges[2 * e + 1]].far) continue;
     const Vec3 p = a.vertex[a.edges[2 * e]], q = a.vertex[a.edges[2 * e + 1]];
     const Vec3 pq = q - p, pc = b.center - p;
     double t = dot(pc, pq) / dot(pq, pq);
@@ -290,37 +315,93 @@ EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&
   int feature = 0;
   FeatureContact c;
   if (separated_along_centers(i, j)) return 0;
+  double planes_i[MAX_PLANES], planes_j[MAX_PLANES];
+  const double *plane_i = face_planes(i, planes_i), *plane_j = face_planes(j, planes_j);
+  const double reach = i.radius + j.radius;
+  // each body's vertices against the other's face planes (the first MAXE vertices;
+  // those of a body with more are placed when tested). All of a body's vertices
+  // beyond one face plane of the other by the reach: a separating plane.
+  constexpr int MAXE = 64;
+  OverFaces over_j[MAXE], over_i[MAXE];    // i's vertices over j's faces, j's over i's
+  unsigned long long all_far = ~0ull;
+  for (int v = 0; v < i.nv && v < MAXE; v++) {
+    over_j[v] = over_faces(j, plane_j, i.vertex[v], reach);
+    all_far &= over_j[v].far;
+  }
+  if (i.nv <= MAXE && all_far) return 0;
+  all_far = ~0ull;
+  for (int v = 0; v < j.nv && v < MAXE; v++) {
+    over_i[v] = over_faces(i, plane_i, j.vertex[v], reach);
+    all_far &= over_i[v].far;
+  }
+  if (j.nv <= MAXE && all_far) return 0;
+
   for (int v = 0; v < i.nv; v++) {
-    const int kind = vertex_against_body(i, v, j, true, tol, feature, c);
+    const OverFaces o = v < MAXE ? over_j[v] : over_faces(j, plane_j, i.vertex[v], reach);
+    const int kind = vertex_against_body(i, v, j, o, true, tol, feature, c);
     if (kind >= 0) {
       emit(kind, v, feature, c);
       count++;
     }
   }
   for (int v = 0; v < j.nv; v++) {
-    const int kind = vertex_against_body(j, v, i, false, tol, feature, c);
+    const OverFaces o = v < MAXE ? over_i[v] : over_faces(i, plane_i, j.vertex[v], reach);
+    const int kind = vertex_against_body(j, v, i, o, false, tol, feature, c);
     if (kind >= 0) {
       c.n = -c.n;    // seen from i
       emit(kind + 4, feature, v, c);    // 5: edge-vertex, 6: face-vertex
       count++;
     }
   }
-  // edges within reach of the other body's bounding sphere
-  constexpr int MAXE = 64;
+  // edges within reach of the other body's bounding sphere (all of a body's, when it
+  // has more than MAXE edges or vertices)
   int near_i[MAXE], near_j[MAXE];
-  const int ni = near_edges(i, j, near_i, MAXE), nj = near_edges(j, i, near_j, MAXE);
-  const double reach = i.radius + j.radius;
+  const bool all_i = i.ne > MAXE || i.nv > MAXE, all_j = j.ne > MAXE || j.nv > MAXE;
+  const int ni = near_edges(i, j, over_j, near_i, MAXE);
+  const int nj = near_edges(j, i, over_i, near_j, MAXE);
+  // An edge-edge contact's direction lies in both edges' wedges: the closest point
+  // of each edge is beyond a face plane beside the other edge, so one end of it is.
+  // Per edge: the faces of the other body an end of it is beyond (up), the faces of
+  // its own body beside it (side); all bits where they are unknown.
+  const bool bits = i.nf <= 64 && j.nf <= 64 && !all_i && !all_j;
+  auto side_bits = [&](const BodyView &b, int e) {
+    const int f1 = b.edge_faces[2 * e], f2 = b.edge_faces[2 * e + 1];
+    return (bits && f1 >= 0 && f2 >= 0) ? (1ull << f1) | (1ull << f2) : ~0ull;
+  };
+  // the bounding spheres of j's edges (about their midpoints), once
+  Vec3 mid_j[MAXE];
+  double half_j[MAXE];
+  unsigned long long up_j[MAXE], side_j[MAXE];
+  for (int b = 0; b < nj && b < MAXE; b++) {
+    const int ej = all_j ? b : near_j[b];
+    const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
+    mid_j[b] = 0.5 * (qa + qb);
+    half_j[b] = 0.5 * length(qb - qa);
+    up_j[b] = bits ? over_i[j.edges[2 * ej]].above | over_i[j.edges[2 * ej + 1]].above : ~0ull;
+    side_j[b] = side_bits(j, ej);
+  }
   for (int a = 0; a < ni; a++) {
-    const int ei = ni > MAXE ? a : near_i[a];
+    const int ei = all_i ? a : near_i[a];
     const Vec3 pa = i.vertex[i.edges[2 * ei]], pb = i.vertex[i.edges[2 * ei + 1]];
     const Vec3 mid_i = 0.5 * (pa + pb);
     const double half_i = 0.5 * length(pb - pa);
+    const unsigned long long up_i =
+        bits ? over_j[i.edges[2 * ei]].above | over_j[i.edges[2 * ei + 1]].above : ~0ull;
+    const unsigned long long side_i = side_bits(i, ei);
     for (int b = 0; b < nj; b++) {
-      const int ej = nj > MAXE ? b : near_j[b];
-      // the edges' bounding spheres (about their midpoints) enlarged by the reach
-      const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
-      const Vec3 dm = mid_i - 0.5 * (qa + qb);
-      const double lim = half_i + 0.5 * length(qb - qa) + reach;
+      const int ej = all_j ? b : near_j[b];
+      // the edges' bounding spheres enlarged by the reach
+      Vec3 dm;
+      double lim;
+      if (b < MAXE) {
+        if (!(up_i & side_j[b]) || !(up_j[b] & side_i)) continue;
+        dm = mid_i - mid_j[b];
+        lim = half_i + half_j[b] + reach;
+      } else {    // (a body with more edges than MAXE)
+        const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
+        dm = mid_i - 0.5 * (qa + qb);
+        lim = half_i + 0.5 * length(qb - qa) + reach;
+      }
       if (dot(dm, dm) > lim * lim) continue;
       c = edge_edge(i, ei, j, ej, tol);
       if (c.contact) {
