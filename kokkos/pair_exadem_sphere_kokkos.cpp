@@ -19,7 +19,15 @@
 #include "update.h"
 
 #include <Kokkos_ScatterView.hpp>
+#include <type_traits>
 #include <vector>
+
+// Without a GPU backend the loop runs on the host in chunks of atoms, the pairs
+// in contact evaluated in vectorized batches (exadem_sphere_batch.h).
+#if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL)
+#define EXADEM_KK_HOST_BATCHES
+#include "exadem_sphere_batch.h"
+#endif
 
 using namespace LAMMPS_NS;
 using ExaDEM::ContactParams;
@@ -89,7 +97,99 @@ struct ExaDEMSphereLoop {
   {
     auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
     auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    NoBatch none;
+    atom_pairs(ii, ev, a_f, a_torque, none);
+  }
 
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
+  {
+    EV_FLOAT ev;
+    (*this)(ii, ev);
+  }
+
+#ifdef EXADEM_KK_HOST_BATCHES
+  // On the host: the atoms of a chunk per work item, their pairs in contact
+  // evaluated in batches (exadem_sphere_batch.h), as the plain style does.
+  struct Batched {};
+  static constexpr int CHUNK = 64;    // atoms per work item
+  static constexpr int AHEAD = 4;     // history fetched this many atoms ahead
+  static constexpr int NHIST = ROLLING ? ExaDEM::SPHERE_HISTORY_ROLLING : ExaDEM::SPHERE_HISTORY;
+  struct HostBatch {
+    ExaDEM::SphereContactBatch<NHIST> b;
+    int i[ExaDEM::SPHERE_BATCH], j[ExaDEM::SPHERE_BATCH];
+    double *hist[ExaDEM::SPHERE_BATCH];    // where the pair's history goes back
+    int *touch[ExaDEM::SPHERE_BATCH];
+  };
+
+  void operator()(Batched, const int chunk, EV_FLOAT &ev) const
+  {
+    auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    HostBatch batch;
+    batch.b.n = 0;
+    const int end = (chunk + 1) * CHUNK < d.inum ? (chunk + 1) * CHUNK : d.inum;
+    for (int ii = chunk * CHUNK; ii < end; ii++) {
+      // the history of an atom a few ahead (its neighbors' values are contiguous)
+      if (ii + AHEAD < d.inum) {
+        const int ia = d.d_ilist(ii + AHEAD);
+        const double *h = &d.d_history(d.nhist * d.d_offset(ia));
+        const int bytes = d.nhist * d.d_numneigh(ia) * (int) sizeof(double);
+        for (int b = 0; b < bytes; b += 64) __builtin_prefetch((const char *) h + b, 1);
+      }
+      atom_pairs(ii, ev, a_f, a_torque, batch);
+    }
+    flush(batch, ev, a_f, a_torque);
+  }
+
+  void operator()(Batched tag, const int chunk) const
+  {
+    EV_FLOAT ev;
+    (*this)(tag, chunk, ev);
+  }
+
+  template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
+  {
+    ExaDEM::SphereContactBatch<NHIST> &b = batch.b;
+    if (EVFLAG && d.eflag_either)
+      b.template evaluate<ROLLING, true>(d.dt);
+    else
+      b.template evaluate<ROLLING, false>(d.dt);
+    for (int k = 0; k < b.n; k++) {
+      for (int m = 0; m < NHIST; m++) batch.hist[k][m] = b.hist[m][k];
+      *batch.touch[k] = 1;
+      const int i = batch.i[k], j = batch.j[k];
+      const Vec3 force = b.force_of(k), ti = b.torque_i_of(k);
+      a_f(i, 0) += force.x;
+      a_f(i, 1) += force.y;
+      a_f(i, 2) += force.z;
+      a_torque(i, 0) += ti.x;
+      a_torque(i, 1) += ti.y;
+      a_torque(i, 2) += ti.z;
+      if (d.newton_pair || j < d.nlocal) {
+        const Vec3 tj = b.torque_j_of(k);
+        a_f(j, 0) -= force.x;
+        a_f(j, 1) -= force.y;
+        a_f(j, 2) -= force.z;
+        a_torque(j, 0) += tj.x;
+        a_torque(j, 1) += tj.y;
+        a_torque(j, 2) += tj.z;
+      }
+      if (EVFLAG) tally(ev, i, j, d.eflag_either ? b.evdwl[k] : 0.0, force, b.del_of(k));
+    }
+    b.n = 0;
+  }
+#endif
+
+  // (the per-atom loop's, without batches)
+  struct NoBatch {};
+
+  // Atom ii's pairs. With a host batch, those in contact join it (it is flushed
+  // when full); the others, and all of them without one, are evaluated here.
+  template <class Batch, class AF, class AT>
+  KOKKOS_INLINE_FUNCTION void atom_pairs(const int ii, EV_FLOAT &ev, AF &a_f, AT &a_torque,
+                                         Batch &batch) const
+  {
+    constexpr bool BATCHED = !std::is_same<Batch, NoBatch>::value;
     const int i = d.d_ilist(ii);
     const Vec3 xi = {d.x(i, 0), d.x(i, 1), d.x(i, 2)};
     const Vec3 vi = {d.v(i, 0), d.v(i, 1), d.v(i, 2)};
@@ -108,13 +208,29 @@ struct ExaDEMSphereLoop {
     for (int jstart = 0; jstart < jnum; jstart += BLOCK) {
       const int jend = jstart + BLOCK < jnum ? jstart + BLOCK : jnum;
       int ncand = 0;
-      for (int jj = jstart; jj < jend; jj++) {
-        const int j = d.d_neighbors(i, jj) & NEIGHMASK;
-        const double dx = xi.x - d.x(j, 0), dy = xi.y - d.x(j, 1), dz = xi.z - d.x(j, 2);
-        const double reach = COHESION ? radi + d.radius(j) + d.reach : radi + d.radius(j);
-        cand[ncand] = jj;
-        // written so that a NaN distance is kept too
-        ncand += !(dx * dx + dy * dy + dz * dz >= reach * reach) | (d.d_touch(first + jj) != 0);
+#ifdef EXADEM_KK_HOST_BATCHES
+      if constexpr (BATCHED) {
+        // on the host, by the plain style's screening, on the views' flat data
+        static_assert(std::is_same<typename decltype(d.x)::array_layout, Kokkos::LayoutRight>::value &&
+                          std::is_same<typename decltype(d.d_neighbors)::array_layout,
+                                       Kokkos::LayoutRight>::value,
+                      "positions and neighbors in rows");
+        const double xyz[3] = {xi.x, xi.y, xi.z};
+        ncand = ExaDEM::screen_sphere_neighbors<COHESION>(
+            &d.d_neighbors(i, jstart), jend - jstart, &d.d_touch(first + jstart), d.x.data(),
+            d.radius.data(), xyz, radi, d.reach, cand);
+        for (int k = 0; k < ncand; k++) cand[k] += jstart;
+      } else
+#endif
+      {
+        for (int jj = jstart; jj < jend; jj++) {
+          const int j = d.d_neighbors(i, jj) & NEIGHMASK;
+          const double dx = xi.x - d.x(j, 0), dy = xi.y - d.x(j, 1), dz = xi.z - d.x(j, 2);
+          const double reach = COHESION ? radi + d.radius(j) + d.reach : radi + d.radius(j);
+          cand[ncand] = jj;
+          // written so that a NaN distance is kept too
+          ncand += !(dx * dx + dy * dy + dz * dz >= reach * reach) | (d.d_touch(first + jj) != 0);
+        }
       }
 #if !defined(KOKKOS_ENABLE_CUDA) || !defined(__CUDA_ARCH__)
       // the candidates' data are scattered in memory: fetch them all before use
@@ -134,11 +250,27 @@ struct ExaDEMSphereLoop {
         const Vec3 dv = vi - Vec3{d.v(j, 0), d.v(j, 1), d.v(j, 2)};
         const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
         const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, d.mask(j) & d.freeze_bit);
+        double *hist = &d.d_history(d.nhist * (first + jj));
+#ifdef EXADEM_KK_HOST_BATCHES
+        if constexpr (BATCHED) {
+          const double rsq = dot(del, del), radsum = radi + d.radius(j);
+          if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
+            int &touch = d.d_touch(first + jj);
+            const int b = batch.b.add(d.coeffs(row + d.type(j)), del, rsq, radi, d.radius(j), dv,
+                                      wi, wj, meff, touch != 0, hist);
+            batch.i[b] = i;
+            batch.j[b] = j;
+            batch.hist[b] = hist;
+            batch.touch[b] = &touch;
+            if (batch.b.full()) flush(batch, ev, a_f, a_torque);
+            continue;
+          }
+        }
+#endif
         ExaDEM::SpherePairForce out;
         const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
             d.coeffs(row + d.type(j)), del, radi, d.radius(j), dv, wi, wj, meff, d.dt,
-            d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj),
-            &d.d_history(d.nhist * (first + jj)), out);
+            d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj), hist, out);
         if (outcome == ExaDEM::PAIR_APART) continue;
         if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
           if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
@@ -166,12 +298,6 @@ struct ExaDEMSphereLoop {
     a_torque(i, 0) += tsum.x;
     a_torque(i, 1) += tsum.y;
     a_torque(i, 2) += tsum.z;
-  }
-
-  KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
-  {
-    EV_FLOAT ev;
-    (*this)(ii, ev);
   }
 };
 
@@ -239,8 +365,14 @@ template <class DeviceType>
 template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
 void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev)
 {
-  ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> loop(data);
+  typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> Loop;
+  Loop loop(data);
+#ifdef EXADEM_KK_HOST_BATCHES
+  typedef typename Loop::Batched Batched;
+  Kokkos::RangePolicy<DeviceType, Batched> policy(0, (list->inum + Loop::CHUNK - 1) / Loop::CHUNK);
+#else
   Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
+#endif
   if (EVFLAG)
     Kokkos::parallel_reduce(policy, loop, ev);
   else
@@ -312,6 +444,7 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   d.bad_pair = d_bad_pair;
   d.stride = ntypes_alloc + 1;
   d.nlocal = atom->nlocal;
+  d.inum = list->inum;
   d.newton_pair = force->newton_pair;
   d.freeze_bit = freeze_group_bit;
   d.nhist = nhistory;

@@ -44,7 +44,7 @@ template <class DeviceType> struct ExaDEMSphereLoopData {
   typename AT::t_efloat_1d d_eatom;
   typename AT::t_virial_array d_vatom;
   Kokkos::View<int[3], DeviceType> bad_pair;    // count, i, j of coincident or NaN positions
-  int stride, nlocal, newton_pair, freeze_bit, nhist;
+  int stride, nlocal, inum, newton_pair, freeze_bit, nhist;
   int eflag_global, vflag_global, eflag_atom, vflag_atom, eflag_either;
   double dt, reach;
   bool update_history;

@@ -5,6 +5,7 @@
 #include "pair_exadem_sphere.h"
 
 #include "exadem_coeffs.h"
+#include "exadem_sphere_batch.h"
 #include "exadem_sphere_pair.h"
 
 #include "atom.h"
@@ -32,130 +33,6 @@ using ExaDEM::Vec3;
 // History of a contact: see exadem_sphere_pair.h.
 static constexpr int HISTORY_BASE = ExaDEM::SPHERE_HISTORY;
 static constexpr int HISTORY_ROLLING = ExaDEM::SPHERE_HISTORY_ROLLING;
-
-/* ----------------------------------------------------------------------
-   Neighbor screening: most neighbor pairs of a granular scene are not in
-   contact, so the pair loop first keeps, branch-free, the neighbors jj of
-   atom i that are within reach (overlapping, or closer than the largest
-   cohesion distance 'reach') or interacted at the previous step (touch[jj]
-   != 0). Returns their count; their indices go to cand.
-------------------------------------------------------------------------- */
-
-template <bool COHESION>
-static int screen_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
-                            const double *radius, const double *xi, double radi, double reach,
-                            int *cand)
-{
-  int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
-    const double radsum = COHESION ? radi + radius[j] + reach : radi + radius[j];
-    cand[n] = jj;
-    // written so that a NaN distance is kept too, and reported by the caller
-    n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[jj] != 0);
-  }
-  return n;
-}
-
-/* ----------------------------------------------------------------------
-   Contacts in batches. A contact's force is a long chain of dependent square
-   roots and divisions; evaluated one after the other, contacts wait on it.
-   The pairs the screening finds in contact are gathered instead, BATCH at a
-   time, into arrays of one value per pair, evaluated by sphere_contact() in a
-   loop the compiler vectorizes (the contacts of a batch are independent), and
-   their forces and history are then scattered back.
-------------------------------------------------------------------------- */
-
-// The batch loop is also compiled for AVX2 and for AVX-512 where the compiler
-// can, and the widest the processor runs is picked when the library loads.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && \
-    !defined(__INTEL_COMPILER) && !defined(__INTEL_LLVM_COMPILER)
-#define EXADEM_VECTOR_CLONES \
-  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define EXADEM_VECTOR_CLONES
-#endif
-
-namespace {
-constexpr int BATCH = 64;
-
-template <int NHIST> struct ContactBatch {
-  int n = 0;
-  int i[BATCH], j[BATCH];
-  int *flag[BATCH];    // the pair's entry in the history fix's flags
-  int slot[BATCH];     // its slot in the pool, -1 for a contact that begins
-  int touched[BATCH];
-  // its coefficients, one array per field (vector loads; a table lookup per
-  // contact would not vectorize)
-  double kn[BATCH], kt[BATCH], mu[BATCH], damp_ratio[BATCH], gamman[BATCH], fc[BATCH],
-      dncut[BATCH], kr[BATCH], mur[BATCH];
-  double del[3][BATCH], dv[3][BATCH], wi[3][BATCH], wj[3][BATCH];
-  double rsq[BATCH], radi[BATCH], radj[BATCH], meff[BATCH];
-  double hist[NHIST][BATCH];
-  double force[3][BATCH], torque_i[3][BATCH], torque_j[3][BATCH], evdwl[BATCH];
-
-  void add_coeffs(int k, const ContactParams &p);
-};
-
-template <int NHIST> void ContactBatch<NHIST>::add_coeffs(int k, const ContactParams &p)
-{
-  kn[k] = p.kn;
-  kt[k] = p.kt;
-  mu[k] = p.mu;
-  damp_ratio[k] = p.damp_ratio;
-  gamman[k] = p.gamman;
-  fc[k] = p.fc;
-  dncut[k] = p.dncut;
-  kr[k] = p.kr;
-  mur[k] = p.mur;
-}
-
-template <bool ROLLING, bool ENERGY, int NHIST>
-EXADEM_VECTOR_CLONES void evaluate_batch(ContactBatch<NHIST> &b, double dt)
-{
-  const int n = b.n;
-  // (the contacts are independent; not 'omp simd', whose per-lane copies of the
-  // locals would be loads in memory the branches of the law cannot be merged over)
-#pragma GCC ivdep
-  for (int k = 0; k < n; k++) {
-    double h[NHIST];
-#pragma GCC unroll 8
-    for (int m = 0; m < NHIST; m++) h[m] = b.hist[m][k];
-    ContactParams p;
-    p.kn = b.kn[k];
-    p.kt = b.kt[k];
-    p.mu = b.mu[k];
-    p.damp_ratio = b.damp_ratio[k];
-    p.gamman = b.gamman[k];
-    p.fc = b.fc[k];
-    p.dncut = b.dncut[k];
-    if (ROLLING) {
-      p.kr = b.kr[k];
-      p.mur = b.mur[k];
-    }
-    ExaDEM::SpherePairForce out;
-    ExaDEM::sphere_contact<ROLLING>(p, {b.del[0][k], b.del[1][k], b.del[2][k]},
-                                    b.rsq[k], b.radi[k], b.radj[k],
-                                    {b.dv[0][k], b.dv[1][k], b.dv[2][k]},
-                                    {b.wi[0][k], b.wi[1][k], b.wi[2][k]},
-                                    {b.wj[0][k], b.wj[1][k], b.wj[2][k]}, b.meff[k], dt, true,
-                                    ENERGY, b.touched[k] != 0, h, out);
-#pragma GCC unroll 8
-    for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
-    b.force[0][k] = out.force.x;
-    b.force[1][k] = out.force.y;
-    b.force[2][k] = out.force.z;
-    b.torque_i[0][k] = out.torque_i.x;
-    b.torque_i[1][k] = out.torque_i.y;
-    b.torque_i[2][k] = out.torque_i.z;
-    b.torque_j[0][k] = out.torque_j.x;
-    b.torque_j[1][k] = out.torque_j.y;
-    b.torque_j[2][k] = out.torque_j.z;
-    if (ENERGY) b.evdwl[k] = out.evdwl;
-  }
-}
-}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -282,7 +159,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
       const int *touch = firsttouch[i];
-      const int nfound = screen_neighbors<COHESION>(jlist, numneigh[i], touch, x, radius, &x[3 * i],
+      const int nfound = ExaDEM::screen_sphere_neighbors<COHESION>(jlist, numneigh[i], touch, x, radius, &x[3 * i],
                                                     radius[i], reach, found);
       for (int k = 0; k < nfound; k++) {
         const int jj = found[k];
@@ -298,40 +175,46 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
     return n;
   };
 
-  // the pairs in contact, evaluated a batch at a time (see ContactBatch)
-  ContactBatch<NHIST> batch;
+  // the pairs in contact, evaluated a batch at a time (exadem_sphere_batch.h), and
+  // where their results go: atoms, flag entry, slot in the pool (-1: none yet)
+  ExaDEM::SphereContactBatch<NHIST> batch;
+  int batch_i[ExaDEM::SPHERE_BATCH], batch_j[ExaDEM::SPHERE_BATCH], batch_slot[ExaDEM::SPHERE_BATCH];
+  int *batch_flag[ExaDEM::SPHERE_BATCH];
   auto flush = [&]() {
     if (eflag_either)
-      evaluate_batch<ROLLING, true>(batch, dtstep);
+      batch.template evaluate<ROLLING, true>(dtstep);
     else
-      evaluate_batch<ROLLING, false>(batch, dtstep);
+      batch.template evaluate<ROLLING, false>(dtstep);
     for (int k = 0; k < batch.n; k++) {
-      int s = batch.slot[k];
+      int s = batch_slot[k];
       if (s < 0) {    // a contact began: its history into a slot of its own
         s = store->open_slot();
-        *batch.flag[k] = s + 1;
+        *batch_flag[k] = s + 1;
       }
       slots = store->slot_values(0);
       for (int m = 0; m < NHIST; m++) slots[NHIST * s + m] = batch.hist[m][k];
-      const int i = batch.i[k], j = batch.j[k];
-      const Vec3 force = {batch.force[0][k], batch.force[1][k], batch.force[2][k]};
+      const int i = batch_i[k], j = batch_j[k];
+      const Vec3 force = batch.force_of(k), ti = batch.torque_i_of(k);
       f[3 * i] += force.x;
       f[3 * i + 1] += force.y;
       f[3 * i + 2] += force.z;
-      torque[3 * i] += batch.torque_i[0][k];
-      torque[3 * i + 1] += batch.torque_i[1][k];
-      torque[3 * i + 2] += batch.torque_i[2][k];
+      torque[3 * i] += ti.x;
+      torque[3 * i + 1] += ti.y;
+      torque[3 * i + 2] += ti.z;
       if (newton_pair || j < nlocal) {
+        const Vec3 tj = batch.torque_j_of(k);
         f[3 * j] -= force.x;
         f[3 * j + 1] -= force.y;
         f[3 * j + 2] -= force.z;
-        torque[3 * j] += batch.torque_j[0][k];
-        torque[3 * j + 1] += batch.torque_j[1][k];
-        torque[3 * j + 2] += batch.torque_j[2][k];
+        torque[3 * j] += tj.x;
+        torque[3 * j + 1] += tj.y;
+        torque[3 * j + 2] += tj.z;
       }
-      if (evflag)
+      if (evflag) {
+        const Vec3 del = batch.del_of(k);
         ev_tally_xyz(i, j, nlocal, newton_pair, eflag_either ? batch.evdwl[k] : 0.0, 0.0, force.x,
-                     force.y, force.z, batch.del[0][k], batch.del[1][k], batch.del[2][k]);
+                     force.y, force.z, del.x, del.y, del.z);
+      }
     }
     batch.n = 0;
   };
@@ -358,31 +241,13 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int slot = touch[jj] - 1;
 
       if (update_history && rsq < radsum * radsum && rsq > 0.0) {
-        const int b = batch.n++;
-        batch.i[b] = i;
-        batch.j[b] = j;
-        batch.flag[b] = &touch[jj];
-        batch.slot[b] = slot;
-        batch.add_coeffs(b, coeff_table[prow + typej]);
-        batch.touched[b] = slot >= 0;
-        batch.del[0][b] = del.x;
-        batch.del[1][b] = del.y;
-        batch.del[2][b] = del.z;
-        batch.dv[0][b] = dv.x;
-        batch.dv[1][b] = dv.y;
-        batch.dv[2][b] = dv.z;
-        batch.wi[0][b] = wi.x;
-        batch.wi[1][b] = wi.y;
-        batch.wi[2][b] = wi.z;
-        batch.wj[0][b] = wj.x;
-        batch.wj[1][b] = wj.y;
-        batch.wj[2][b] = wj.z;
-        batch.rsq[b] = rsq;
-        batch.radi[b] = radi;
-        batch.radj[b] = radj;
-        batch.meff[b] = meff;
-        for (int m = 0; m < NHIST; m++) batch.hist[m][b] = slot >= 0 ? slots[NHIST * slot + m] : 0.0;
-        if (batch.n == BATCH) flush();
+        const int b = batch.add(coeff_table[prow + typej], del, rsq, radi, radj, dv, wi, wj, meff,
+                                slot >= 0, slot >= 0 ? slots + NHIST * slot : nullptr);
+        batch_i[b] = i;
+        batch_j[b] = j;
+        batch_flag[b] = &touch[jj];
+        batch_slot[b] = slot;
+        if (batch.full()) flush();
         continue;
       }
 
