@@ -71,7 +71,34 @@ struct CylinderSurface {
   }
   EXADEM_INLINE Vec3 velocity_at(Vec3 q) const { return cross(spin * axis, q - center); }
   EXADEM_INLINE Vec3 omega() const { return spin * axis; }
+
+  // Whether the overlap of a ball (x, r) with the mantle is certainly at most dmin,
+  // without the square root of overlap() (most of a drum's particles are away
+  // from it); false when in doubt.
+  EXADEM_INLINE bool mantle_beyond(Vec3 x, double r, double dmin) const
+  {
+    const Vec3 d = x - center;
+    const Vec3 perp = d - dot(d, axis) * axis;
+    const double rhosq = dot(perp, perp);
+    // inside: rho + r - radius <= dmin; outside: radius + r - rho <= dmin (a margin
+    // of 1e-12 keeps the answer on the safe side of rounding)
+    const double edge = inside ? radius - r + dmin : radius + r - dmin;
+    if (!(edge > 0.0)) return false;
+    return inside ? rhosq < edge * edge * (1.0 - 1e-12) : rhosq > edge * edge * (1.0 + 1e-12);
+  }
 };
+
+// A ball without history whose overlap with surface s is certainly at most dmin
+// is not in play: a quick test where the surface has one (the drum's mantle).
+template <class Surface>
+EXADEM_INLINE bool surface_beyond(const Surface &, Vec3, double, int, double)
+{
+  return false;
+}
+EXADEM_INLINE bool surface_beyond(const CylinderSurface &wall, Vec3 x, double r, int s, double dmin)
+{
+  return s == 0 && wall.mantle_beyond(x, r, dmin);
+}
 
 }    // namespace ExaDEM
 

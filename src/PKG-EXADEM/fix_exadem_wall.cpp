@@ -207,12 +207,14 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   std::vector<Vec3> balls;
   const double *radius = atom->radius;
   const double *none = fresh;    // the history of a contact not kept (zeros)
+  const double in_reach = ExaDEM::interaction_overlap(law);    // the overlap beyond which one is
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const int first = first_contact[i];
     if (!avec) {    // a sphere touches with its own ball
       const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
       for (int s = 0; s < nsurf; s++) {
+        if (first < 0 && ExaDEM::surface_beyond(wall, xi, radius[i], s, in_reach)) continue;
         Vec3 n;
         const double dn = wall.overlap(xi, radius[i], s, false, n);
         const int slot = first < 0 ? -1 : pool.find(first, s);
