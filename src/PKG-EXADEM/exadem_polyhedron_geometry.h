@@ -127,7 +127,9 @@ EXADEM_INLINE FeatureContact vertex_edge(const BodyView &i, int vi, const BodyVi
   const Vec3 p = i.vertex[vi];
   const Vec3 a = j.vertex[j.edges[2 * ej]], b = j.vertex[j.edges[2 * ej + 1]];
   const Vec3 ab = b - a;
-  const double t = dot(p - a, ab) / dot(ab, ab);
+  const double nt = dot(p - a, ab), abab = dot(ab, ab);
+  if (!(nt > 0.0 && nt < abab)) return c;    // beside an end (no division)
+  const double t = nt / abab;
   if (!(t > 0.0 && t < 1.0)) return c;
   const Vec3 q = a + t * ab;
   c = contact_between(p, q, i.radius, j.radius);
@@ -153,26 +155,36 @@ EXADEM_INLINE FeatureContact vertex_face(const BodyView &i, int vi, const BodyVi
   return contact_between(p, q, i.radius, j.radius);
 }
 
-// Interior of edge ei of i against the interior of edge ej of j (each in the
-// other's wedge; parallel edges have no single closest pair and make none).
-EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const BodyView &j, int ej,
-                                       double tol)
+// An edge of a body placed in space: its first end a, the vector u to the other.
+struct EdgeLine {
+  Vec3 a, u;
+  double uu;
+};
+
+EXADEM_INLINE EdgeLine edge_line(const BodyView &b, int e)
+{
+  const Vec3 a = b.vertex[b.edges[2 * e]], u = b.vertex[b.edges[2 * e + 1]] - a;
+  return {a, u, dot(u, u)};
+}
+
+// Interior of edge ei of i (li = edge_line(i, ei)) against the interior of edge ej
+// of j (lj) (each in the other's wedge; parallel edges have no single closest pair
+// and make none).
+EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const EdgeLine &li,
+                                       const BodyView &j, int ej, const EdgeLine &lj, double tol)
 {
   FeatureContact c;
-  const Vec3 a = i.vertex[i.edges[2 * ei]], b = i.vertex[i.edges[2 * ei + 1]];
-  const Vec3 p = j.vertex[j.edges[2 * ej]], q = j.vertex[j.edges[2 * ej + 1]];
-  const Vec3 u = b - a, v = q - p, w = a - p;
-  // the lines are at least as far apart as the edges: farther than the reach, no contact
-  const Vec3 uxv = cross(u, v);
-  const double reach = i.radius + j.radius, wn = dot(w, uxv);
-  if (wn * wn >= reach * reach * dot(uxv, uxv)) return c;
-  const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const Vec3 u = li.u, v = lj.u, w = li.a - lj.a;
+  const double uu = li.uu, uv = dot(u, v), vv = lj.uu, uw = dot(u, w), vw = dot(v, w);
   const double det = uu * vv - uv * uv;
   if (!(det > 1e-12 * uu * vv)) return c;
-  const double s = (uv * vw - vv * uw) / det;    // on i's edge
-  const double t = (uu * vw - uv * uw) / det;    // on j's edge
+  // the lines' closest points beyond an end of either edge (most pairs): no division
+  const double ns = uv * vw - vv * uw, nt = uu * vw - uv * uw;
+  if (!(ns > 0.0 && ns < det && nt > 0.0 && nt < det)) return c;
+  const double s = ns / det;    // on i's edge
+  const double t = nt / det;    // on j's edge
   if (!(s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)) return c;
-  const Vec3 ci = a + s * u, cj = p + t * v;
+  const Vec3 ci = li.a + s * u, cj = lj.a + t * v;
   c = contact_between(ci, cj, i.radius, j.radius);
   if (c.contact && !(in_edge_wedge(j, ej, ci - cj, tol) && in_edge_wedge(i, ei, cj - ci, tol)))
     c.contact = false;
@@ -209,6 +221,17 @@ struct OverFaces {
 EXADEM_INLINE OverFaces over_faces(const BodyView &b, const double *plane, Vec3 p, double reach)
 {
   OverFaces o = {0ull, 0ull, -1e300, -1};
+  if (plane) {    // (at most 64 faces) branch-free: whether p is beyond a plane is not predictable
+    for (int f = 0; f < b.nf; f++) {
+      const double h = dot(p, b.face_normal[f]) - plane[f];
+      o.above |= (unsigned long long) (h > 0.0) << f;
+      o.far |= (unsigned long long) (h >= reach) << f;
+      const bool higher = h > o.hmax;
+      o.hmax = higher ? h : o.hmax;
+      o.fmax = higher ? f : o.fmax;
+    }
+    return o;
+  }
   for (int f = 0; f < b.nf; f++) {
     const double h = height_over_face(b, plane, f, p);
     if (f < 64) {
@@ -284,8 +307,8 @@ EXADEM_INLINE int near_edges(const BodyView &a, const BodyView &b, const OverFac
     if (over[a.edges[2 * e]].far & over[a.edges[2 * e + 1]].far) continue;
     const Vec3 p = a.vertex[a.edges[2 * e]], q = a.vertex[a.edges[2 * e + 1]];
     const Vec3 pq = q - p, pc = b.center - p;
-    double t = dot(pc, pq) / dot(pq, pq);
-    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    const double nt = dot(pc, pq), pqpq = dot(pq, pq);
+    const double t = nt <= 0.0 ? 0.0 : (nt >= pqpq ? 1.0 : nt / pqpq);
     const Vec3 d = pc - t * pq;
     if (dot(d, d) <= r * r) out[n++] = e;
   }
@@ -368,42 +391,36 @@ EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&
     const int f1 = b.edge_faces[2 * e], f2 = b.edge_faces[2 * e + 1];
     return (bits && f1 >= 0 && f2 >= 0) ? (1ull << f1) | (1ull << f2) : ~0ull;
   };
-  // the bounding spheres of j's edges (about their midpoints), once
+  // j's edges, their bounding spheres (about their midpoints) and wedge bits, once
+  EdgeLine line_j[MAXE];
   Vec3 mid_j[MAXE];
   double half_j[MAXE];
   unsigned long long up_j[MAXE], side_j[MAXE];
   for (int b = 0; b < nj && b < MAXE; b++) {
     const int ej = all_j ? b : near_j[b];
-    const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
-    mid_j[b] = 0.5 * (qa + qb);
-    half_j[b] = 0.5 * length(qb - qa);
+    line_j[b] = edge_line(j, ej);
+    mid_j[b] = line_j[b].a + 0.5 * line_j[b].u;
+    half_j[b] = 0.5 * std::sqrt(line_j[b].uu);
     up_j[b] = bits ? over_i[j.edges[2 * ej]].above | over_i[j.edges[2 * ej + 1]].above : ~0ull;
     side_j[b] = side_bits(j, ej);
   }
   for (int a = 0; a < ni; a++) {
     const int ei = all_i ? a : near_i[a];
-    const Vec3 pa = i.vertex[i.edges[2 * ei]], pb = i.vertex[i.edges[2 * ei + 1]];
-    const Vec3 mid_i = 0.5 * (pa + pb);
-    const double half_i = 0.5 * length(pb - pa);
+    const EdgeLine line_i = edge_line(i, ei);
+    const Vec3 mid_i = line_i.a + 0.5 * line_i.u;
+    const double half_i = 0.5 * std::sqrt(line_i.uu);
     const unsigned long long up_i =
         bits ? over_j[i.edges[2 * ei]].above | over_j[i.edges[2 * ei + 1]].above : ~0ull;
     const unsigned long long side_i = side_bits(i, ei);
     for (int b = 0; b < nj; b++) {
       const int ej = all_j ? b : near_j[b];
+      const EdgeLine lj = b < MAXE ? line_j[b] : edge_line(j, ej);
+      if (b < MAXE && (!(up_i & side_j[b]) || !(up_j[b] & side_i))) continue;
       // the edges' bounding spheres enlarged by the reach
-      Vec3 dm;
-      double lim;
-      if (b < MAXE) {
-        if (!(up_i & side_j[b]) || !(up_j[b] & side_i)) continue;
-        dm = mid_i - mid_j[b];
-        lim = half_i + half_j[b] + reach;
-      } else {    // (a body with more edges than MAXE)
-        const Vec3 qa = j.vertex[j.edges[2 * ej]], qb = j.vertex[j.edges[2 * ej + 1]];
-        dm = mid_i - 0.5 * (qa + qb);
-        lim = half_i + 0.5 * length(qb - qa) + reach;
-      }
+      const Vec3 dm = mid_i - (b < MAXE ? mid_j[b] : lj.a + 0.5 * lj.u);
+      const double lim = half_i + (b < MAXE ? half_j[b] : 0.5 * std::sqrt(lj.uu)) + reach;
       if (dot(dm, dm) > lim * lim) continue;
-      c = edge_edge(i, ei, j, ej, tol);
+      c = edge_edge(i, ei, line_i, j, ej, lj, tol);
       if (c.contact) {
         emit(EDGE_EDGE, ei, ej, c);
         count++;
