@@ -89,15 +89,17 @@ struct CylinderSurface {
 };
 
 // A ball without history whose overlap with surface s is certainly at most dmin
-// is not in play: a quick test where the surface has one (the drum's mantle).
-template <class Surface>
-EXADEM_INLINE bool surface_beyond(const Surface &, Vec3, double, int, double)
+// is not in play: a quick test (no square root; false when in doubt).
+EXADEM_INLINE bool surface_beyond(const PlaneSurface &wall, Vec3 x, double r, int s, double dmin)
 {
-  return false;
+  Vec3 n;
+  return wall.overlap(x, r, s, false, n) <= dmin;
 }
 EXADEM_INLINE bool surface_beyond(const CylinderSurface &wall, Vec3 x, double r, int s, double dmin)
 {
-  return s == 0 && wall.mantle_beyond(x, r, dmin);
+  if (s == 0) return wall.mantle_beyond(x, r, dmin);
+  Vec3 n;
+  return wall.overlap(x, r, s, false, n) <= dmin;    // (an end cap: a plane)
 }
 
 }    // namespace ExaDEM

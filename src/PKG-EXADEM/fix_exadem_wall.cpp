@@ -223,7 +223,15 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
       }
       continue;
     }
-    // a polyhedron with the balls at its vertices
+    // a polyhedron with the balls at its vertices; none placed when the body's
+    // bounding sphere is away from every surface
+    if (first < 0) {
+      const double bound = polyhedron_bound(i);
+      const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+      int s = 0;
+      while (s < nsurf && ExaDEM::surface_beyond(wall, xi, bound, s, in_reach)) s++;
+      if (s == nsurf) continue;
+    }
     const double r = contact_balls(i, balls);
     for (int b = 0; b < (int) balls.size(); b++)
       for (int s = 0; s < nsurf; s++) {
@@ -278,6 +286,16 @@ template void FixExaDEMWall::contact_loop(const ExaDEM::PlaneSurface &, bool);
 template void FixExaDEMWall::contact_loop(const ExaDEM::CylinderSurface &, bool);
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::PlaneSurface &) const;
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::CylinderSurface &) const;
+
+// The radius of the sphere about polyhedron i's center that holds its rounded body.
+double FixExaDEMWall::polyhedron_bound(int i) const
+{
+#ifdef EXADEM_SPHERES_ONLY
+  return atom->radius[i];    // (not reached: no polyhedra)
+#else
+  return shapes->shape_of_type(atom->type[i])->bounding_radius;
+#endif
+}
 
 // The balls atom i touches walls with: a sphere itself, a polyhedron those at its
 // vertices (in space); returns their radius.

@@ -107,6 +107,7 @@ class FixExaDEMWall : public Fix {
   void allocate_history();
   void report_collision_time();
   double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
+  double polyhedron_bound(int i) const;
 };
 
 }    // namespace LAMMPS_NS

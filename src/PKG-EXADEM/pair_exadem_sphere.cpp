@@ -159,8 +159,8 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int i = ilist[ii];
       const int *jlist = firstneigh[i];
       const int *touch = firsttouch[i];
-      const int nfound = ExaDEM::screen_sphere_neighbors<COHESION>(jlist, numneigh[i], touch, x, radius, &x[3 * i],
-                                                    radius[i], reach, found);
+      const int nfound = ExaDEM::screen_sphere_neighbors<COHESION>(
+          jlist, numneigh[i], touch, x, radius, &x[3 * i], radius[i], reach, found);
       for (int k = 0; k < nfound; k++) {
         const int jj = found[k];
         const int j = jlist[jj] & NEIGHMASK;
@@ -178,8 +178,9 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   // the pairs in contact, evaluated a batch at a time (exadem_sphere_batch.h), and
   // where their results go: atoms, flag entry, slot in the pool (-1: none yet)
   ExaDEM::SphereContactBatch<NHIST> batch;
-  int batch_i[ExaDEM::SPHERE_BATCH], batch_j[ExaDEM::SPHERE_BATCH], batch_slot[ExaDEM::SPHERE_BATCH];
-  int *batch_flag[ExaDEM::SPHERE_BATCH];
+  constexpr int B = ExaDEM::SPHERE_BATCH;
+  int batch_i[B], batch_j[B], batch_slot[B];
+  int *batch_flag[B];
   auto flush = [&]() {
     if (eflag_either)
       batch.template evaluate<ROLLING, true>(dtstep);
@@ -228,8 +229,10 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int i = chunk[k].i, jj = chunk[k].jj, j = chunk[k].j;
       int *touch = firsttouch[i];
       const double radi = radius[i], radj = radius[j];
-      const Vec3 del = Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} - Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
-      const Vec3 dv = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} - Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const Vec3 del = Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} -
+          Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
+      const Vec3 dv = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} -
+          Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
       const double meff =
