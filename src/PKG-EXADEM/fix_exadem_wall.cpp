@@ -207,9 +207,26 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   std::vector<Vec3> balls;
   const double *radius = atom->radius;
   const double *none = fresh;    // the history of a contact not kept (zeros)
-  const double in_reach = ExaDEM::interaction_overlap(law);    // the overlap beyond which one is
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+  const double in_reach = ExaDEM::interaction_overlap(law);    // interacting beyond this overlap
+
+  // The atoms that may interact: in the group, with a contact kept, or with their
+  // bounding sphere within reach of a surface. Found by a pass without branches
+  // (most atoms are away from the wall, which is not predictable); the work is
+  // then done for those only.
+  const int nlocal = atom->nlocal;
+  if ((int) near.size() < nlocal) near.resize(nlocal);
+  int nnear = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    const double bound = avec ? polyhedron_bound(i) : radius[i];
+    bool away = true;
+    for (int s = 0; s < nsurf; s++) away &= ExaDEM::surface_beyond(wall, xi, bound, s, in_reach);
+    near[nnear] = i;
+    nnear += ((mask[i] & groupbit) != 0) & ((first_contact[i] >= 0) | !away);
+  }
+
+  for (int k = 0; k < nnear; k++) {
+    const int i = near[k];
     const int first = first_contact[i];
     if (!avec) {    // a sphere touches with its own ball
       const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
@@ -223,15 +240,7 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
       }
       continue;
     }
-    // a polyhedron with the balls at its vertices; none placed when the body's
-    // bounding sphere is away from every surface
-    if (first < 0) {
-      const double bound = polyhedron_bound(i);
-      const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-      int s = 0;
-      while (s < nsurf && ExaDEM::surface_beyond(wall, xi, bound, s, in_reach)) s++;
-      if (s == nsurf) continue;
-    }
+    // a polyhedron with the balls at its vertices
     const double r = contact_balls(i, balls);
     for (int b = 0; b < (int) balls.size(); b++)
       for (int s = 0; s < nsurf; s++) {

@@ -100,6 +100,7 @@ class FixExaDEMWall : public Fix {
   int nfirst = 0;          // atoms first_contact holds
   ExaDEM::SlotPool pool;
   double fresh[ExaDEM::WALL_HISTORY_ROLLING] = {};    // a contact's history before it has a slot
+  std::vector<int> near;    // the atoms that may touch (contact_loop)
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   class FixExaDEMShapes *shapes;
 
