@@ -321,9 +321,17 @@ EXADEM_INLINE bool separated_along_centers(const BodyView &i, const BodyView &j)
 {
   const Vec3 u = i.center - j.center;    // towards i
   double lo_i = 1e300, hi_j = -1e300;
-  for (int v = 0; v < i.nv; v++) lo_i = fmin(lo_i, dot(i.vertex[v], u));
-  for (int v = 0; v < j.nv; v++) hi_j = fmax(hi_j, dot(j.vertex[v], u));
-  return lo_i - hi_j >= (i.radius + j.radius) * length(u);
+  for (int v = 0; v < i.nv; v++) {
+    const double h = dot(i.vertex[v], u);
+    lo_i = h < lo_i ? h : lo_i;
+  }
+  for (int v = 0; v < j.nv; v++) {
+    const double h = dot(j.vertex[v], u);
+    hi_j = h > hi_j ? h : hi_j;
+  }
+  // gap >= reach |u|, without the square root
+  const double gap = lo_i - hi_j, reach = i.radius + j.radius;
+  return gap >= 0.0 && gap * gap >= reach * reach * dot(u, u);
 }
 
 // All feature contacts between bodies i and j: emit(kind, feature_of_i,
