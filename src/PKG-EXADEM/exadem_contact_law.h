@@ -26,6 +26,16 @@
 #define EXADEM_INLINE inline
 #endif
 
+// A hot host loop compiled also for AVX2 and for AVX-512 where the compiler can;
+// the widest the processor runs is picked when the library loads.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && \
+    !defined(__INTEL_COMPILER) && !defined(__INTEL_LLVM_COMPILER)
+#define EXADEM_VECTOR_CLONES \
+  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+#else
+#define EXADEM_VECTOR_CLONES
+#endif
+
 namespace ExaDEM {
 
 struct Vec3 {

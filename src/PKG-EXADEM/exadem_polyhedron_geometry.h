@@ -338,8 +338,14 @@ EXADEM_INLINE bool separated_along_centers(const BodyView &i, const BodyView &j)
 // feature_of_j, contact) for each, kind a FeaturePair (for a vertex of j
 // against a feature of i, kind is VERTEX_EDGE or VERTEX_FACE and the contact
 // is still given from i's side: n from j to i). Returns the count.
+// (on the host compiled for the processor's vector width too: EXADEM_VECTOR_CLONES)
 template <class Emit>
-EXADEM_INLINE int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
+#if defined(__CUDACC__)
+EXADEM_INLINE
+#else
+EXADEM_VECTOR_CLONES
+#endif
+int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
                                    double tol = 1e-9)
 {
   int count = 0;

@@ -16,16 +16,6 @@
 #include "exadem_sphere_pair.h"
 #include "lmptype.h"    // NEIGHMASK
 
-// The batch loop is also compiled for AVX2 and for AVX-512 where the compiler
-// can, and the widest the processor runs is picked when the library loads.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && \
-    !defined(__INTEL_COMPILER) && !defined(__INTEL_LLVM_COMPILER)
-#define EXADEM_VECTOR_CLONES \
-  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define EXADEM_VECTOR_CLONES
-#endif
-
 namespace ExaDEM {
 
 // Neighbor screening: most neighbor pairs of a granular scene are not in contact,
