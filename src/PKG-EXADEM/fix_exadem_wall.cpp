@@ -443,8 +443,8 @@ void FixExaDEMWall::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const double *buf = &extra[nlocal][m];
   if (static_cast<int>(buf[1]) != nhist)
-    error->one(FLERR, "{}: the restart file's wall history has {} values per contact, this wall "
-               "keeps {} (rolling resistance on or off)", where, static_cast<int>(buf[1]), nhist);
+    error->one(FLERR, "{}: restart: {} values per wall contact, not {} (rolling resistance on or "
+               "off)", where, static_cast<int>(buf[1]), nhist);
   // keys of vertices beyond those of spheres: the shapes are known at the next init
   const int n = static_cast<int>(buf[2]);
   for (int c = 0; c < n; c++) {

@@ -130,6 +130,21 @@ def test_restart_with_other_rolling_setting_is_named(tmp_path, monkeypatch):
     assert msg is not None and "the restart file's contact history has 8 values per pair" in msg, msg
 
 
+def test_wall_restart_with_other_rolling_setting_is_named(tmp_path, monkeypatch):
+    """A wall's contacts are stored with their values per contact: a wall given again
+    after read_restart with rolling resistance turned off names the mismatch."""
+    monkeypatch.chdir(tmp_path)
+    wall = "fix w all exadem/wall/plane point 0 0 0.6 normal 0 0 1 " + GOOD
+    first = new_lammps()
+    commands(first, BOX + f"pair_style exadem/sphere\npair_coeff * * {GOOD}\n"
+             f"set type * diameter 1.0 density 1.0\n{wall} rolling 10 0.1\nrun 2\n"
+             "write_restart r.restart\n")
+    first.close()
+    msg = error_of("read_restart r.restart\ncomm_modify vel yes\nfix 1 all nve/sphere\n"
+                   f"{wall}\nrun 0\n")
+    assert msg is not None and "restart: 9 values per wall contact, not 6" in msg, msg
+
+
 def test_tiled_communication_with_newton_on_is_named():
     msg = error_of(BOX.replace("comm_modify vel yes", "comm_modify vel yes\ncomm_style tiled")
                    + f"pair_style exadem/sphere\npair_coeff * * {GOOD}\nrun 0\n")
