@@ -165,15 +165,7 @@ struct ExaDEMSphereLoop {
       a_torque(i, 0) += ti.x;
       a_torque(i, 1) += ti.y;
       a_torque(i, 2) += ti.z;
-      if (d.newton_pair || j < d.nlocal) {
-        const Vec3 tj = b.torque_j_of(k);
-        a_f(j, 0) -= force.x;
-        a_f(j, 1) -= force.y;
-        a_f(j, 2) -= force.z;
-        a_torque(j, 0) += tj.x;
-        a_torque(j, 1) += tj.y;
-        a_torque(j, 2) += tj.z;
-      }
+      apply_to_j(a_f, a_torque, j, force, b.torque_j_of(k));
       if (EVFLAG) tally(ev, i, j, d.eflag_either ? b.evdwl[k] : 0.0, force, b.del_of(k));
     }
     b.n = 0;
@@ -182,6 +174,20 @@ struct ExaDEMSphereLoop {
 
   // (the per-atom loop's, without batches)
   struct NoBatch {};
+
+  // j's share of a pair: the opposite of the force on i, and its torque (ghosts only
+  // with newton on)
+  template <class AF, class AT>
+  KOKKOS_INLINE_FUNCTION void apply_to_j(AF &a_f, AT &a_torque, int j, Vec3 force, Vec3 tj) const
+  {
+    if (!(d.newton_pair || j < d.nlocal)) return;
+    a_f(j, 0) -= force.x;
+    a_f(j, 1) -= force.y;
+    a_f(j, 2) -= force.z;
+    a_torque(j, 0) += tj.x;
+    a_torque(j, 1) += tj.y;
+    a_torque(j, 2) += tj.z;
+  }
 
   // Atom ii's pairs. With a host batch, those in contact join it (it is flushed
   // when full); the others, and all of them without one, are evaluated here.
@@ -281,14 +287,7 @@ struct ExaDEMSphereLoop {
         }
         fsum = fsum + out.force;
         tsum = tsum + out.torque_i;
-        if (d.newton_pair || j < d.nlocal) {
-          a_f(j, 0) -= out.force.x;
-          a_f(j, 1) -= out.force.y;
-          a_f(j, 2) -= out.force.z;
-          a_torque(j, 0) += out.torque_j.x;
-          a_torque(j, 1) += out.torque_j.y;
-          a_torque(j, 2) += out.torque_j.z;
-        }
+        apply_to_j(a_f, a_torque, j, out.force, out.torque_j);
         if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
       }
     }

@@ -181,6 +181,27 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   constexpr int B = ExaDEM::SPHERE_BATCH;
   int batch_i[B], batch_j[B], batch_slot[B];
   int *batch_flag[B];
+  // a pair's force on i (j: its opposite) and torques, and its energy and virial
+  auto apply = [&](int i, int j, Vec3 force, Vec3 ti, Vec3 tj, double evdwl, Vec3 del) {
+    f[3 * i] += force.x;
+    f[3 * i + 1] += force.y;
+    f[3 * i + 2] += force.z;
+    torque[3 * i] += ti.x;
+    torque[3 * i + 1] += ti.y;
+    torque[3 * i + 2] += ti.z;
+    if (newton_pair || j < nlocal) {
+      f[3 * j] -= force.x;
+      f[3 * j + 1] -= force.y;
+      f[3 * j + 2] -= force.z;
+      torque[3 * j] += tj.x;
+      torque[3 * j + 1] += tj.y;
+      torque[3 * j + 2] += tj.z;
+    }
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, force.x, force.y, force.z, del.x, del.y,
+                   del.z);
+  };
+
   auto flush = [&]() {
     if (eflag_either)
       batch.template evaluate<ROLLING, true>(dtstep);
@@ -194,28 +215,8 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       }
       slots = store->slot_values(0);
       for (int m = 0; m < NHIST; m++) slots[NHIST * s + m] = batch.hist[m][k];
-      const int i = batch_i[k], j = batch_j[k];
-      const Vec3 force = batch.force_of(k), ti = batch.torque_i_of(k);
-      f[3 * i] += force.x;
-      f[3 * i + 1] += force.y;
-      f[3 * i + 2] += force.z;
-      torque[3 * i] += ti.x;
-      torque[3 * i + 1] += ti.y;
-      torque[3 * i + 2] += ti.z;
-      if (newton_pair || j < nlocal) {
-        const Vec3 tj = batch.torque_j_of(k);
-        f[3 * j] -= force.x;
-        f[3 * j + 1] -= force.y;
-        f[3 * j + 2] -= force.z;
-        torque[3 * j] += tj.x;
-        torque[3 * j + 1] += tj.y;
-        torque[3 * j + 2] += tj.z;
-      }
-      if (evflag) {
-        const Vec3 del = batch.del_of(k);
-        ev_tally_xyz(i, j, nlocal, newton_pair, eflag_either ? batch.evdwl[k] : 0.0, 0.0, force.x,
-                     force.y, force.z, del.x, del.y, del.z);
-      }
+      apply(batch_i[k], batch_j[k], batch.force_of(k), batch.torque_i_of(k), batch.torque_j_of(k),
+            eflag_either ? batch.evdwl[k] : 0.0, batch.del_of(k));
     }
     batch.n = 0;
   };
@@ -279,23 +280,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       if (outcome == ExaDEM::PAIR_BAD_DISTANCE)
         error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label, atom->tag[i],
                    atom->tag[j]);
-      f[3 * i] += out.force.x;
-      f[3 * i + 1] += out.force.y;
-      f[3 * i + 2] += out.force.z;
-      torque[3 * i] += out.torque_i.x;
-      torque[3 * i + 1] += out.torque_i.y;
-      torque[3 * i + 2] += out.torque_i.z;
-      if (newton_pair || j < nlocal) {
-        f[3 * j] -= out.force.x;
-        f[3 * j + 1] -= out.force.y;
-        f[3 * j + 2] -= out.force.z;
-        torque[3 * j] += out.torque_j.x;
-        torque[3 * j + 1] += out.torque_j.y;
-        torque[3 * j + 2] += out.torque_j.z;
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.evdwl, 0.0, out.force.x, out.force.y,
-                     out.force.z, del.x, del.y, del.z);
+      apply(i, j, out.force, out.torque_i, out.torque_j, out.evdwl, del);
     }
 
     std::swap(chunk, chunk_next);
