@@ -255,7 +255,7 @@ struct ExaDEMSphereLoop {
         const Vec3 del = xi - Vec3{d.x(j, 0), d.x(j, 1), d.x(j, 2)};
         const Vec3 dv = vi - Vec3{d.v(j, 0), d.v(j, 1), d.v(j, 2)};
         const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
-        const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, d.mask(j) & d.freeze_bit);
+        const bool frozen_j = d.mask(j) & d.freeze_bit;
         double *hist = &d.d_history(d.nhist * (first + jj));
 #ifdef EXADEM_KK_HOST_BATCHES
         if constexpr (BATCHED) {
@@ -263,7 +263,8 @@ struct ExaDEMSphereLoop {
           if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
             int &touch = d.d_touch(first + jj);
             const int b = batch.b.add(d.coeffs(row + d.type(j)), del, rsq, radi, d.radius(j), dv,
-                                      wi, wj, meff, touch != 0, hist);
+                                      wi, wj, mi, d.rmass(j), frozen_i, frozen_j, touch != 0,
+                                      hist);
             batch.i[b] = i;
             batch.j[b] = j;
             batch.hist[b] = hist;
@@ -273,6 +274,7 @@ struct ExaDEMSphereLoop {
           }
         }
 #endif
+        const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, frozen_j);
         ExaDEM::SpherePairForce out;
         const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
             d.coeffs(row + d.type(j)), del, radi, d.radius(j), dv, wi, wj, meff, d.dt,

@@ -67,6 +67,7 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
 
  protected:
   const char *history_style() const override;
+  bool loops_over_flat_pairs() const override { return false; }    // (its own lists)
 
   int neighflag;
   DAT::tdual_efloat_1d k_eatom;

@@ -40,6 +40,32 @@ inline int screen_sphere_neighbors(const int *jlist, int jnum, const int *touch,
   return n;
 }
 
+// The same over npairs consecutive pairs of a flat list (see
+// FixExaDEMContactHistory::flat_pairs): pair q is atoms ilist[ii] and jlist[q],
+// ii advanced by step[q] first, with flags touch[q]; one loop over pairs, with
+// no per-atom loop whose short, varying trip count the branch predictor misses.
+// The kept pairs' indices go to cand, their atoms i to cand_i; ii is left at the
+// last pair's.
+template <bool COHESION>
+inline int screen_sphere_pairs(const unsigned char *step, const int *jlist, const int *touch,
+                               int npairs, const int *ilist, int &ii, const double *x,
+                               const double *radius, double reach, int *cand, int *cand_i)
+{
+  int n = 0, at = ii;
+  for (int q = 0; q < npairs; q++) {
+    at += step[q];
+    const int i = ilist[at], j = jlist[q];
+    const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
+                 dz = x[3 * i + 2] - x[3 * j + 2];
+    const double radsum = COHESION ? radius[i] + radius[j] + reach : radius[i] + radius[j];
+    cand[n] = q;
+    cand_i[n] = i;
+    n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[q] != 0);
+  }
+  ii = at;
+  return n;
+}
+
 constexpr int SPHERE_BATCH = 64;
 
 template <int NHIST> struct SphereContactBatch {
@@ -50,17 +76,21 @@ template <int NHIST> struct SphereContactBatch {
   // contact would not vectorize)
   double kn[B], kt[B], mu[B], damp_ratio[B], gamman[B], fc[B], dncut[B], kr[B], mur[B];
   double del[3][B], dv[3][B], wi[3][B], wj[3][B];
-  double rsq[B], radi[B], radj[B], meff[B];
+  double rsq[B], radi[B], radj[B];
+  double mass_i[B], mass_j[B];    // a frozen atom's negated (effective_mass() in evaluate())
   double hist[NHIST][B];    // in: the last step's; out: this step's
   double force[3][B], torque_i[3][B], torque_j[3][B], evdwl[B];
 
   bool full() const { return n == B; }
 
-  // A pair in contact (0 < rsq < (radi + radj)^2), as sphere_contact() takes it:
-  // touch, whether it has history from the last step, and h its history (null:
-  // zeros). Returns its place in the batch.
+  // A pair in contact (0 < rsq < (radi + radj)^2), as sphere_contact() takes it
+  // but for the masses of the two atoms (and whether each is frozen) in place of
+  // the effective mass, whose division is done with the batch's: touch, whether it
+  // has history from the last step, and h its history (null: zeros). Returns its
+  // place in the batch.
   int add(const ContactParams &p, Vec3 d, double r2, double ri, double rj, Vec3 dvel, Vec3 spin_i,
-          Vec3 spin_j, double m, bool touch, const double *h)
+          Vec3 spin_j, double mi, double mj, bool frozen_i, bool frozen_j, bool touch,
+          const double *h)
   {
     const int k = n++;
     kn[k] = p.kn;
@@ -79,7 +109,8 @@ template <int NHIST> struct SphereContactBatch {
     rsq[k] = r2;
     radi[k] = ri;
     radj[k] = rj;
-    meff[k] = m;
+    mass_i[k] = frozen_i ? -mi : mi;
+    mass_j[k] = frozen_j ? -mj : mj;
     touched[k] = touch;
     for (int q = 0; q < NHIST; q++) hist[q][k] = h ? h[q] : 0.0;
     return k;
@@ -128,11 +159,13 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, do
       p.kr = b.kr[k];
       p.mur = b.mur[k];
     }
+    const double mi = b.mass_i[k], mj = b.mass_j[k];
+    const double meff = effective_mass(std::fabs(mi), std::fabs(mj), mi < 0.0, mj < 0.0);
     SpherePairForce out;
     sphere_contact<ROLLING>(p, {b.del[0][k], b.del[1][k], b.del[2][k]}, b.rsq[k], b.radi[k],
                             b.radj[k], {b.dv[0][k], b.dv[1][k], b.dv[2][k]},
                             {b.wi[0][k], b.wi[1][k], b.wi[2][k]},
-                            {b.wj[0][k], b.wj[1][k], b.wj[2][k]}, b.meff[k], dt, true, ENERGY,
+                            {b.wj[0][k], b.wj[1][k], b.wj[2][k]}, meff, dt, true, ENERGY,
                             b.touched[k] != 0, h, out);
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];

@@ -14,6 +14,7 @@
 #include "pair.h"
 #include "update.h"
 
+#include <climits>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -146,15 +147,36 @@ void FixExaDEMContactHistory::post_neighbor()
   chain.reserve(contacts);
   free_slots.clear();
 
-  ipage_neigh->reset();
   const tagint *tag = atom->tag;
   NeighList *list = pair->list;
+  size_t npairs = 0;
+  for (int ii = 0; ii < list->inum; ii++) npairs += list->numneigh[list->ilist[ii]];
+  // (room to spare, so that the arrays follow the pair count without doubling)
+  if (pair_flags.capacity() < npairs) pair_flags.reserve(npairs + npairs / 8);
+  pair_flags.resize(npairs);
+  if (flat_pairs && pair_step.capacity() < npairs) pair_step.reserve(npairs + npairs / 8);
+  pair_step.resize(flat_pairs ? npairs : 0);
+  pair_runs.clear();
+  size_t offset = 0;
+  const int *run_next = nullptr;    // where the current run's next neighbors would be
+  int ii_last = 0;                  // the atom of the run's last pair
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    int *flags = firstflag[i] = ipage_neigh->get(jnum);
-    if (!flags) error->one(FLERR, "Neighbor history overflow, boost neigh_modify one");
+    int *flags = firstflag[i] = pair_flags.data() + offset;
+    if (flat_pairs && jnum > 0) {
+      if (jlist != run_next || ii - ii_last > UCHAR_MAX) {
+        pair_runs.push_back({(int) offset, (int) offset, ii, jlist});
+        pair_step[offset] = 0;
+      } else
+        pair_step[offset] = (unsigned char) (ii - ii_last);
+      for (int jj = 1; jj < jnum; jj++) pair_step[offset + jj] = 0;
+      pair_runs.back().end = (int) offset + jnum;
+      run_next = jlist + jnum;
+      ii_last = ii;
+    }
+    offset += jnum;
     firstvalue[i] = nullptr;    // (values are in the pool)
     const tagint *partners = partner[i];
     const int np = npartner[i];
@@ -193,7 +215,9 @@ double FixExaDEMContactHistory::memory_usage()
   // (FixNeighHistory's count includes its per-neighbor value pages, unused here)
   double bytes = (double) atom->nmax * (sizeof(int) + sizeof(tagint *) + sizeof(double *));
   bytes += (double) maxatom * (sizeof(int *) + sizeof(double *));
-  bytes += ipage_atom[0].size() + dpage_atom[0].size() + ipage_neigh[0].size();
+  bytes += ipage_atom[0].size() + dpage_atom[0].size();
+  bytes += (double) pair_flags.capacity() * sizeof(int) + pair_step.capacity();
+  bytes += (double) pair_runs.capacity() * sizeof(PairRun);
   bytes += (double) pool.capacity() * sizeof(double);
   bytes += (double) (chain.capacity() + free_slots.capacity()) * sizeof(int);
   return bytes;

@@ -55,6 +55,22 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   int open_slot();
   void close_slot(int slot) { free_slots.push_back(slot); }
 
+  // The flags of all listed pairs are one array in list order, pair_flags
+  // (firstflag[i] points into it). With flat_pairs set by the pair style, the
+  // pairs are also laid out for one loop over pairs, without a per-atom loop:
+  // runs of consecutive pairs whose neighbors are consecutive in the list's pages
+  // (PairRun: pairs first..end-1, their atoms j at jlist[0..], bits stripped; the
+  // first pair's atom i is ilist[ii]), and per pair the step in ilist from the
+  // previous pair's atom i (pair_step: 0 within an atom's neighbors).
+  struct PairRun {
+    int first, end, ii;
+    const int *jlist;
+  };
+  bool flat_pairs = false;
+  std::vector<int> pair_flags;
+  std::vector<PairRun> pair_runs;
+  std::vector<unsigned char> pair_step;
+
  protected:
   std::vector<double> pool;
   std::vector<int> chain;

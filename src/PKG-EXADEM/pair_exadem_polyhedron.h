@@ -45,6 +45,7 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
  protected:
   void check_atom_style() override;
   int history_size() const override;
+  bool loops_over_flat_pairs() const override { return false; }
 
  private:
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)

@@ -132,44 +132,55 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   const double reach = max_cohesion_distance;
   constexpr int NHIST = ROLLING ? HISTORY_ROLLING : HISTORY_BASE;    // == nhistory
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  // touch[jj]: 0, or 1 + the pair's slot in the history fix's pool
-  int **firsttouch = fix_history->firstflag;
+  // the listed pairs, flat (FixExaDEMContactHistory::flat_pairs); flag[q]: 0, or
+  // 1 + the pair's slot in the history fix's pool
   FixExaDEMContactHistory *store = fix_history;
+  const int *ilist = list->ilist;
+  const unsigned char *step = store->pair_step.data();
+  const std::vector<FixExaDEMContactHistory::PairRun> &runs = store->pair_runs;
+  if (store->pair_step.size() != store->pair_flags.size())
+    error->one(FLERR, "{}: the history fix holds no flat pair list", label);
+  int *_noalias const flag = store->pair_flags.data();
   double *slots = store->slot_values(0);
   // the history a pair without a slot starts from (a slot is opened if it begins)
   double fresh[ExaDEM::SPHERE_HISTORY_ROLLING] = {};
 
-  // Atoms are screened a chunk ahead of those worked on (CHUNK candidates at
-  // least), and the candidates' data, scattered in memory, are fetched meanwhile.
-  constexpr int CHUNK = 32;
-  const int chunk_capacity = CHUNK + neighbor->oneatom;
+  // Pairs are screened a chunk ahead of those worked on (CHUNK candidates at
+  // least, from blocks of SCREEN pairs), and the candidates' data, scattered in
+  // memory, are fetched meanwhile.
+  constexpr int CHUNK = 32, SCREEN = 128;
+  const int chunk_capacity = CHUNK + SCREEN;
   if ((int) candidates.size() < 2 * chunk_capacity) candidates.resize(2 * chunk_capacity);
-  if ((int) screened.size() < neighbor->oneatom) screened.resize(neighbor->oneatom);
+  if ((int) screened.size() < 2 * SCREEN) screened.resize(2 * SCREEN);
   Candidate *chunk = candidates.data();
   Candidate *chunk_next = chunk + chunk_capacity;
-  int *found = screened.data();
+  int *found = screened.data(), *found_i = found + SCREEN;
 
-  auto screen_chunk = [&](int &ii, Candidate *buf) {
+  // where screening is: run r, pair p, the atom of the last pair screened ilist[ii]
+  size_t r = 0;
+  int p = runs.empty() ? 0 : runs[0].first, ii = runs.empty() ? 0 : runs[0].ii;
+  auto screen_chunk = [&](Candidate *buf) {
     int n = 0;
-    for (; ii < inum && n < CHUNK; ii++) {
-      const int i = ilist[ii];
-      const int *jlist = firstneigh[i];
-      const int *touch = firsttouch[i];
-      const int nfound = ExaDEM::screen_sphere_neighbors<COHESION>(
-          jlist, numneigh[i], touch, x, radius, &x[3 * i], radius[i], reach, found);
+    while (r < runs.size() && n < CHUNK) {
+      const FixExaDEMContactHistory::PairRun &run = runs[r];
+      const int count = MIN(SCREEN, run.end - p);
+      const int *jlist = run.jlist + (p - run.first);
+      const int nfound = ExaDEM::screen_sphere_pairs<COHESION>(
+          step + p, jlist, flag + p, count, ilist, ii, x, radius, reach, found, found_i);
       for (int k = 0; k < nfound; k++) {
-        const int jj = found[k];
-        const int j = jlist[jj] & NEIGHMASK;
+        const int q = p + found[k];
+        const int j = jlist[found[k]];
         __builtin_prefetch(&v[3 * j]);
         __builtin_prefetch(&omega[3 * j]);
         __builtin_prefetch(&f[3 * j], 1);
         __builtin_prefetch(&torque[3 * j], 1);
-        if (touch[jj]) __builtin_prefetch(&slots[NHIST * (touch[jj] - 1)], 1);
-        buf[n++] = {i, jj, j};
+        if (flag[q]) __builtin_prefetch(&slots[NHIST * (flag[q] - 1)], 1);
+        buf[n++] = {found_i[k], q, j};
+      }
+      p += count;
+      if (p == run.end && ++r < runs.size()) {
+        p = runs[r].first;
+        ii = runs[r].ii;
       }
     }
     return n;
@@ -181,14 +192,17 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   constexpr int B = ExaDEM::SPHERE_BATCH;
   int batch_i[B], batch_j[B], batch_slot[B];
   int *batch_flag[B];
-  // a pair's force on i (j: its opposite) and torques, and its energy and virial
-  auto apply = [&](int i, int j, Vec3 force, Vec3 ti, Vec3 tj, double evdwl, Vec3 del) {
+  // a pair's force on i and torque on i, added to i's; and its force on j (the
+  // opposite) and torque on j, energy and virial
+  auto add_to_i = [&](int i, Vec3 force, Vec3 ti) {
     f[3 * i] += force.x;
     f[3 * i + 1] += force.y;
     f[3 * i + 2] += force.z;
     torque[3 * i] += ti.x;
     torque[3 * i + 1] += ti.y;
     torque[3 * i + 2] += ti.z;
+  };
+  auto apply_to_j = [&](int i, int j, Vec3 force, Vec3 tj, double evdwl, Vec3 del) {
     if (newton_pair || j < nlocal) {
       f[3 * j] -= force.x;
       f[3 * j + 1] -= force.y;
@@ -207,6 +221,10 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       batch.template evaluate<ROLLING, true>(dtstep);
     else
       batch.template evaluate<ROLLING, false>(dtstep);
+    // The batch is in list order: the pairs of one atom i follow each other, and
+    // their sums go to i once (not through memory, one pair after the other).
+    int i_run = batch.n ? batch_i[0] : -1;
+    Vec3 f_run = {0.0, 0.0, 0.0}, t_run = {0.0, 0.0, 0.0};
     for (int k = 0; k < batch.n; k++) {
       int s = batch_slot[k];
       if (s < 0) {    // a contact began: its history into a slot of its own
@@ -215,20 +233,28 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       }
       slots = store->slot_values(0);
       for (int m = 0; m < NHIST; m++) slots[NHIST * s + m] = batch.hist[m][k];
-      apply(batch_i[k], batch_j[k], batch.force_of(k), batch.torque_i_of(k), batch.torque_j_of(k),
-            eflag_either ? batch.evdwl[k] : 0.0, batch.del_of(k));
+      const int i = batch_i[k];
+      if (i != i_run) {
+        add_to_i(i_run, f_run, t_run);
+        i_run = i;
+        f_run = t_run = {0.0, 0.0, 0.0};
+      }
+      const Vec3 force = batch.force_of(k);
+      f_run = f_run + force;
+      t_run = t_run + batch.torque_i_of(k);
+      apply_to_j(i, batch_j[k], force, batch.torque_j_of(k), eflag_either ? batch.evdwl[k] : 0.0,
+                 batch.del_of(k));
     }
+    if (batch.n) add_to_i(i_run, f_run, t_run);
     batch.n = 0;
   };
 
-  int ii = 0;
-  int ncand = screen_chunk(ii, chunk);
+  int ncand = screen_chunk(chunk);
   while (ncand > 0) {
-    const int ncand_next = screen_chunk(ii, chunk_next);
+    const int ncand_next = screen_chunk(chunk_next);
 
     for (int k = 0; k < ncand; k++) {
-      const int i = chunk[k].i, jj = chunk[k].jj, j = chunk[k].j;
-      int *touch = firsttouch[i];
+      const int i = chunk[k].i, q = chunk[k].q, j = chunk[k].j;
       const double radi = radius[i], radj = radius[j];
       const Vec3 del = Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} -
           Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
@@ -236,26 +262,27 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
           Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
       const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
       const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
-      const double meff =
-          ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_bit, mask[j] & freeze_bit);
+      const bool frozen_i = mask[i] & freeze_bit, frozen_j = mask[j] & freeze_bit;
       const int prow = type[i] * stride;
       const int typej = type[j];
       const double rsq = dot(del, del);
       const double radsum = radi + radj;
-      const int slot = touch[jj] - 1;
+      const int slot = flag[q] - 1;
 
       if (update_history && rsq < radsum * radsum && rsq > 0.0) {
-        const int b = batch.add(coeff_table[prow + typej], del, rsq, radi, radj, dv, wi, wj, meff,
-                                slot >= 0, slot >= 0 ? slots + NHIST * slot : nullptr);
+        const int b = batch.add(coeff_table[prow + typej], del, rsq, radi, radj, dv, wi, wj,
+                                rmass[i], rmass[j], frozen_i, frozen_j, slot >= 0,
+                                slot >= 0 ? slots + NHIST * slot : nullptr);
         batch_i[b] = i;
         batch_j[b] = j;
-        batch_flag[b] = &touch[jj];
+        batch_flag[b] = &flag[q];
         batch_slot[b] = slot;
         if (batch.full()) flush();
         continue;
       }
 
       // apart (a contact that just ended, or within the cohesion distance), or a setup
+      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], frozen_i, frozen_j);
       ExaDEM::SpherePairForce out;
       int touching = slot >= 0;
       double *hist = touching ? slots + NHIST * slot : fresh;
@@ -270,17 +297,18 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
             slots[NHIST * s + m] = fresh[m];
             fresh[m] = 0.0;
           }
-          touch[jj] = s + 1;
+          flag[q] = s + 1;
         } else {
           store->close_slot(slot);
-          touch[jj] = 0;
+          flag[q] = 0;
         }
       }
       if (outcome == ExaDEM::PAIR_APART) continue;
       if (outcome == ExaDEM::PAIR_BAD_DISTANCE)
         error->one(FLERR, "{}: atoms {} and {} at the same or a NaN position", label, atom->tag[i],
                    atom->tag[j]);
-      apply(i, j, out.force, out.torque_i, out.torque_j, out.evdwl, del);
+      add_to_i(i, out.force, out.torque_i);
+      apply_to_j(i, j, out.force, out.torque_j, out.evdwl, del);
     }
 
     std::swap(chunk, chunk_next);
@@ -420,6 +448,7 @@ void PairExaDEMSphere::init_style()
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
+  fix_history->flat_pairs = loops_over_flat_pairs();
 
   int ifreeze = modify->find_fix_by_style("^freeze");
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;

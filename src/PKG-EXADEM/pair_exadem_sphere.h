@@ -65,10 +65,10 @@ class PairExaDEMSphere : public Pair {
   std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
   std::vector<double> maxrad_dynamic, maxrad_frozen;
   struct Candidate {
-    int i, jj, j;    // atoms i and j, and the index of j in i's neighbor list
+    int i, q, j;    // atoms i and j, and the pair's place in the flat list
   };
   std::vector<Candidate> candidates;    // neighbor pairs that may be in contact
-  std::vector<int> screened;            // those of one atom, as screen_neighbors() finds them
+  std::vector<int> screened;            // those of one block of pairs, as screened
   bool with_cohesion, with_rolling;    // some type pair has cohesion / rolling resistance
   double max_cohesion_distance;        // largest dncut of the cohesive pairs
   int nhistory;                        // values per contact history
@@ -85,6 +85,8 @@ class PairExaDEMSphere : public Pair {
   virtual int history_size() const;
   // the fix style that keeps the history (the /kk styles keep it in Kokkos views)
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }
+  // whether the force loop reads the history fix's flat pair list
+  virtual bool loops_over_flat_pairs() const { return true; }
   void report_collision_time();
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   const char *label;    // "pair_style NAME", for messages
