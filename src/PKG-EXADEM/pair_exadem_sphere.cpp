@@ -172,8 +172,6 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
         const int j = jlist[found[k]];
         __builtin_prefetch(&v[3 * j]);
         __builtin_prefetch(&omega[3 * j]);
-        __builtin_prefetch(&f[3 * j], 1);
-        __builtin_prefetch(&torque[3 * j], 1);
         if (flag[q]) __builtin_prefetch(&slots[NHIST * (flag[q] - 1)], 1);
         buf[n++] = {found_i[k], q, j};
       }
@@ -225,7 +223,17 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
     // their sums go to i once (not through memory, one pair after the other).
     int i_run = batch.n ? batch_i[0] : -1;
     Vec3 f_run = {0.0, 0.0, 0.0}, t_run = {0.0, 0.0, 0.0};
+    // (the atoms j, whose forces are updated in place, fetched a few pairs ahead)
+    constexpr int AHEAD = 8;
+    for (int k = 0; k < MIN(AHEAD, batch.n); k++) {
+      __builtin_prefetch(&f[3 * batch_j[k]], 1);
+      __builtin_prefetch(&torque[3 * batch_j[k]], 1);
+    }
     for (int k = 0; k < batch.n; k++) {
+      if (k + AHEAD < batch.n) {
+        __builtin_prefetch(&f[3 * batch_j[k + AHEAD]], 1);
+        __builtin_prefetch(&torque[3 * batch_j[k + AHEAD]], 1);
+      }
       int s = batch_slot[k];
       if (s < 0) {    // a contact began: its history into a slot of its own
         s = store->open_slot();
