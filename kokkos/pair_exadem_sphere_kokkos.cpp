@@ -116,7 +116,6 @@ struct ExaDEMSphereLoop {
   static constexpr int NHIST = ROLLING ? ExaDEM::SPHERE_HISTORY_ROLLING : ExaDEM::SPHERE_HISTORY;
   struct HostBatch {
     ExaDEM::SphereContactBatch<NHIST> b;
-    int i[ExaDEM::SPHERE_BATCH], j[ExaDEM::SPHERE_BATCH];
     double *hist[ExaDEM::SPHERE_BATCH];    // where the pair's history goes back
     int *touch[ExaDEM::SPHERE_BATCH];
   };
@@ -150,14 +149,17 @@ struct ExaDEMSphereLoop {
   template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
   {
     ExaDEM::SphereContactBatch<NHIST> &b = batch.b;
+    const ExaDEM::SphereAtoms atoms = {d.x.data(),      d.v.data(),    d.omega.data(),
+                                       d.radius.data(), d.rmass.data(), d.mask.data(),
+                                       d.freeze_bit,    d.coeffs.data()};
     if (EVFLAG && d.eflag_either)
-      b.template evaluate<ROLLING, true>(d.dt);
+      b.template evaluate<ROLLING, true>(d.dt, atoms);
     else
-      b.template evaluate<ROLLING, false>(d.dt);
+      b.template evaluate<ROLLING, false>(d.dt, atoms);
     for (int k = 0; k < b.n; k++) {
       for (int m = 0; m < NHIST; m++) batch.hist[k][m] = b.hist[m][k];
       *batch.touch[k] = 1;
-      const int i = batch.i[k], j = batch.j[k];
+      const int i = b.atom_i[k], j = b.atom_j[k];
       const Vec3 force = b.force_of(k), ti = b.torque_i_of(k);
       a_f(i, 0) += force.x;
       a_f(i, 1) += force.y;
@@ -262,11 +264,7 @@ struct ExaDEMSphereLoop {
           const double rsq = dot(del, del), radsum = radi + d.radius(j);
           if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
             int &touch = d.d_touch(first + jj);
-            const int b = batch.b.add(d.coeffs(row + d.type(j)), del, rsq, radi, d.radius(j), dv,
-                                      wi, wj, mi, d.rmass(j), frozen_i, frozen_j, touch != 0,
-                                      hist);
-            batch.i[b] = i;
-            batch.j[b] = j;
+            const int b = batch.b.add(i, j, row + d.type(j), touch != 0, hist);
             batch.hist[b] = hist;
             batch.touch[b] = &touch;
             if (batch.b.full()) flush(batch, ev, a_f, a_torque);

@@ -3,11 +3,12 @@
 
    A contact's force is a long chain of dependent square roots and divisions;
    evaluated one after the other, contacts wait on it. The loops of
-   exadem/sphere (and of exadem/sphere/kk on the host) gather the pairs in
-   contact instead, BATCH at a time, into arrays of one value per pair
-   (SphereContactBatch::add), evaluate them with sphere_contact() in a loop the
-   compiler vectorizes (evaluate(): the contacts of a batch are independent),
-   and scatter the forces, torques and history back themselves.
+   exadem/sphere (and of exadem/sphere/kk on the host) collect the pairs in
+   contact instead, BATCH at a time (SphereContactBatch::add: their atoms and
+   history), evaluate them with sphere_contact() in a loop the compiler
+   vectorizes (evaluate(): the contacts of a batch are independent; it reads
+   the atoms' data itself, straight into the vector lanes), and scatter the
+   forces, torques and history back themselves.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_SPHERE_BATCH_H
@@ -68,49 +69,36 @@ inline int screen_sphere_pairs(const unsigned char *step, const int *jlist, cons
 
 constexpr int SPHERE_BATCH = 64;
 
+// The per-atom arrays (flat, 3 values per atom for vectors) that a batch reads,
+// and the coefficient sets.
+struct SphereAtoms {
+  const double *x, *v, *omega, *radius, *rmass;
+  const int *mask;
+  int freeze_bit;    // atoms with it in their mask are frozen (walls of infinite mass)
+  const ContactParams *coeffs;
+};
+
 template <int NHIST> struct SphereContactBatch {
   static constexpr int B = SPHERE_BATCH;
   int n = 0;
-  int touched[B];    // whether the pair has history from the last step
-  // the coefficients, one array per field (vector loads; a table lookup per
-  // contact would not vectorize)
-  double kn[B], kt[B], mu[B], damp_ratio[B], gamman[B], fc[B], dncut[B], kr[B], mur[B];
-  double del[3][B], dv[3][B], wi[3][B], wj[3][B];
-  double rsq[B], radi[B], radj[B];
-  double mass_i[B], mass_j[B];    // a frozen atom's negated (effective_mass() in evaluate())
+  // in: the pairs' atoms, coefficient sets (index in SphereAtoms::coeffs), and
+  // whether each has history from the last step
+  int atom_i[B], atom_j[B], param[B], touched[B];
   double hist[NHIST][B];    // in: the last step's; out: this step's
-  double force[3][B], torque_i[3][B], torque_j[3][B], evdwl[B];
+  // out: the forces on i, the torques, energies, and the atoms' separation
+  double force[3][B], torque_i[3][B], torque_j[3][B], evdwl[B], del[3][B];
 
   bool full() const { return n == B; }
 
-  // A pair in contact (0 < rsq < (radi + radj)^2), as sphere_contact() takes it
-  // but for the masses of the two atoms (and whether each is frozen) in place of
-  // the effective mass, whose division is done with the batch's: touch, whether it
-  // has history from the last step, and h its history (null: zeros). Returns its
-  // place in the batch.
-  int add(const ContactParams &p, Vec3 d, double r2, double ri, double rj, Vec3 dvel, Vec3 spin_i,
-          Vec3 spin_j, double mi, double mj, bool frozen_i, bool frozen_j, bool touch,
-          const double *h)
+  // A pair of atoms i and j in contact (0 < rsq < (radi + radj)^2), with
+  // coefficient set coeff: touch, whether it has history from the last step, and
+  // h its history (null: zeros). Returns its place in the batch.
+  int add(int i, int j, int coeff, bool touch, const double *h)
   {
     const int k = n++;
-    kn[k] = p.kn;
-    kt[k] = p.kt;
-    mu[k] = p.mu;
-    damp_ratio[k] = p.damp_ratio;
-    gamman[k] = p.gamman;
-    fc[k] = p.fc;
-    dncut[k] = p.dncut;
-    kr[k] = p.kr;
-    mur[k] = p.mur;
-    set3(del, k, d);
-    set3(dv, k, dvel);
-    set3(wi, k, spin_i);
-    set3(wj, k, spin_j);
-    rsq[k] = r2;
-    radi[k] = ri;
-    radj[k] = rj;
-    mass_i[k] = frozen_i ? -mi : mi;
-    mass_j[k] = frozen_j ? -mj : mj;
+    atom_i[k] = i;
+    atom_j[k] = j;
+    param[k] = coeff;
     touched[k] = touch;
     for (int q = 0; q < NHIST; q++) hist[q][k] = h ? h[q] : 0.0;
     return k;
@@ -121,52 +109,56 @@ template <int NHIST> struct SphereContactBatch {
   Vec3 torque_j_of(int k) const { return get3(torque_j, k); }
   Vec3 del_of(int k) const { return get3(del, k); }
 
-  template <bool ROLLING, bool ENERGY> void evaluate(double dt);
+  // The batch's pairs through sphere_contact(), their atoms' data read from a.
+  template <bool ROLLING, bool ENERGY> void evaluate(double dt, const SphereAtoms &a);
 
  private:
-  static void set3(double a[3][B], int k, Vec3 v)
-  {
-    a[0][k] = v.x;
-    a[1][k] = v.y;
-    a[2][k] = v.z;
-  }
-  static Vec3 get3(const double a[3][B], int k) { return {a[0][k], a[1][k], a[2][k]}; }
+  static Vec3 get3(const double v[3][B], int k) { return {v[0][k], v[1][k], v[2][k]}; }
 };
 
 // (internal linkage: each library file that uses it has its own, processor-picked
 // copies)
 namespace {
 template <bool ROLLING, bool ENERGY, int NHIST>
-EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, double dt)
+EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, const SphereAtoms &a,
+                                                double dt)
 {
   const int n = b.n;
-  // (the contacts are independent; not 'omp simd', whose per-lane copies of the
-  // locals would be loads in memory the branches of the law cannot be merged over)
+  // (the contacts are independent; their atoms' data are read here, into the
+  // lanes, not copied into the batch first; not 'omp simd', whose per-lane copies
+  // of the locals would be loads in memory the branches of the law cannot be
+  // merged over)
 #pragma GCC ivdep
   for (int k = 0; k < n; k++) {
+    const int i = b.atom_i[k], j = b.atom_j[k];
+    const Vec3 del = {a.x[3 * i] - a.x[3 * j], a.x[3 * i + 1] - a.x[3 * j + 1],
+                      a.x[3 * i + 2] - a.x[3 * j + 2]};
+    const Vec3 dv = {a.v[3 * i] - a.v[3 * j], a.v[3 * i + 1] - a.v[3 * j + 1],
+                     a.v[3 * i + 2] - a.v[3 * j + 2]};
+    const Vec3 wi = {a.omega[3 * i], a.omega[3 * i + 1], a.omega[3 * i + 2]};
+    const Vec3 wj = {a.omega[3 * j], a.omega[3 * j + 1], a.omega[3 * j + 2]};
+    const double meff = effective_mass(a.rmass[i], a.rmass[j], a.mask[i] & a.freeze_bit,
+                                       a.mask[j] & a.freeze_bit);
     double h[NHIST];
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) h[m] = b.hist[m][k];
+    // (field by field: the fields a scene without rolling never reads stay unread)
+    const ContactParams &c = a.coeffs[b.param[k]];
     ContactParams p;
-    p.kn = b.kn[k];
-    p.kt = b.kt[k];
-    p.mu = b.mu[k];
-    p.damp_ratio = b.damp_ratio[k];
-    p.gamman = b.gamman[k];
-    p.fc = b.fc[k];
-    p.dncut = b.dncut[k];
+    p.kn = c.kn;
+    p.kt = c.kt;
+    p.mu = c.mu;
+    p.damp_ratio = c.damp_ratio;
+    p.gamman = c.gamman;
+    p.fc = c.fc;
+    p.dncut = c.dncut;
     if (ROLLING) {
-      p.kr = b.kr[k];
-      p.mur = b.mur[k];
+      p.kr = c.kr;
+      p.mur = c.mur;
     }
-    const double mi = b.mass_i[k], mj = b.mass_j[k];
-    const double meff = effective_mass(std::fabs(mi), std::fabs(mj), mi < 0.0, mj < 0.0);
     SpherePairForce out;
-    sphere_contact<ROLLING>(p, {b.del[0][k], b.del[1][k], b.del[2][k]}, b.rsq[k], b.radi[k],
-                            b.radj[k], {b.dv[0][k], b.dv[1][k], b.dv[2][k]},
-                            {b.wi[0][k], b.wi[1][k], b.wi[2][k]},
-                            {b.wj[0][k], b.wj[1][k], b.wj[2][k]}, meff, dt, true, ENERGY,
-                            b.touched[k] != 0, h, out);
+    sphere_contact<ROLLING>(p, del, dot(del, del), a.radius[i], a.radius[j], dv, wi, wj, meff, dt,
+                            true, ENERGY, b.touched[k] != 0, h, out);
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
     b.force[0][k] = out.force.x;
@@ -178,6 +170,9 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, do
     b.torque_j[0][k] = out.torque_j.x;
     b.torque_j[1][k] = out.torque_j.y;
     b.torque_j[2][k] = out.torque_j.z;
+    b.del[0][k] = del.x;
+    b.del[1][k] = del.y;
+    b.del[2][k] = del.z;
     if (ENERGY) b.evdwl[k] = out.evdwl;
   }
 }
@@ -185,9 +180,9 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, do
 
 template <int NHIST>
 template <bool ROLLING, bool ENERGY>
-inline void SphereContactBatch<NHIST>::evaluate(double dt)
+inline void SphereContactBatch<NHIST>::evaluate(double dt, const SphereAtoms &a)
 {
-  evaluate_sphere_batch<ROLLING, ENERGY, NHIST>(*this, dt);
+  evaluate_sphere_batch<ROLLING, ENERGY, NHIST>(*this, a, dt);
 }
 
 }    // namespace ExaDEM

@@ -187,8 +187,9 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   // the pairs in contact, evaluated a batch at a time (exadem_sphere_batch.h), and
   // where their results go: atoms, flag entry, slot in the pool (-1: none yet)
   ExaDEM::SphereContactBatch<NHIST> batch;
+  const ExaDEM::SphereAtoms atoms = {x, v, omega, radius, rmass, mask, freeze_bit, coeff_table};
   constexpr int B = ExaDEM::SPHERE_BATCH;
-  int batch_i[B], batch_j[B], batch_slot[B];
+  int batch_slot[B];
   int *batch_flag[B];
   // a pair's force on i and torque on i, added to i's; and its force on j (the
   // opposite) and torque on j, energy and virial
@@ -216,23 +217,23 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
 
   auto flush = [&]() {
     if (eflag_either)
-      batch.template evaluate<ROLLING, true>(dtstep);
+      batch.template evaluate<ROLLING, true>(dtstep, atoms);
     else
-      batch.template evaluate<ROLLING, false>(dtstep);
+      batch.template evaluate<ROLLING, false>(dtstep, atoms);
     // The batch is in list order: the pairs of one atom i follow each other, and
     // their sums go to i once (not through memory, one pair after the other).
-    int i_run = batch.n ? batch_i[0] : -1;
+    int i_run = batch.n ? batch.atom_i[0] : -1;
     Vec3 f_run = {0.0, 0.0, 0.0}, t_run = {0.0, 0.0, 0.0};
     // (the atoms j, whose forces are updated in place, fetched a few pairs ahead)
     constexpr int AHEAD = 8;
     for (int k = 0; k < MIN(AHEAD, batch.n); k++) {
-      __builtin_prefetch(&f[3 * batch_j[k]], 1);
-      __builtin_prefetch(&torque[3 * batch_j[k]], 1);
+      __builtin_prefetch(&f[3 * batch.atom_j[k]], 1);
+      __builtin_prefetch(&torque[3 * batch.atom_j[k]], 1);
     }
     for (int k = 0; k < batch.n; k++) {
       if (k + AHEAD < batch.n) {
-        __builtin_prefetch(&f[3 * batch_j[k + AHEAD]], 1);
-        __builtin_prefetch(&torque[3 * batch_j[k + AHEAD]], 1);
+        __builtin_prefetch(&f[3 * batch.atom_j[k + AHEAD]], 1);
+        __builtin_prefetch(&torque[3 * batch.atom_j[k + AHEAD]], 1);
       }
       int s = batch_slot[k];
       if (s < 0) {    // a contact began: its history into a slot of its own
@@ -241,7 +242,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       }
       slots = store->slot_values(0);
       for (int m = 0; m < NHIST; m++) slots[NHIST * s + m] = batch.hist[m][k];
-      const int i = batch_i[k];
+      const int i = batch.atom_i[k];
       if (i != i_run) {
         add_to_i(i_run, f_run, t_run);
         i_run = i;
@@ -250,7 +251,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const Vec3 force = batch.force_of(k);
       f_run = f_run + force;
       t_run = t_run + batch.torque_i_of(k);
-      apply_to_j(i, batch_j[k], force, batch.torque_j_of(k), eflag_either ? batch.evdwl[k] : 0.0,
+      apply_to_j(i, batch.atom_j[k], force, batch.torque_j_of(k), eflag_either ? batch.evdwl[k] : 0.0,
                  batch.del_of(k));
     }
     if (batch.n) add_to_i(i_run, f_run, t_run);
@@ -266,11 +267,6 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const double radi = radius[i], radj = radius[j];
       const Vec3 del = Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} -
           Vec3{x[3 * j], x[3 * j + 1], x[3 * j + 2]};
-      const Vec3 dv = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} -
-          Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
-      const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
-      const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
-      const bool frozen_i = mask[i] & freeze_bit, frozen_j = mask[j] & freeze_bit;
       const int prow = type[i] * stride;
       const int typej = type[j];
       const double rsq = dot(del, del);
@@ -278,11 +274,8 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const int slot = flag[q] - 1;
 
       if (update_history && rsq < radsum * radsum && rsq > 0.0) {
-        const int b = batch.add(coeff_table[prow + typej], del, rsq, radi, radj, dv, wi, wj,
-                                rmass[i], rmass[j], frozen_i, frozen_j, slot >= 0,
+        const int b = batch.add(i, j, prow + typej, slot >= 0,
                                 slot >= 0 ? slots + NHIST * slot : nullptr);
-        batch_i[b] = i;
-        batch_j[b] = j;
         batch_flag[b] = &flag[q];
         batch_slot[b] = slot;
         if (batch.full()) flush();
@@ -290,7 +283,12 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       }
 
       // apart (a contact that just ended, or within the cohesion distance), or a setup
-      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], frozen_i, frozen_j);
+      const Vec3 dv = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} -
+          Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      const Vec3 wi = {omega[3 * i], omega[3 * i + 1], omega[3 * i + 2]};
+      const Vec3 wj = {omega[3 * j], omega[3 * j + 1], omega[3 * j + 2]};
+      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_bit,
+                                                 mask[j] & freeze_bit);
       ExaDEM::SpherePairForce out;
       int touching = slot >= 0;
       double *hist = touching ? slots + NHIST * slot : fresh;
