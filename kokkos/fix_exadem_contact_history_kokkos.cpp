@@ -245,7 +245,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
     maxatom = 0;    // the host row pointers follow
   }
   auto d_offset = k_offset.template view<DeviceType>();
-  int npairs = 0;
+  npairs = 0;
   Kokkos::parallel_scan(
       Kokkos::RangePolicy<DeviceType>(0, inum),
       KOKKOS_LAMBDA(int ii, int &sum, bool final) {
@@ -259,6 +259,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
     npairs_max = npairs + npairs / 5 + 64;
     k_firstflag = DAT::tdual_int_1d("exadem/history:flag", npairs_max);
     k_firstvalue = DAT::tdual_float_1d("exadem/history:value", (size_t) npairs_max * dnum);
+    k_pair_i = k_pair_j = DAT::tdual_int_1d();
     maxatom = 0;
   }
   // host row pointers for host code (compute exadem/contacts, pair single)
@@ -287,6 +288,13 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
   const auto d_valuepartner = k_valuepartner.template view<DeviceType>();
   const int nv = dnum;
   const int keep_all = pair->beyond_contact;
+  const bool flat = flat_pairs;
+  if (flat && (int) k_pair_i.extent(0) < npairs_max) {
+    k_pair_i = DAT::tdual_int_1d("exadem/history:pair_i", npairs_max);
+    k_pair_j = DAT::tdual_int_1d("exadem/history:pair_j", npairs_max);
+  }
+  const auto d_pair_i = k_pair_i.template view<DeviceType>();
+  const auto d_pair_j = k_pair_j.template view<DeviceType>();
 
   Kokkos::parallel_for(
       Kokkos::RangePolicy<DeviceType>(0, inum), KOKKOS_LAMBDA(int ii) {
@@ -295,6 +303,10 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
         const int first = d_offset(i);
         for (int jj = 0; jj < d_numneigh(i); jj++) {
           const int jraw = d_neighbors(i, jj);
+          if (flat) {
+            d_pair_i(first + jj) = i;
+            d_pair_j(first + jj) = jraw & NEIGHMASK;
+          }
           // kept: overlapping at the build (history bit) or any pair when the
           // pair style keeps flags beyond contact
           const int kept = ((jraw >> SBBITS) & 3) | keep_all;
@@ -310,6 +322,10 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
       });
   k_firstflag.template modify<DeviceType>();
   k_firstvalue.template modify<DeviceType>();
+  if (flat) {
+    k_pair_i.template modify<DeviceType>();
+    k_pair_j.template modify<DeviceType>();
+  }
 }
 
 template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::sync_to_host()
@@ -408,6 +424,7 @@ template <class DeviceType> double FixExaDEMContactHistoryKokkos<DeviceType>::me
   double bytes = (double) k_firstflag.extent(0) * sizeof(int);
   bytes += (double) k_firstvalue.extent(0) * sizeof(double);
   bytes += (double) k_offset.extent(0) * sizeof(int);
+  bytes += (double) (k_pair_i.extent(0) + k_pair_j.extent(0)) * sizeof(int);
   bytes += (double) k_npartner.extent(0) * sizeof(int);
   bytes += (double) k_partner.extent(0) * k_partner.extent(1) * sizeof(tagint);
   bytes += (double) k_valuepartner.extent(0) * k_valuepartner.extent(1) * sizeof(double);

@@ -53,6 +53,9 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
   DAT::tdual_int_1d k_offset;
   DAT::tdual_int_1d k_firstflag;
   DAT::tdual_float_1d k_firstvalue;
+  // with flat_pairs, the same pairs' atoms i and j (bits stripped), and their count
+  DAT::tdual_int_1d k_pair_i, k_pair_j;
+  int npairs = 0;
 
   // the per-neighbor data as host arrays (firstflag, firstvalue), for host code
   void sync_to_host();

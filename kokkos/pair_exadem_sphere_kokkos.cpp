@@ -22,7 +22,7 @@
 #include <type_traits>
 #include <vector>
 
-// Without a GPU backend the loop runs on the host in chunks of atoms, the pairs
+// Without a GPU backend the loop runs on the host in chunks of pairs, the pairs
 // in contact evaluated in vectorized batches (exadem_sphere_batch.h).
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL)
 #define EXADEM_KK_HOST_BATCHES
@@ -34,8 +34,8 @@ using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
 /* ----------------------------------------------------------------------
-   The force loop over the atoms of the list: one atom's pairs per work item.
-   With NEIGHFLAG HALFTHREAD the forces and torques go through scatter views
+   The force loop: on a GPU one atom's pairs per work item; on the host a chunk
+   of the list's pairs, flat, per work item (Batched). With NEIGHFLAG HALFTHREAD the forces and torques go through scatter views
    (a copy per thread on the host, atomic adds on a GPU, as LAMMPS's own Kokkos
    pair styles do); EVFLAG tallies energy and virial (global into the
    reduction, per atom into atomic views).
@@ -97,8 +97,7 @@ struct ExaDEMSphereLoop {
   {
     auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
     auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
-    NoBatch none;
-    atom_pairs(ii, ev, a_f, a_torque, none);
+    atom_pairs(ii, ev, a_f, a_torque);
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
@@ -108,11 +107,12 @@ struct ExaDEMSphereLoop {
   }
 
 #ifdef EXADEM_KK_HOST_BATCHES
-  // On the host: the atoms of a chunk per work item, their pairs in contact
-  // evaluated in batches (exadem_sphere_batch.h), as the plain style does.
+  // On the host: the pairs of the list, flat (d_pair_i, d_pair_j), a chunk per
+  // work item, screened and their pairs in contact evaluated in batches
+  // (exadem_sphere_batch.h), as the plain style does.
   struct Batched {};
-  static constexpr int CHUNK = 64;    // atoms per work item
-  static constexpr int AHEAD = 4;     // history fetched this many atoms ahead
+  static constexpr int CHUNK = 2048;    // pairs per work item
+  static constexpr int SCREEN = 128;    // pairs screened at once
   static constexpr int NHIST = ROLLING ? ExaDEM::SPHERE_HISTORY_ROLLING : ExaDEM::SPHERE_HISTORY;
   struct HostBatch {
     ExaDEM::SphereContactBatch<NHIST> b;
@@ -124,18 +124,29 @@ struct ExaDEMSphereLoop {
   {
     auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
     auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    static_assert(std::is_same<typename decltype(d.x)::array_layout, Kokkos::LayoutRight>::value,
+                  "positions in rows");
     HostBatch batch;
     batch.b.n = 0;
-    const int end = (chunk + 1) * CHUNK < d.inum ? (chunk + 1) * CHUNK : d.inum;
-    for (int ii = chunk * CHUNK; ii < end; ii++) {
-      // the history of an atom a few ahead (its neighbors' values are contiguous)
-      if (ii + AHEAD < d.inum) {
-        const int ia = d.d_ilist(ii + AHEAD);
-        const double *h = &d.d_history(d.nhist * d.d_offset(ia));
-        const int bytes = d.nhist * d.d_numneigh(ia) * (int) sizeof(double);
-        for (int b = 0; b < bytes; b += 64) __builtin_prefetch((const char *) h + b, 1);
+    int found[SCREEN], found_i[SCREEN];
+    const int end = (chunk + 1) * CHUNK < d.npairs ? (chunk + 1) * CHUNK : d.npairs;
+    for (int p = chunk * CHUNK; p < end; p += SCREEN) {
+      const int count = p + SCREEN < end ? SCREEN : end - p;
+      const int *pair_i = &d.d_pair_i(p), *jlist = &d.d_pair_j(p);
+      auto atom_i = [pair_i](int k) { return pair_i[k]; };
+      const int nfound = ExaDEM::screen_sphere_pairs<COHESION>(
+          count, atom_i, jlist, &d.d_touch(p), d.x.data(), d.radius.data(), d.reach, found, found_i);
+      // the candidates' data are scattered in memory: fetch them all before use
+      for (int k = 0; k < nfound; k++) {
+        const int j = jlist[found[k]];
+        __builtin_prefetch(&d.v(j, 0));
+        __builtin_prefetch(&d.omega(j, 0));
+        __builtin_prefetch(&d.f(j, 0), 1);
+        __builtin_prefetch(&d.torque(j, 0), 1);
+        __builtin_prefetch(&d.d_history(d.nhist * (p + found[k])), 1);
       }
-      atom_pairs(ii, ev, a_f, a_torque, batch);
+      for (int k = 0; k < nfound; k++)
+        pair_at(found_i[k], jlist[found[k]], p + found[k], ev, a_f, a_torque, batch);
     }
     flush(batch, ev, a_f, a_torque);
   }
@@ -144,6 +155,45 @@ struct ExaDEMSphereLoop {
   {
     EV_FLOAT ev;
     (*this)(tag, chunk, ev);
+  }
+
+  // A candidate pair of the flat list (q its place): in contact, it joins the
+  // batch (flushed when full); otherwise it is evaluated here.
+  template <class AF, class AT>
+  void pair_at(int i, int j, int q, EV_FLOAT &ev, AF &a_f, AT &a_torque, HostBatch &batch) const
+  {
+    const Vec3 del = Vec3{d.x(i, 0), d.x(i, 1), d.x(i, 2)} - Vec3{d.x(j, 0), d.x(j, 1), d.x(j, 2)};
+    const double radi = d.radius(i), rsq = dot(del, del), radsum = radi + d.radius(j);
+    const int coeff = d.type(i) * d.stride + d.type(j);
+    double *hist = &d.d_history(d.nhist * q);
+    int &touch = d.d_touch(q);
+    if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
+      const int b = batch.b.add(i, j, coeff, touch != 0, hist);
+      batch.hist[b] = hist;
+      batch.touch[b] = &touch;
+      if (batch.b.full()) flush(batch, ev, a_f, a_torque);
+      return;
+    }
+    const Vec3 dv = Vec3{d.v(i, 0), d.v(i, 1), d.v(i, 2)} - Vec3{d.v(j, 0), d.v(j, 1), d.v(j, 2)};
+    const Vec3 wi = {d.omega(i, 0), d.omega(i, 1), d.omega(i, 2)};
+    const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
+    const double meff = ExaDEM::effective_mass(d.rmass(i), d.rmass(j), d.mask(i) & d.freeze_bit,
+                                               d.mask(j) & d.freeze_bit);
+    ExaDEM::SpherePairForce out;
+    const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
+        d.coeffs(coeff), del, radi, d.radius(j), dv, wi, wj, meff, d.dt, d.update_history,
+        EVFLAG && d.eflag_either, touch, hist, out);
+    if (outcome == ExaDEM::PAIR_APART) return;
+    if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
+      if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
+        d.bad_pair(1) = i;
+        d.bad_pair(2) = j;
+      }
+      return;
+    }
+    apply_to_i(a_f, a_torque, i, out.force, out.torque_i);
+    apply_to_j(a_f, a_torque, j, out.force, out.torque_j);
+    if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
   }
 
   template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
@@ -160,13 +210,8 @@ struct ExaDEMSphereLoop {
       for (int m = 0; m < NHIST; m++) batch.hist[k][m] = b.hist[m][k];
       *batch.touch[k] = 1;
       const int i = b.atom_i[k], j = b.atom_j[k];
-      const Vec3 force = b.force_of(k), ti = b.torque_i_of(k);
-      a_f(i, 0) += force.x;
-      a_f(i, 1) += force.y;
-      a_f(i, 2) += force.z;
-      a_torque(i, 0) += ti.x;
-      a_torque(i, 1) += ti.y;
-      a_torque(i, 2) += ti.z;
+      const Vec3 force = b.force_of(k);
+      apply_to_i(a_f, a_torque, i, force, b.torque_i_of(k));
       apply_to_j(a_f, a_torque, j, force, b.torque_j_of(k));
       if (EVFLAG) tally(ev, i, j, d.eflag_either ? b.evdwl[k] : 0.0, force, b.del_of(k));
     }
@@ -174,8 +219,17 @@ struct ExaDEMSphereLoop {
   }
 #endif
 
-  // (the per-atom loop's, without batches)
-  struct NoBatch {};
+  // i's share of a pair: its force and torque
+  template <class AF, class AT>
+  KOKKOS_INLINE_FUNCTION void apply_to_i(AF &a_f, AT &a_torque, int i, Vec3 force, Vec3 ti) const
+  {
+    a_f(i, 0) += force.x;
+    a_f(i, 1) += force.y;
+    a_f(i, 2) += force.z;
+    a_torque(i, 0) += ti.x;
+    a_torque(i, 1) += ti.y;
+    a_torque(i, 2) += ti.z;
+  }
 
   // j's share of a pair: the opposite of the force on i, and its torque (ghosts only
   // with newton on)
@@ -191,13 +245,10 @@ struct ExaDEMSphereLoop {
     a_torque(j, 2) += tj.z;
   }
 
-  // Atom ii's pairs. With a host batch, those in contact join it (it is flushed
-  // when full); the others, and all of them without one, are evaluated here.
-  template <class Batch, class AF, class AT>
-  KOKKOS_INLINE_FUNCTION void atom_pairs(const int ii, EV_FLOAT &ev, AF &a_f, AT &a_torque,
-                                         Batch &batch) const
+  // Atom ii's pairs, one after the other (the loop of a GPU build).
+  template <class AF, class AT>
+  KOKKOS_INLINE_FUNCTION void atom_pairs(const int ii, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
   {
-    constexpr bool BATCHED = !std::is_same<Batch, NoBatch>::value;
     const int i = d.d_ilist(ii);
     const Vec3 xi = {d.x(i, 0), d.x(i, 1), d.x(i, 2)};
     const Vec3 vi = {d.v(i, 0), d.v(i, 1), d.v(i, 2)};
@@ -216,20 +267,6 @@ struct ExaDEMSphereLoop {
     for (int jstart = 0; jstart < jnum; jstart += BLOCK) {
       const int jend = jstart + BLOCK < jnum ? jstart + BLOCK : jnum;
       int ncand = 0;
-#ifdef EXADEM_KK_HOST_BATCHES
-      if constexpr (BATCHED) {
-        // on the host, by the plain style's screening, on the views' flat data
-        static_assert(std::is_same<typename decltype(d.x)::array_layout, Kokkos::LayoutRight>::value &&
-                          std::is_same<typename decltype(d.d_neighbors)::array_layout,
-                                       Kokkos::LayoutRight>::value,
-                      "positions and neighbors in rows");
-        const double xyz[3] = {xi.x, xi.y, xi.z};
-        ncand = ExaDEM::screen_sphere_neighbors<COHESION>(
-            &d.d_neighbors(i, jstart), jend - jstart, &d.d_touch(first + jstart), d.x.data(),
-            d.radius.data(), xyz, radi, d.reach, cand);
-        for (int k = 0; k < ncand; k++) cand[k] += jstart;
-      } else
-#endif
       {
         for (int jj = jstart; jj < jend; jj++) {
           const int j = d.d_neighbors(i, jj) & NEIGHMASK;
@@ -259,19 +296,6 @@ struct ExaDEMSphereLoop {
         const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
         const bool frozen_j = d.mask(j) & d.freeze_bit;
         double *hist = &d.d_history(d.nhist * (first + jj));
-#ifdef EXADEM_KK_HOST_BATCHES
-        if constexpr (BATCHED) {
-          const double rsq = dot(del, del), radsum = radi + d.radius(j);
-          if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
-            int &touch = d.d_touch(first + jj);
-            const int b = batch.b.add(i, j, row + d.type(j), touch != 0, hist);
-            batch.hist[b] = hist;
-            batch.touch[b] = &touch;
-            if (batch.b.full()) flush(batch, ev, a_f, a_torque);
-            continue;
-          }
-        }
-#endif
         const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, frozen_j);
         ExaDEM::SpherePairForce out;
         const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
@@ -368,7 +392,7 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
   Loop loop(data);
 #ifdef EXADEM_KK_HOST_BATCHES
   typedef typename Loop::Batched Batched;
-  Kokkos::RangePolicy<DeviceType, Batched> policy(0, (list->inum + Loop::CHUNK - 1) / Loop::CHUNK);
+  Kokkos::RangePolicy<DeviceType, Batched> policy(0, (data.npairs + Loop::CHUNK - 1) / Loop::CHUNK);
 #else
   Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
 #endif
@@ -418,6 +442,10 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   fix_history_kk->k_offset.template sync<DeviceType>();
   fix_history_kk->k_firstflag.template sync<DeviceType>();
   fix_history_kk->k_firstvalue.template sync<DeviceType>();
+  if (fix_history_kk->k_pair_i.extent(0)) {    // (a GPU build has none)
+    fix_history_kk->k_pair_i.template sync<DeviceType>();
+    fix_history_kk->k_pair_j.template sync<DeviceType>();
+  }
 
   ExaDEMSphereLoopData<DeviceType> d;
   d.x = atomKK->k_x.view<DeviceType>();
@@ -436,6 +464,9 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   d.d_offset = fix_history_kk->k_offset.template view<DeviceType>();
   d.d_touch = fix_history_kk->k_firstflag.template view<DeviceType>();
   d.d_history = fix_history_kk->k_firstvalue.template view<DeviceType>();
+  d.d_pair_i = fix_history_kk->k_pair_i.template view<DeviceType>();
+  d.d_pair_j = fix_history_kk->k_pair_j.template view<DeviceType>();
+  d.npairs = fix_history_kk->npairs;
   d.coeffs = d_coeffs;
   if (eflag_atom) d.d_eatom = k_eatom.view<DeviceType>();
   if (vflag_atom) d.d_vatom = k_vatom.view<DeviceType>();
@@ -530,6 +561,15 @@ int PairExaDEMSphereKokkos<DeviceType>::contacts(int groupbit, double **rows) co
     firstneigh[i] = packed.data() + offset[i];
   }
   return contacts_from(inum, h_ilist.data(), h_numneigh.data(), firstneigh.data(), groupbit, rows);
+}
+
+template <class DeviceType> bool PairExaDEMSphereKokkos<DeviceType>::loops_over_flat_pairs() const
+{
+#ifdef EXADEM_KK_HOST_BATCHES
+  return true;
+#else
+  return false;
+#endif
 }
 
 namespace LAMMPS_NS {

@@ -39,12 +39,13 @@ template <class DeviceType> struct ExaDEMSphereLoopData {
   typename AT::t_neighbors_2d d_neighbors;
   typename AT::t_int_1d_randomread d_ilist, d_numneigh;
   typename AT::t_int_1d d_offset, d_touch;    // neighbor jj of i: d_offset(i) + jj
+  typename AT::t_int_1d d_pair_i, d_pair_j;    // (host loop) the same pairs' atoms
   typename AT::t_float_1d d_history;
   Kokkos::View<ExaDEM::ContactParams *, DeviceType> coeffs;
   typename AT::t_efloat_1d d_eatom;
   typename AT::t_virial_array d_vatom;
   Kokkos::View<int[3], DeviceType> bad_pair;    // count, i, j of coincident or NaN positions
-  int stride, nlocal, inum, newton_pair, freeze_bit, nhist;
+  int stride, nlocal, inum, npairs, newton_pair, freeze_bit, nhist;
   int eflag_global, vflag_global, eflag_atom, vflag_atom, eflag_either;
   double dt, reach;
   bool update_history;
@@ -67,7 +68,7 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
 
  protected:
   const char *history_style() const override;
-  bool loops_over_flat_pairs() const override { return false; }    // (its own lists)
+  bool loops_over_flat_pairs() const override;
 
   int neighflag;
   DAT::tdual_efloat_1d k_eatom;

@@ -19,51 +19,30 @@
 
 namespace ExaDEM {
 
-// Neighbor screening: most neighbor pairs of a granular scene are not in contact,
-// so the loops first keep, branch-free, the neighbors jj of atom i (jlist, jnum;
-// touch[jj] its flags; x and radius flat arrays) within reach (overlapping, or
-// closer than the largest cohesion distance 'reach') or that interacted at the
-// previous step (touch[jj] != 0). Returns their count; their indices go to cand.
-template <bool COHESION>
-inline int screen_sphere_neighbors(const int *jlist, int jnum, const int *touch, const double *x,
-                                   const double *radius, const double *xi, double radi,
-                                   double reach, int *cand)
+// Screening: most neighbor pairs of a granular scene are not in contact, so the
+// loops first keep, branch-free, the pairs within reach (overlapping, or closer
+// than the largest cohesion distance 'reach') or that interacted at the last step
+// (touch[q] != 0), over npairs consecutive pairs of a flat list: pair q is atoms
+// atom_i(q) (called once per pair, in order) and jlist[q]; x and radius are flat
+// arrays. One loop over pairs, with no per-atom loop whose short, varying trip
+// count the branch predictor misses. The kept pairs' indices go to cand, their
+// atoms i to cand_i; returns their count.
+template <bool COHESION, class AtomI>
+inline int screen_sphere_pairs(int npairs, AtomI &&atom_i, const int *jlist, const int *touch,
+                               const double *x, const double *radius, double reach, int *cand,
+                               int *cand_i)
 {
   int n = 0;
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
-    const double radsum = COHESION ? radi + radius[j] + reach : radi + radius[j];
-    cand[n] = jj;
-    // written so that a NaN distance is kept too, and reported by the caller
-    n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[jj] != 0);
-  }
-  return n;
-}
-
-// The same over npairs consecutive pairs of a flat list (see
-// FixExaDEMContactHistory::flat_pairs): pair q is atoms ilist[ii] and jlist[q],
-// ii advanced by step[q] first, with flags touch[q]; one loop over pairs, with
-// no per-atom loop whose short, varying trip count the branch predictor misses.
-// The kept pairs' indices go to cand, their atoms i to cand_i; ii is left at the
-// last pair's.
-template <bool COHESION>
-inline int screen_sphere_pairs(const unsigned char *step, const int *jlist, const int *touch,
-                               int npairs, const int *ilist, int &ii, const double *x,
-                               const double *radius, double reach, int *cand, int *cand_i)
-{
-  int n = 0, at = ii;
   for (int q = 0; q < npairs; q++) {
-    at += step[q];
-    const int i = ilist[at], j = jlist[q];
+    const int i = atom_i(q), j = jlist[q];
     const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1],
                  dz = x[3 * i + 2] - x[3 * j + 2];
     const double radsum = COHESION ? radius[i] + radius[j] + reach : radius[i] + radius[j];
     cand[n] = q;
     cand_i[n] = i;
+    // written so that a NaN distance is kept too, and reported by the caller
     n += !(dx * dx + dy * dy + dz * dz >= radsum * radsum) | (touch[q] != 0);
   }
-  ii = at;
   return n;
 }
 

@@ -165,8 +165,10 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
       const FixExaDEMContactHistory::PairRun &run = runs[r];
       const int count = MIN(SCREEN, run.end - p);
       const int *jlist = run.jlist + (p - run.first);
-      const int nfound = ExaDEM::screen_sphere_pairs<COHESION>(
-          step + p, jlist, flag + p, count, ilist, ii, x, radius, reach, found, found_i);
+      const unsigned char *steps = step + p;    // (to the next pair's atom i in ilist)
+      auto atom_i = [&](int k) { return ilist[ii += steps[k]]; };
+      const int nfound = ExaDEM::screen_sphere_pairs<COHESION>(count, atom_i, jlist, flag + p, x,
+                                                               radius, reach, found, found_i);
       for (int k = 0; k < nfound; k++) {
         const int q = p + found[k];
         const int j = jlist[found[k]];
