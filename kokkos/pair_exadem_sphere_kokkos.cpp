@@ -185,10 +185,7 @@ struct ExaDEMSphereLoop {
         EVFLAG && d.eflag_either, touch, hist, out);
     if (outcome == ExaDEM::PAIR_APART) return;
     if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
-      if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
-        d.bad_pair(1) = i;
-        d.bad_pair(2) = j;
-      }
+      note_bad_pair(i, j);
       return;
     }
     apply_to_i(a_f, a_torque, i, out.force, out.torque_i);
@@ -218,6 +215,15 @@ struct ExaDEMSphereLoop {
     b.n = 0;
   }
 #endif
+
+  // a pair at the same or a NaN position: the first one is reported after the loop
+  KOKKOS_INLINE_FUNCTION void note_bad_pair(int i, int j) const
+  {
+    if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
+      d.bad_pair(1) = i;
+      d.bad_pair(2) = j;
+    }
+  }
 
   // i's share of a pair: its force and torque
   template <class AF, class AT>
@@ -303,10 +309,7 @@ struct ExaDEMSphereLoop {
             d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj), hist, out);
         if (outcome == ExaDEM::PAIR_APART) continue;
         if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
-          if (Kokkos::atomic_fetch_add(&d.bad_pair(0), 1) == 0) {
-            d.bad_pair(1) = i;
-            d.bad_pair(2) = j;
-          }
+          note_bad_pair(i, j);
           continue;
         }
         fsum = fsum + out.force;
