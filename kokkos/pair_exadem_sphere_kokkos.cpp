@@ -58,6 +58,14 @@ struct ExaDEMSphereLoop {
     dup_f = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.f);
     dup_torque = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.torque);
   }
+  // with per-thread copies kept by the caller (zeroed here)
+  ExaDEMSphereLoop(const ExaDEMSphereLoopData<DeviceType> &data, const ScatterForce &f,
+                   const ScatterForce &torque) :
+      d(data), dup_f(f), dup_torque(torque)
+  {
+    dup_f.reset();
+    dup_torque.reset();
+  }
   void contribute()
   {
     Kokkos::Experimental::contribute(d.f, dup_f);
@@ -387,15 +395,35 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::init_style(
 
 /* ---------------------------------------------------------------------- */
 
+// The loop with the kept per-thread copies where it uses such copies, else its own.
+template <class Loop, class Data, class Kept>
+static Loop make_loop(const Data &data, const Kept &f, const Kept &torque)
+{
+  if constexpr (std::is_same<typename Loop::ScatterForce, Kept>::value)
+    return Loop(data, f, torque);
+  else
+    return Loop(data);
+}
+
 template <class DeviceType>
 template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
 void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev)
 {
   typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> Loop;
-  Loop loop(data);
+  // the per-thread copies, where there are some, from the last step's
+  constexpr bool duplicated = std::is_same<typename Loop::ScatterForce, DuplicatedForce>::value;
+  if (duplicated && kept_atoms != (int) data.f.extent(0)) {
+    using namespace Kokkos::Experimental;
+    kept_f = create_scatter_view<ScatterSum, ScatterDuplicated>(data.f);
+    kept_torque = create_scatter_view<ScatterSum, ScatterDuplicated>(data.torque);
+    kept_atoms = (int) data.f.extent(0);
+  }
+  Loop loop = make_loop<Loop>(data, kept_f, kept_torque);
 #ifdef EXADEM_KK_HOST_BATCHES
   typedef typename Loop::Batched Batched;
-  Kokkos::RangePolicy<DeviceType, Batched> policy(0, (data.npairs + Loop::CHUNK - 1) / Loop::CHUNK);
+  // (dynamic: the chunks hold equal numbers of pairs, not of contacts)
+  Kokkos::RangePolicy<DeviceType, Kokkos::Schedule<Kokkos::Dynamic>, Batched> policy(
+      0, (data.npairs + Loop::CHUNK - 1) / Loop::CHUNK);
 #else
   Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
 #endif
@@ -564,6 +592,15 @@ int PairExaDEMSphereKokkos<DeviceType>::contacts(int groupbit, double **rows) co
     firstneigh[i] = packed.data() + offset[i];
   }
   return contacts_from(inum, h_ilist.data(), h_numneigh.data(), firstneigh.data(), groupbit, rows);
+}
+
+template <class DeviceType> double PairExaDEMSphereKokkos<DeviceType>::memory_usage()
+{
+  double bytes = PairExaDEMSphere::memory_usage();
+  if (kept_atoms > 0)    // the per-thread copies of forces and torques
+    bytes += 2.0 * kept_atoms * 3 * sizeof(F_FLOAT) *
+        typename DeviceType::execution_space().concurrency();
+  return bytes;
 }
 
 template <class DeviceType> bool PairExaDEMSphereKokkos<DeviceType>::loops_over_flat_pairs() const

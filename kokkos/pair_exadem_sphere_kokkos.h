@@ -21,6 +21,8 @@ PairStyle(exadem/sphere/kk/host,PairExaDEMSphereKokkos<LMPHostType>);
 
 #include "exadem_sphere_pair.h"
 #include "kokkos_type.h"
+
+#include <Kokkos_ScatterView.hpp>
 #include "pair_exadem_sphere.h"
 
 namespace LAMMPS_NS {
@@ -62,6 +64,7 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   void init_style() override;
   double single(int, int, int, int, double, double, double, double &) override;
   int contacts(int groupbit, double **rows) const override;
+  double memory_usage() override;
 
   template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
   void run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev);
@@ -76,6 +79,20 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   Kokkos::View<ExaDEM::ContactParams *, DeviceType> d_coeffs;
   Kokkos::View<int[3], DeviceType> d_bad_pair;
   FixExaDEMContactHistoryKokkos<DeviceType> *fix_history_kk;
+
+ public:
+  // Per-thread copies of the forces and torques (on the host, with several
+  // threads), kept from step to step: made anew at each step, as a scatter view
+  // is made, their pages were allocated and faulted in again every step.
+  typedef Kokkos::Experimental::ScatterView<F_FLOAT *[3], typename DAT::t_f_array::array_layout,
+                                            typename KKDevice<DeviceType>::value,
+                                            Kokkos::Experimental::ScatterSum,
+                                            Kokkos::Experimental::ScatterDuplicated>
+      DuplicatedForce;
+
+ private:
+  DuplicatedForce kept_f, kept_torque;
+  int kept_atoms = -1;    // the atoms they hold
 };
 
 }    // namespace LAMMPS_NS
