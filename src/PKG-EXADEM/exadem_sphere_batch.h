@@ -46,7 +46,7 @@ inline int screen_sphere_pairs(int npairs, AtomI &&atom_i, const int *jlist, con
   return n;
 }
 
-constexpr int SPHERE_BATCH = 64;
+constexpr int SPHERE_BATCH = 32;
 
 // The per-atom arrays (flat, 3 values per atom for vectors) that a batch reads,
 // and the coefficient sets.

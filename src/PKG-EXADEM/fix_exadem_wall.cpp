@@ -210,19 +210,30 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   const double in_reach = ExaDEM::interaction_overlap(law);    // interacting beyond this overlap
 
   // The atoms that may interact: in the group, with a contact kept, or with their
-  // bounding sphere within reach of a surface. Found by a pass without branches
-  // (most atoms are away from the wall, which is not predictable); the work is
-  // then done for those only.
+  // bounding sphere within reach of a surface. Found by passes without branches
+  // (most atoms are away from the wall, which is not predictable): one over the
+  // atoms per surface, then one that lists them; the work is then done for those
+  // only.
   const int nlocal = atom->nlocal;
   if ((int) near.size() < nlocal) near.resize(nlocal);
+  away.assign(nlocal, 1);
+  const double *bound = radius;
+  if (avec) {
+    bounds.resize(nlocal);
+    for (int i = 0; i < nlocal; i++) bounds[i] = polyhedron_bound(i);
+    bound = bounds.data();
+  }
+  const double *xflat = nlocal ? x[0] : nullptr;
+  unsigned char *far = away.data();
+  for (int s = 0; s < nsurf; s++)
+    for (int i = 0; i < nlocal; i++) {
+      const Vec3 xi = {xflat[3 * i], xflat[3 * i + 1], xflat[3 * i + 2]};
+      far[i] &= ExaDEM::surface_beyond(wall, xi, bound[i], s, in_reach);
+    }
   int nnear = 0;
   for (int i = 0; i < nlocal; i++) {
-    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-    const double bound = avec ? polyhedron_bound(i) : radius[i];
-    bool away = true;
-    for (int s = 0; s < nsurf; s++) away &= ExaDEM::surface_beyond(wall, xi, bound, s, in_reach);
     near[nnear] = i;
-    nnear += ((mask[i] & groupbit) != 0) & ((first_contact[i] >= 0) | !away);
+    nnear += ((mask[i] & groupbit) != 0) & ((first_contact[i] >= 0) | !far[i]);
   }
 
   for (int k = 0; k < nnear; k++) {

@@ -101,6 +101,8 @@ class FixExaDEMWall : public Fix {
   ExaDEM::SlotPool pool;
   double fresh[ExaDEM::WALL_HISTORY_ROLLING] = {};    // a contact's history before it has a slot
   std::vector<int> near;    // the atoms that may touch (contact_loop)
+  std::vector<unsigned char> away;    // (contact_loop) whether atom i is away from all surfaces
+  std::vector<double> bounds;         // (contact_loop, polyhedra) bounding radii
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   class FixExaDEMShapes *shapes;
 
