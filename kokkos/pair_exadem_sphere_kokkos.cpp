@@ -411,12 +411,14 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
 {
   typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> Loop;
   // the per-thread copies, where there are some, from the last step's
-  constexpr bool duplicated = std::is_same<typename Loop::ScatterForce, DuplicatedForce>::value;
-  if (duplicated && kept_atoms != (int) data.f.extent(0)) {
-    using namespace Kokkos::Experimental;
-    kept_f = create_scatter_view<ScatterSum, ScatterDuplicated>(data.f);
-    kept_torque = create_scatter_view<ScatterSum, ScatterDuplicated>(data.torque);
-    kept_atoms = (int) data.f.extent(0);
+  // (compiled only for loops that use copies: a GPU build's use atomic adds)
+  if constexpr (std::is_same<typename Loop::ScatterForce, DuplicatedForce>::value) {
+    if (kept_atoms != (int) data.f.extent(0)) {
+      using namespace Kokkos::Experimental;
+      kept_f = create_scatter_view<ScatterSum, ScatterDuplicated>(data.f);
+      kept_torque = create_scatter_view<ScatterSum, ScatterDuplicated>(data.torque);
+      kept_atoms = (int) data.f.extent(0);
+    }
   }
   Loop loop = make_loop<Loop>(data, kept_f, kept_torque);
 #ifdef EXADEM_KK_HOST_BATCHES
