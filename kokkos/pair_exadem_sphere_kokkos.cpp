@@ -326,12 +326,7 @@ struct ExaDEMSphereLoop {
         if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
       }
     }
-    a_f(i, 0) += fsum.x;
-    a_f(i, 1) += fsum.y;
-    a_f(i, 2) += fsum.z;
-    a_torque(i, 0) += tsum.x;
-    a_torque(i, 1) += tsum.y;
-    a_torque(i, 2) += tsum.z;
+    apply_to_i(a_f, a_torque, i, fsum, tsum);
   }
 };
 
