@@ -366,7 +366,10 @@ double FixExaDEMWall::compute_vector(int n)
 
 double FixExaDEMWall::memory_usage()
 {
-  return (double) atom->nmax * sizeof(int) + pool.memory_usage();
+  // first contacts, the pool, and contact_loop's scratch arrays
+  return (double) atom->nmax * sizeof(int) + pool.memory_usage() +
+      (double) near.capacity() * sizeof(int) + (double) away.capacity() +
+      (double) bounds.capacity() * sizeof(double);
 }
 
 void FixExaDEMWall::grow_arrays(int nmax)
