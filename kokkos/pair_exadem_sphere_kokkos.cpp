@@ -19,13 +19,11 @@
 #include "update.h"
 
 #include <Kokkos_ScatterView.hpp>
+#include <climits>
 #include <type_traits>
 #include <vector>
 
-// Without a GPU backend the loop runs on the host in chunks of pairs, the pairs
-// in contact evaluated in vectorized batches (exadem_sphere_batch.h).
-#if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL)
-#define EXADEM_KK_HOST_BATCHES
+#ifdef EXADEM_KK_HOST_BATCHES
 #include "exadem_sphere_batch.h"
 #endif
 
@@ -34,29 +32,35 @@ using ExaDEM::ContactParams;
 using ExaDEM::Vec3;
 
 /* ----------------------------------------------------------------------
-   The force loop: on a GPU one atom's pairs per work item; on the host a chunk
-   of the list's pairs, flat, per work item (Batched). With NEIGHFLAG HALFTHREAD the forces and torques go through scatter views
-   (a copy per thread on the host, atomic adds on a GPU, as LAMMPS's own Kokkos
-   pair styles do); EVFLAG tallies energy and virial (global into the
-   reduction, per atom into atomic views).
+   The force loop: on a GPU one atom's pairs per work item, the forces and
+   torques added atomically with NEIGHFLAG HALFTHREAD (as LAMMPS's own Kokkos
+   pair styles do). On the host a segment of the list's pairs, flat, per work
+   item (Batched): each item owns a range of atoms and writes theirs only, so
+   there are no per-thread copies to sum and zero, nor atomic adds. EVFLAG
+   tallies energy and virial (global into the reduction, per atom into atomic
+   views).
 ------------------------------------------------------------------------- */
 
 template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
 struct ExaDEMSphereLoop {
   typedef DeviceType device_type;
   typedef EV_FLOAT value_type;
+#ifdef EXADEM_KK_HOST_BATCHES
+  typedef Kokkos::Experimental::ScatterNonDuplicated Duplication;    // (the items own atoms)
+#else
+  typedef typename NeedDup<NEIGHFLAG, DeviceType>::value Duplication;
+#endif
   typedef Kokkos::Experimental::ScatterView<F_FLOAT *[3], typename DAT::t_f_array::array_layout,
                                             typename KKDevice<DeviceType>::value,
-                                            Kokkos::Experimental::ScatterSum,
-                                            typename NeedDup<NEIGHFLAG, DeviceType>::value>
+                                            Kokkos::Experimental::ScatterSum, Duplication>
       ScatterForce;
   ExaDEMSphereLoopData<DeviceType> d;
   ScatterForce dup_f, dup_torque;
   explicit ExaDEMSphereLoop(const ExaDEMSphereLoopData<DeviceType> &data) : d(data)
   {
     using Kokkos::Experimental::ScatterSum;
-    dup_f = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.f);
-    dup_torque = Kokkos::Experimental::create_scatter_view<ScatterSum, typename NeedDup<NEIGHFLAG, DeviceType>::value>(d.torque);
+    dup_f = Kokkos::Experimental::create_scatter_view<ScatterSum, Duplication>(d.f);
+    dup_torque = Kokkos::Experimental::create_scatter_view<ScatterSum, Duplication>(d.torque);
   }
   // with per-thread copies kept by the caller (zeroed here)
   ExaDEMSphereLoop(const ExaDEMSphereLoopData<DeviceType> &data, const ScatterForce &f,
@@ -101,6 +105,7 @@ struct ExaDEMSphereLoop {
     }
   }
 
+#ifndef EXADEM_KK_HOST_BATCHES
   KOKKOS_INLINE_FUNCTION void operator()(const int ii, EV_FLOAT &ev) const
   {
     auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
@@ -113,32 +118,36 @@ struct ExaDEMSphereLoop {
     EV_FLOAT ev;
     (*this)(ii, ev);
   }
-
-#ifdef EXADEM_KK_HOST_BATCHES
-  // On the host: the pairs of the list, flat (d_pair_i, d_pair_j), a chunk per
-  // work item, screened and their pairs in contact evaluated in batches
+#else
+  // On the host: the pairs of the list, flat (d_pair_i, d_pair_j), a segment
+  // per work item, screened and their pairs in contact evaluated in batches
   // (exadem_sphere_batch.h), as the plain style does.
   struct Batched {};
-  static constexpr int CHUNK = 2048;    // pairs per work item
   static constexpr int SCREEN = 128;    // pairs screened at once
   static constexpr int NHIST = ROLLING ? ExaDEM::SPHERE_HISTORY_ROLLING : ExaDEM::SPHERE_HISTORY;
   struct HostBatch {
     ExaDEM::SphereContactBatch<NHIST> b;
     double *hist[ExaDEM::SPHERE_BATCH];    // where the pair's history goes back
     int *touch[ExaDEM::SPHERE_BATCH];
+    int own_lo, own_hi;    // the atoms this work item writes
+    std::vector<ExaDEMDeferredShare> *deferred;    // the shares of the others
   };
 
-  void operator()(Batched, const int chunk, EV_FLOAT &ev) const
+  void operator()(Batched, const int segment, EV_FLOAT &ev) const
   {
-    auto a_f = dup_f.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
-    auto a_torque = dup_torque.template access<typename AtomicDup<NEIGHFLAG, DeviceType>::value>();
+    auto a_f = d.f;
+    auto a_torque = d.torque;
     static_assert(std::is_same<typename decltype(d.x)::array_layout, Kokkos::LayoutRight>::value,
                   "positions in rows");
     HostBatch batch;
     batch.b.n = 0;
+    batch.own_lo = d.segment_atom[segment];
+    batch.own_hi = segment + 1 < d.nsegments ? d.segment_atom[segment + 1] : INT_MAX;
+    batch.deferred = &d.deferred[segment];
+    batch.deferred->clear();
     int found[SCREEN], found_i[SCREEN];
-    const int end = (chunk + 1) * CHUNK < d.npairs ? (chunk + 1) * CHUNK : d.npairs;
-    for (int p = chunk * CHUNK; p < end; p += SCREEN) {
+    const int end = d.segment_first[segment + 1];
+    for (int p = d.segment_first[segment]; p < end; p += SCREEN) {
       const int count = p + SCREEN < end ? SCREEN : end - p;
       const int *pair_i = &d.d_pair_i(p), *jlist = &d.d_pair_j(p);
       auto atom_i = [pair_i](int k) { return pair_i[k]; };
@@ -159,10 +168,10 @@ struct ExaDEMSphereLoop {
     flush(batch, ev, a_f, a_torque);
   }
 
-  void operator()(Batched tag, const int chunk) const
+  void operator()(Batched tag, const int segment) const
   {
     EV_FLOAT ev;
-    (*this)(tag, chunk, ev);
+    (*this)(tag, segment, ev);
   }
 
   // A candidate pair of the flat list (q its place): in contact, it joins the
@@ -197,7 +206,7 @@ struct ExaDEMSphereLoop {
       return;
     }
     apply_to_i(a_f, a_torque, i, out.force, out.torque_i);
-    apply_to_j(a_f, a_torque, j, out.force, out.torque_j);
+    share_to_j(a_f, a_torque, batch, j, out.force, out.torque_j);
     if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
   }
 
@@ -217,10 +226,20 @@ struct ExaDEMSphereLoop {
       const int i = b.atom_i[k], j = b.atom_j[k];
       const Vec3 force = b.force_of(k);
       apply_to_i(a_f, a_torque, i, force, b.torque_i_of(k));
-      apply_to_j(a_f, a_torque, j, force, b.torque_j_of(k));
+      share_to_j(a_f, a_torque, batch, j, force, b.torque_j_of(k));
       if (EVFLAG) tally(ev, i, j, d.eflag_either ? b.evdwl[k] : 0.0, force, b.del_of(k));
     }
     b.n = 0;
+  }
+
+  // j's share of a pair: written if this work item owns j, else left for after the loop
+  template <class AF, class AT>
+  void share_to_j(AF &a_f, AT &a_torque, HostBatch &batch, int j, Vec3 force, Vec3 tj) const
+  {
+    if (j >= batch.own_lo && j < batch.own_hi)
+      apply_to_j(a_f, a_torque, j, force, tj);
+    else if (d.newton_pair || j < d.nlocal)
+      batch.deferred->push_back({j, {force.x, force.y, force.z}, {tj.x, tj.y, tj.z}});
   }
 #endif
 
@@ -417,10 +436,7 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
   }
   Loop loop = make_loop<Loop>(data, kept_f, kept_torque);
 #ifdef EXADEM_KK_HOST_BATCHES
-  typedef typename Loop::Batched Batched;
-  // (dynamic: the chunks hold equal numbers of pairs, not of contacts)
-  Kokkos::RangePolicy<DeviceType, Kokkos::Schedule<Kokkos::Dynamic>, Batched> policy(
-      0, (data.npairs + Loop::CHUNK - 1) / Loop::CHUNK);
+  Kokkos::RangePolicy<DeviceType, typename Loop::Batched> policy(0, data.nsegments);
 #else
   Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
 #endif
@@ -429,7 +445,63 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
   else
     Kokkos::parallel_for(policy, loop);
   loop.contribute();
+#ifdef EXADEM_KK_HOST_BATCHES
+  // the shares the work items left for atoms they do not own (pairs across the
+  // segments' boundaries), in a fixed order: the sums do not depend on the threads' timing
+  for (int s = 0; s < data.nsegments; s++)
+    for (const ExaDEMDeferredShare &share : deferred[s])
+      for (int k = 0; k < 3; k++) {
+        data.f(share.j, k) -= share.force[k];
+        data.torque(share.j, k) += share.torque[k];
+      }
+#endif
 }
+
+#ifdef EXADEM_KK_HOST_BATCHES
+/* ----------------------------------------------------------------------
+   The host loop's segments: one per thread, of about equal numbers of pairs,
+   each the pairs of a range of atoms. Pairs are laid out in the list's order
+   of atoms i; when that order is not the atoms' own (not the case for
+   LAMMPS's Kokkos lists), atom ranges cannot be owned and one segment takes all.
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+void PairExaDEMSphereKokkos<DeviceType>::split_pairs(ExaDEMSphereLoopData<DeviceType> &data)
+{
+  const int inum = list->inum;
+  const auto &ilist = data.d_ilist;
+  const auto &offset = data.d_offset;
+  bool ordered = true;
+  for (int ii = 1; ii < inum && ordered; ii++) ordered = ilist(ii) > ilist(ii - 1);
+  if (!ordered && !warned_unordered) {
+    error->warning(FLERR, "{}: the neighbor list's atoms are not in order; the pairs run on one thread", label);
+    warned_unordered = true;
+  }
+  const int nsegments = ordered ? (int) typename DeviceType::execution_space().concurrency() : 1;
+  segment_first.assign(nsegments + 1, data.npairs);
+  segment_atom.assign(nsegments, 0);
+  segment_first[0] = 0;
+  int ii = 0;
+  for (int s = 1; s < nsegments; s++) {
+    // the first atom whose pairs start at or after this segment's share
+    const long target = (long) data.npairs * s / nsegments;
+    int lo = ii, hi = inum;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (offset(ilist(mid)) < target) lo = mid + 1;
+      else hi = mid;
+    }
+    ii = lo;
+    segment_first[s] = ii < inum ? offset(ilist(ii)) : data.npairs;
+    segment_atom[s] = ii < inum ? ilist(ii) : atom->nlocal;
+  }
+  if ((int) deferred.size() < nsegments) deferred.resize(nsegments);
+  data.nsegments = nsegments;
+  data.segment_first = segment_first.data();
+  data.segment_atom = segment_atom.data();
+  data.deferred = deferred.data();
+}
+#endif
 
 // One place turns the run-time choices into the loop's template arguments.
 template <class DeviceType, int NEIGHFLAG, int EVFLAG, class Pair, class Data>
@@ -514,6 +586,10 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   d.dt = dt;
   d.reach = max_cohesion_distance;
   d.update_history = !update->setupflag;
+
+#ifdef EXADEM_KK_HOST_BATCHES
+  split_pairs(d);
+#endif
 
   copymode = 1;
   EV_FLOAT ev;

@@ -25,7 +25,22 @@ PairStyle(exadem/sphere/kk/host,PairExaDEMSphereKokkos<LMPHostType>);
 #include <Kokkos_ScatterView.hpp>
 #include "pair_exadem_sphere.h"
 
+#include <vector>
+
+// Without a GPU backend the loop runs on the host over the flat list of pairs,
+// the pairs in contact evaluated in vectorized batches (exadem_sphere_batch.h).
+#if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL)
+#define EXADEM_KK_HOST_BATCHES
+#endif
+
 namespace LAMMPS_NS {
+
+// (host loop) a pair's share for an atom j that another work item owns, added
+// after the loop
+struct ExaDEMDeferredShare {
+  int j;
+  double force[3], torque[3];
+};
 
 template <class DeviceType> class FixExaDEMContactHistoryKokkos;
 
@@ -51,6 +66,15 @@ template <class DeviceType> struct ExaDEMSphereLoopData {
   int eflag_global, vflag_global, eflag_atom, vflag_atom, eflag_either;
   double dt, reach;
   bool update_history;
+#ifdef EXADEM_KK_HOST_BATCHES
+  // (host loop) work item s takes the pairs segment_first[s] .. segment_first[s+1]
+  // - those of atoms segment_atom[s] .. segment_atom[s+1] - and writes the
+  // forces and torques of those atoms only; the shares of other atoms go to
+  // deferred[s]. The last item owns the ghosts too.
+  const int *segment_first, *segment_atom;
+  std::vector<ExaDEMDeferredShare> *deferred;
+  int nsegments;
+#endif
 };
 
 template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphere {
@@ -79,6 +103,12 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   Kokkos::View<ExaDEM::ContactParams *, DeviceType> d_coeffs;
   Kokkos::View<int[3], DeviceType> d_bad_pair;
   FixExaDEMContactHistoryKokkos<DeviceType> *fix_history_kk;
+#ifdef EXADEM_KK_HOST_BATCHES
+  void split_pairs(ExaDEMSphereLoopData<DeviceType> &data);
+  std::vector<int> segment_first, segment_atom;
+  std::vector<std::vector<ExaDEMDeferredShare>> deferred;
+  bool warned_unordered = false;
+#endif
 
  public:
   // Per-thread copies of the forces and torques (on the host, with several
