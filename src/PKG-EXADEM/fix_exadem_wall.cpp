@@ -18,6 +18,7 @@
 #include "error.h"
 #include "math_extra.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <cmath>
@@ -209,35 +210,27 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   const double *none = fresh;    // the history of a contact not kept (zeros)
   const double in_reach = ExaDEM::interaction_overlap(law);    // interacting beyond this overlap
 
-  // The atoms that may interact: in the group, with a contact kept, or with their
-  // bounding sphere within reach of a surface. Found by passes without branches
-  // (most atoms are away from the wall, which is not predictable): one over the
-  // atoms per surface, then one that lists them; the work is then done for those
-  // only.
+  // The atoms that may interact, listed as the pair styles' neighbors are: at
+  // each neighbor build (atoms are renumbered then, and move by less than half
+  // the skin from where they stood until the next), again when the wall has moved
+  // by half the skin since the listing, and at a run's setup. The margin, 1.5
+  // skins, covers an atom's motion since the listing (up to a skin when it came
+  // between builds) and the wall's.
   const int nlocal = atom->nlocal;
-  if ((int) near.size() < nlocal) near.resize(nlocal);
-  away.assign(nlocal, 1);
-  const double *bound = radius;
-  if (avec) {
-    bounds.resize(nlocal);
-    for (int i = 0; i < nlocal; i++) bounds[i] = polyhedron_bound(i);
-    bound = bounds.data();
-  }
-  const double *xflat = nlocal ? x[0] : nullptr;
-  unsigned char *far = away.data();
-  for (int s = 0; s < nsurf; s++)
-    for (int i = 0; i < nlocal; i++) {
-      const Vec3 xi = {xflat[3 * i], xflat[3 * i + 1], xflat[3 * i + 2]};
-      far[i] &= ExaDEM::surface_beyond(wall, xi, bound[i], s, in_reach);
-    }
-  int nnear = 0;
-  for (int i = 0; i < nlocal; i++) {
-    near[nnear] = i;
-    nnear += ((mask[i] & groupbit) != 0) & ((first_contact[i] >= 0) | !far[i]);
+  const Vec3 shift = surface_offset() - near_offset;
+  const double skin = neighbor->skin;
+  if (update->setupflag || neighbor->ncalls != near_build || nlocal != near_atoms ||
+      dot(shift, shift) > 0.25 * skin * skin) {
+    list_near_atoms(wall, in_reach, 1.5 * skin);
+    near_build = neighbor->ncalls;
+    near_atoms = nlocal;
+    near_offset = surface_offset();
   }
 
+  const int nnear = (int) near.size();
   for (int k = 0; k < nnear; k++) {
     const int i = near[k];
+    if (!(mask[i] & groupbit)) continue;    // (a dynamic group changes between builds)
     const int first = first_contact[i];
     if (!avec) {    // a sphere touches with its own ball
       const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
@@ -262,6 +255,35 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
           contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref);
       }
   }
+}
+
+// The atoms with a contact kept or with their bounding sphere, grown by margin,
+// within reach of a surface. Found by passes without branches (most atoms are
+// away from the wall, which is not predictable): one over the atoms per
+// surface, then one that lists them.
+template <class Surface>
+void FixExaDEMWall::list_near_atoms(const Surface &wall, double in_reach, double margin)
+{
+  const int nlocal = atom->nlocal;
+  near.resize(nlocal);
+  away.assign(nlocal, 1);
+  bounds.resize(nlocal);
+  for (int i = 0; i < nlocal; i++)
+    bounds[i] = (avec ? polyhedron_bound(i) : atom->radius[i]) + margin;
+  const double *xflat = nlocal ? atom->x[0] : nullptr;
+  const double *bound = bounds.data();
+  unsigned char *far = away.data();
+  for (int s = 0; s < nsurfaces(); s++)
+    for (int i = 0; i < nlocal; i++) {
+      const Vec3 xi = {xflat[3 * i], xflat[3 * i + 1], xflat[3 * i + 2]};
+      far[i] &= ExaDEM::surface_beyond(wall, xi, bound[i], s, in_reach);
+    }
+  int nnear = 0;
+  for (int i = 0; i < nlocal; i++) {
+    near[nnear] = i;
+    nnear += (first_contact[i] >= 0) | !far[i];
+  }
+  near.resize(nnear);
 }
 
 // Atom i's contact key (its ball at ball, surface key % nsurfaces()) in play: out

@@ -55,6 +55,9 @@ class FixExaDEMWall : public Fix {
   virtual int nsurfaces() const { return 1; }
   // Point the torque on the wall is taken about.
   virtual ExaDEM::Vec3 reference_point() const = 0;
+  // A point that moves with the wall (the near atoms are listed again when it has
+  // moved by half the neighbor skin).
+  virtual ExaDEM::Vec3 surface_offset() const { return {0.0, 0.0, 0.0}; }
   // A moving wall brings itself to timestep step (called before each evaluation,
   // which then asks the wall as it stands now and one step back).
   virtual void move_to(bigint) {}
@@ -64,6 +67,7 @@ class FixExaDEMWall : public Fix {
   virtual tagint atom_behind() const = 0;
   template <class Surface> void contact_loop(const Surface &wall, bool update_history);
   template <class Surface> tagint atom_behind(const Surface &wall) const;
+  template <class Surface> void list_near_atoms(const Surface &wall, double in_reach, double margin);
   template <class Surface>
   void contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
                   double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref);
@@ -100,9 +104,12 @@ class FixExaDEMWall : public Fix {
   int nfirst = 0;          // atoms first_contact holds
   ExaDEM::SlotPool pool;
   double fresh[ExaDEM::WALL_HISTORY_ROLLING] = {};    // a contact's history before it has a slot
-  std::vector<int> near;    // the atoms that may touch (contact_loop)
-  std::vector<unsigned char> away;    // (contact_loop) whether atom i is away from all surfaces
-  std::vector<double> bounds;         // (contact_loop, polyhedra) bounding radii
+  std::vector<int> near;    // the atoms that may touch (list_near_atoms)
+  std::vector<unsigned char> away;    // (list_near_atoms) whether atom i is away from all surfaces
+  std::vector<double> bounds;         // (list_near_atoms) bounding radii plus the margin
+  bigint near_build = -1;             // the neighbor build near was listed at,
+  int near_atoms = -1;                // the local atoms then,
+  ExaDEM::Vec3 near_offset;           // and where the wall stood
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   class FixExaDEMShapes *shapes;
 

@@ -32,6 +32,7 @@ class FixExaDEMWallPlane : public FixExaDEMWall {
   ExaDEM::PlaneSurface surface() const;
   ExaDEM::Vec3 reference_point() const override { return point; }
   void move_to(bigint) override;
+  ExaDEM::Vec3 surface_offset() const override { return point; }
   void evaluate_contacts(bool update_history) override { contact_loop(surface(), update_history); }
   tagint atom_behind() const override { return FixExaDEMWall::atom_behind(surface()); }
 

@@ -93,6 +93,21 @@ def test_moving_wall_hits_a_resting_sphere():
     assert abs(res["v"][2] - 1.7) < 0.01 * 1.7
 
 
+def test_wall_from_afar_meets_a_sphere_between_neighbor_builds():
+    """A plane starting 4 skins away moves onto a sphere at rest within one run: the
+    sphere never moves before, so no neighbor build comes; the wall lists the atoms
+    near it again as it moves, and the sphere rebounds at (1 + e) times its speed."""
+    e, kn, wall_v = 0.7, 1e5, 1.0
+    zeta = -math.log(e) / math.sqrt(math.pi**2 + math.log(e) ** 2)
+    tc = math.pi / (math.sqrt(kn / MASS) * math.sqrt(1 - zeta**2))
+    gap = 4 * 0.3    # (the skin of units lj)
+    lmp = sphere_on_wall(extra_wall=f"velocity 0 0 {wall_v}", z0=R + gap, dt=tc / 50,
+                         law=f"kn {kn} kt {kn * 2 / 7} mu 0.5 restitution {e}")
+    lmp.command(f"run {int((gap / wall_v + 3 * tc) / (tc / 50))}")
+    assert abs(lmp.numpy.extract_atom("v")[0][2] / ((1 + e) * wall_v) - 1) < 0.01
+    lmp.close()
+
+
 def test_oblique_impact_on_wall_sticks_below_psi_star():
     """Sphere on a wall: tangential effective mass (2/7) m, so with kt = (2/7) kn the
     contact point's slip reverses (no slip) while vt/vn <= mu kn/kt; above, it slides
