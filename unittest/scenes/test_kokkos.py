@@ -47,6 +47,17 @@ def test_kokkos_matches_plain(plain, tmp_path, threads, newton):
 
 
 @pytest.mark.parametrize("newton", ["off", "on"])
+def test_kokkos_two_threads_repeat_exactly(tmp_path, newton):
+    """On the host each thread writes the forces of its own atoms and the shares across
+    the threads' atom ranges are added after the loop in a fixed order: two runs on 2
+    threads give the same bits, whichever thread finishes first."""
+    script = trajectory_script("plain", newton)
+    first, _ = final_state(tmp_path / "a", script, extra=kokkos_args(2))
+    second, _ = final_state(tmp_path / "b", script, extra=kokkos_args(2))
+    assert max_diff(first, second) == 0.0
+
+
+@pytest.mark.parametrize("newton", ["off", "on"])
 def test_kokkos_two_ranks_match_plain(plain, tmp_path, newton):
     """Pairs across the ranks: with newton on their history reaches the ghost's owner by
     reverse communication at each rebuild."""
