@@ -459,44 +459,53 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
 
 #ifdef EXADEM_KK_HOST_BATCHES
 /* ----------------------------------------------------------------------
-   The host loop's segments: one per thread, of about equal numbers of pairs,
-   each the pairs of a range of atoms. Pairs are laid out in the list's order
-   of atoms i; when that order is not the atoms' own (not the case for
-   LAMMPS's Kokkos lists), atom ranges cannot be owned and one segment takes all.
+   The host loop's segments, one per thread, each the pairs of a range of atoms
+   i, made at each neighbor build. A pair in contact (its flag as the build left
+   it) weighs CONTACT_WEIGHT pairs only screened: the segments take about equal
+   weights (unweighted, a contact-dense part of the scene left one thread 25%
+   more work). Pairs are laid out in the list's order of atoms i; when that
+   order is not the atoms' own (LAMMPS's Kokkos lists keep it), atom ranges
+   cannot be owned and one segment takes all.
 ------------------------------------------------------------------------- */
 
 template <class DeviceType>
 void PairExaDEMSphereKokkos<DeviceType>::split_pairs(ExaDEMSphereLoopData<DeviceType> &data)
 {
-  const int inum = list->inum;
-  const auto &ilist = data.d_ilist;
-  const auto &offset = data.d_offset;
-  bool ordered = true;
-  for (int ii = 1; ii < inum && ordered; ii++) ordered = ilist(ii) > ilist(ii - 1);
-  if (!ordered && !warned_unordered) {
-    error->warning(FLERR, "{}: the neighbor list's atoms are not in order; the pairs run on one thread", label);
-    warned_unordered = true;
-  }
-  const int nsegments = ordered ? (int) typename DeviceType::execution_space().concurrency() : 1;
-  segment_first.assign(nsegments + 1, data.npairs);
-  segment_atom.assign(nsegments, 0);
-  segment_first[0] = 0;
-  int ii = 0;
-  for (int s = 1; s < nsegments; s++) {
-    // the first atom whose pairs start at or after this segment's share
-    const long target = (long) data.npairs * s / nsegments;
-    int lo = ii, hi = inum;
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (offset(ilist(mid)) < target) lo = mid + 1;
-      else hi = mid;
+  const int nthreads = (int) typename DeviceType::execution_space().concurrency();
+  if (neighbor->ncalls != split_build || (int) deferred.size() != nthreads) {
+    split_build = neighbor->ncalls;
+    if ((int) deferred.size() != nthreads) deferred.assign(nthreads, {});
+    constexpr long CONTACT_WEIGHT = 8;
+    const int inum = list->inum;
+    const auto &ilist = data.d_ilist;
+    const auto &numneigh = data.d_numneigh;
+    const auto &touch = data.d_touch;
+    bool ordered = true;
+    for (int ii = 1; ii < inum && ordered; ii++) ordered = ilist(ii) > ilist(ii - 1);
+    if (!ordered && !warned_unordered) {
+      error->warning(FLERR, "{}: the neighbor list's atoms are not in order; the pairs run on one thread", label);
+      warned_unordered = true;
     }
-    ii = lo;
-    segment_first[s] = ii < inum ? offset(ilist(ii)) : data.npairs;
-    segment_atom[s] = ii < inum ? ilist(ii) : atom->nlocal;
+    const int nsegments = ordered ? nthreads : 1;
+    long total = 0;
+    for (int p = 0; p < data.npairs; p++) total += 1 + CONTACT_WEIGHT * (touch(p) != 0);
+    segment_first.assign(nsegments + 1, data.npairs);
+    segment_atom.assign(nsegments, 0);
+    segment_first[0] = 0;
+    // each segment from the first atom whose pairs start at or beyond its share
+    long weight = 0;
+    int s = 1, p = 0;
+    for (int ii = 0; ii < inum && s < nsegments; ii++) {
+      while (s < nsegments && weight >= total * s / nsegments) {
+        segment_first[s] = p;
+        segment_atom[s++] = ilist(ii);
+      }
+      for (const int end = p + numneigh(ilist(ii)); p < end; p++)
+        weight += 1 + CONTACT_WEIGHT * (touch(p) != 0);
+    }
+    for (; s < nsegments; s++) segment_atom[s] = atom->nlocal;    // (empty ones at the end)
   }
-  if ((int) deferred.size() < nsegments) deferred.resize(nsegments);
-  data.nsegments = nsegments;
+  data.nsegments = (int) segment_atom.size();
   data.segment_first = segment_first.data();
   data.segment_atom = segment_atom.data();
   data.deferred = deferred.data();

@@ -107,6 +107,7 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   void split_pairs(ExaDEMSphereLoopData<DeviceType> &data);
   std::vector<int> segment_first, segment_atom;
   std::vector<std::vector<ExaDEMDeferredShare>> deferred;
+  bigint split_build = -1;    // the neighbor build the segments were made at
   bool warned_unordered = false;
 #endif
 
