@@ -425,7 +425,8 @@ void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceTyp
 {
   typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> Loop;
   // the per-thread copies, where there are some, from the last step's
-  // (compiled only for loops that use copies: a GPU build's use atomic adds)
+  // (compiled only for loops that use copies: a GPU build's device loop adds
+  // atomically, the host loop without a GPU backend owns atom ranges)
   if constexpr (std::is_same<typename Loop::ScatterForce, DuplicatedForce>::value) {
     if (kept_atoms != (int) data.f.extent(0)) {
       using namespace Kokkos::Experimental;

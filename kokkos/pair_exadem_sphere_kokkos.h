@@ -112,9 +112,10 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
 #endif
 
  public:
-  // Per-thread copies of the forces and torques (on the host, with several
-  // threads), kept from step to step: made anew at each step, as a scatter view
-  // is made, their pages were allocated and faulted in again every step.
+  // Per-thread copies of the forces and torques for the per-atom loop on the host
+  // (a GPU build's /kk/host on several threads; a build without a GPU backend owns
+  // atom ranges instead), kept from step to step: made anew at each step, as a
+  // scatter view is made, their pages were allocated and faulted in every step.
   typedef Kokkos::Experimental::ScatterView<F_FLOAT *[3], typename DAT::t_f_array::array_layout,
                                             typename KKDevice<DeviceType>::value,
                                             Kokkos::Experimental::ScatterSum,
