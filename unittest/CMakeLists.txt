@@ -18,3 +18,9 @@ add_executable(test_polyhedron_geometry test_polyhedron_geometry.cpp)
 target_include_directories(test_polyhedron_geometry PRIVATE ${EXADEM_PKG_DIR} ${CCD_INCLUDE_DIR})
 target_link_libraries(test_polyhedron_geometry PRIVATE lammps ${CCD_LIBRARY} GTest::gtest_main)
 add_test(NAME polyhedron_geometry COMMAND test_polyhedron_geometry WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# candidate feature pairs and their cache against the full feature test
+add_executable(test_feature_candidates test_feature_candidates.cpp)
+target_include_directories(test_feature_candidates PRIVATE ${EXADEM_PKG_DIR})
+target_link_libraries(test_feature_candidates PRIVATE lammps GTest::gtest_main)
+add_test(NAME feature_candidates COMMAND test_feature_candidates WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -2,9 +2,7 @@
 // GJK+EPA penetration of the rounded bodies, on thousands of random poses; swap
 // symmetry and rigid-motion invariance.
 
-#include "exadem_polyhedron_geometry.h"
-#include "exadem_shape.h"
-#include "exadem_shape_io.h"
+#include "test_bodies.h"
 
 #include <ccd/ccd.h>
 #include <gtest/gtest.h>
@@ -15,63 +13,9 @@
 #include <vector>
 
 using namespace ExaDEM;
+using namespace ExaDEM::test;
 
 namespace {
-
-struct Quat {
-  double w, x, y, z;
-};
-
-Vec3 rotate(const Quat &q, Vec3 v)
-{
-  const Vec3 u = {q.x, q.y, q.z};
-  const Vec3 t = 2.0 * cross(u, v);
-  return v + q.w * t + cross(u, t);
-}
-
-Quat random_quat(std::mt19937 &rng)
-{
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const double u1 = uni(rng), u2 = 2 * M_PI * uni(rng), u3 = 2 * M_PI * uni(rng);
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return {b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3)};
-}
-
-Quat multiply(const Quat &a, const Quat &b)
-{
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
-// A shape placed at x with orientation q: the space-frame arrays a BodyView needs.
-struct Placed {
-  const Shape *shape;
-  Vec3 x;
-  Quat q;
-  double radius;
-  std::vector<Vec3> vertex, normal;
-  double matrix[9];    // row-major: body frame to space
-  Placed(const Shape &s, Vec3 pos, Quat rot, double r_override = -1.0) :
-      shape(&s), x(pos), q(rot), radius(r_override >= 0 ? r_override : s.radius)
-  {
-    for (const Vec3 &v : s.vertices) vertex.push_back(pos + rotate(rot, v));
-    for (const Vec3 &n : s.face_normals) normal.push_back(rotate(rot, n));
-    const Vec3 cols[3] = {rotate(rot, {1, 0, 0}), rotate(rot, {0, 1, 0}), rotate(rot, {0, 0, 1})};
-    for (int c = 0; c < 3; c++) {
-      matrix[c] = cols[c].x;
-      matrix[3 + c] = cols[c].y;
-      matrix[6 + c] = cols[c].z;
-    }
-  }
-  BodyView view() const
-  {
-    const Shape &s = *shape;
-    return {vertex.data(), normal.data(), s.edge_inward.data(), matrix, s.edges.data(), s.edge_faces.data(),
-            s.face_offsets.empty() ? nullptr : s.face_offsets.data(), s.face_vertices.data(),
-            s.vertex_edge_offsets.data(), s.vertex_edges.data(), s.nvertices(), s.nedges(),
-            s.nfaces(), radius, x, s.bounding_radius - s.radius + radius};
-  }
-};
 
 // libccd support of a rounded body (core support plus the radius along dir)
 void support(const void *obj, const ccd_vec3_t *dir, ccd_vec3_t *out)
@@ -170,29 +114,6 @@ std::vector<Found> contacts_of(const Placed &i, const Placed &j)
     out.push_back({kind, c});
   });
   return out;
-}
-
-std::vector<Shape> test_shapes()
-{
-  std::vector<Shape> shapes;
-  Shape s;
-  for (const char *kind : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"}) {
-    regular_solid(kind, 1.0, 0.08, s);
-    finish_shape(s);
-    shapes.push_back(s);
-  }
-  s = box_shape(0.4, 0.9, 1.6, 0.05);
-  finish_shape(s);
-  shapes.push_back(s);
-  std::vector<Shape> file;
-  std::string err;
-  EXPECT_TRUE(read_shp("examples/shapes/mixed_shapes.shp", file, err)) << err;
-  for (int k : {0, 2, 3}) {
-    file[k].precomputed = false;
-    EXPECT_EQ(finish_shape(file[k]), "");
-    shapes.push_back(file[k]);
-  }
-  return shapes;
 }
 
 }    // namespace

@@ -36,9 +36,8 @@ namespace ExaDEM {
 struct BodyView {
   const Vec3 *vertex;          // nv
   const Vec3 *face_normal;     // nf
-  const Vec3 *edge_inward;     // 2 per edge: into each adjacent face, across the edge (0: none),
-                               // in the body frame (rarely needed: turned where used)
-  const double *rot;           // 9, row-major: body frame to space
+  const double *edge_inward_scale;    // 2 per edge: the inward vector of the edge into each
+                                      // adjacent face is this times face normal x edge (0: none)
   const int *edges;            // 2 per edge
   const int *edge_faces;       // 2 per edge: the faces beside it, -1 for none
   const int *face_offsets;     // nf + 1
@@ -94,15 +93,16 @@ EXADEM_INLINE bool in_vertex_cone(const BodyView &b, int v, Vec3 d, double tol)
 }
 
 // Direction d (perpendicular to edge e of body b, away from it) in the edge's
-// wedge: towards the inside of neither adjacent face.
+// wedge: towards the inside of neither adjacent face. (The inward vectors come
+// from the placed normals and vertices: no rotation is kept per body.)
 EXADEM_INLINE bool in_edge_wedge(const BodyView &b, int e, Vec3 d, double tol)
 {
   const double dl = length(d);
-  const double *r = b.rot;
+  const Vec3 u = b.vertex[b.edges[2 * e + 1]] - b.vertex[b.edges[2 * e]];
   for (int s = 0; s < 2; s++) {
-    const Vec3 m = b.edge_inward[2 * e + s];
-    const Vec3 w = {r[0] * m.x + r[1] * m.y + r[2] * m.z, r[3] * m.x + r[4] * m.y + r[5] * m.z,
-                    r[6] * m.x + r[7] * m.y + r[8] * m.z};
+    const int f = b.edge_faces[2 * e + s];
+    if (f < 0) continue;
+    const Vec3 w = b.edge_inward_scale[2 * e + s] * cross(b.face_normal[f], u);
     if (dot(d, w) > tol * dl) return false;
   }
   return true;

@@ -58,7 +58,8 @@ static inline int count_class(int kind)
 }
 
 PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
-    PairExaDEMSphere(lmp), max_contacts(16), shapes(nullptr), avec(nullptr), counted_step(-1),
+    PairExaDEMSphere(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), cache_build(-1),
+    shapes(nullptr), avec(nullptr), counted_step(-1),
     deep_contacts(0), deep_warned(false)
 {
   single_enable = 0;
@@ -73,9 +74,16 @@ void PairExaDEMPolyhedron::settings(int narg, char **arg)
     if (ExaDEM::parse_stability_keyword(lmp, "pair_style exadem/polyhedron", narg, arg, iarg,
                                         stability_warn))
       continue;
+    if (strcmp(arg[iarg], "feature_margin") == 0 && iarg + 1 < narg) {
+      feature_margin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(feature_margin >= 0.0))
+        error->all(FLERR, "pair_style exadem/polyhedron: feature_margin must be >= 0 (a distance; 0 "
+                   "tests every feature pair at every step), got {}", arg[iarg + 1]);
+      continue;
+    }
     if (strcmp(arg[iarg], "max_contacts") != 0 || iarg + 1 >= narg)
-      error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K"
-                 " or stability check|warn", arg[iarg]);
+      error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K,"
+                 " feature_margin D or stability check|warn", arg[iarg]);
     max_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     if (max_contacts < 1)
       error->all(FLERR, "pair_style exadem/polyhedron: max_contacts must be >= 1, got {}", arg[iarg + 1]);
@@ -108,6 +116,7 @@ void PairExaDEMPolyhedron::init_style()
   shapes = FixExaDEMShapes::of(lmp, true);
   int minimal = 0;
   core_inradius.assign(atom->ntypes + 1, 0.0);
+  core_reach.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(t);
     if (s && !(s->radius > 0.0)) minimal = t;
@@ -116,7 +125,10 @@ void PairExaDEMPolyhedron::init_style()
     for (int k = 0; s && k < s->nfaces(); k++)
       inner = MIN(inner, dot(s->vertices[s->face(k)[0]], s->face_normals[k]));
     core_inradius[t] = MAX(inner, 0.0);
+    if (s) core_reach[t] = s->bounding_radius - s->radius;
   }
+  margin = feature_margin >= 0.0 ? feature_margin : 0.1 * neighbor->skin;
+  cache_build = -1;
   if (minimal)
     error->all(FLERR, "pair exadem/polyhedron: the shape of type {} has Minkowski radius 0: the "
                "contact law needs rounded bodies (radius > 0)", minimal);
@@ -139,13 +151,11 @@ void PairExaDEMPolyhedron::place_bodies()
   }
   space_vertex.resize(vertex_at[nall]);
   space_normal.resize(normal_at[nall]);
-  space_rot.resize(9 * (size_t) nall);
   double **x = atom->x, **quat = avec->quat;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
     double rot[3][3];
     MathExtra::quat_to_mat(quat[i], rot);
-    for (int k = 0; k < 9; k++) space_rot[9 * (size_t) i + k] = rot[k / 3][k % 3];
     auto turn = [&](const Vec3 &b) {
       return Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
                   rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
@@ -162,8 +172,7 @@ ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
   const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
   return {space_vertex.data() + vertex_at[i],
           space_normal.data() + normal_at[i],
-          s.edge_inward.data(),
-          space_rot.data() + 9 * (size_t) i,
+          s.edge_inward_scale.data(),
           s.edges.data(),
           s.edge_faces.data(),
           s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
@@ -187,6 +196,19 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
   if (neighbor->ago == 0) check_deep_contacts();    // (collective: every rank builds together)
   if (list->inum == 0) return;
   place_bodies();
+  const bool keep = margin > 0.0;
+  if (keep) {
+    if (neighbor->ncalls != cache_build || update->setupflag ||
+        atom->nlocal + atom->nghost != cache.atoms()) {
+      // (a setup starts afresh: shapes and coefficients may have changed)
+      const bool carry = !update->setupflag && cache_build >= 0 && atom->tag_enable;
+      cache.open(margin, carry, atom->nlocal + atom->nghost,
+                 atom->tag, avec->quat, list->inum, list->ilist, list->numneigh, list->firstneigh,
+                 NEIGHMASK);
+      cache_build = neighbor->ncalls;
+    }
+    cache.account(atom->nlocal + atom->nghost, avec->quat, atom->type, core_reach.data());
+  }
 
   const bool update_history = !update->setupflag;
   double **x = atom->x, **v = atom->v, **omega = atom->omega, **f = atom->f, **torque = atom->torque;
@@ -246,10 +268,19 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
       vj_grown.radius += grow;
       vj_grown.bound += grow;
       found.clear();
-      ExaDEM::feature_contacts(vi_grown, vj_grown, [&](int kind, int fi, int fj, FeatureContact c) {
+      const auto add = [&](int kind, int fi, int fj, FeatureContact c) {
         c.dn -= 2.0 * grow;
         found.push_back({kind, fi, fj, c});
-      });
+      };
+      int ncand = -1;
+      const ExaDEM::FeatureCandidate *cand = keep ?
+          cache.of_pair(cache.first_pair(ii) + jj, i, j, del, [&](auto out) {
+            return ExaDEM::feature_candidates(vi_grown, vj_grown, margin, out);
+          }, ncand) : nullptr;
+      if (ncand >= 0)
+        ExaDEM::candidate_contacts(vi_grown, vj_grown, cand, ncand, add);
+      else
+        ExaDEM::feature_contacts(vi_grown, vj_grown, add);
       if (found.empty()) {
         forget();
         continue;
@@ -385,7 +416,8 @@ void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
   target[5] = source[5];
 }
 
-// restart: the settings, then the coefficients
+// restart: max_contacts, then the coefficients (feature_margin, which changes no
+// result, is not kept)
 void PairExaDEMPolyhedron::write_restart(FILE *fp)
 {
   fwrite(&max_contacts, sizeof(int), 1, fp);
@@ -403,5 +435,5 @@ double PairExaDEMPolyhedron::memory_usage()
 {
   return PairExaDEMSphere::memory_usage() +
       (double) (space_vertex.capacity() + space_normal.capacity()) * sizeof(Vec3) +
-      (double) space_rot.capacity() * sizeof(double);
+      cache.memory_usage();
 }

@@ -19,6 +19,7 @@ PairStyle(exadem/polyhedron,PairExaDEMPolyhedron);
 #ifndef LMP_PAIR_EXADEM_POLYHEDRON_H
 #define LMP_PAIR_EXADEM_POLYHEDRON_H
 
+#include "exadem_candidate_cache.h"
 #include "exadem_polyhedron_geometry.h"
 #include "pair_exadem_sphere.h"
 
@@ -49,12 +50,17 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
 
  private:
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)
+  // candidate feature pairs kept between steps within this margin of motion
+  // (exadem_candidate_cache.h): as given (< 0: a tenth of the neighbor skin), in use
+  double feature_margin, margin;
+  ExaDEM::CandidateCache cache;
+  bigint cache_build;             // the neighbor list build the cache was opened at
+  std::vector<double> core_reach;    // per type: the distance of the farthest vertex
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
-  // per atom (local and ghost): its vertices and face normals in space, and its
-  // rotation (9 values: the edges' inward vectors are turned where a test needs one)
+  // per atom (local and ghost): its vertices and face normals in space (the edges'
+  // inward vectors are made from them where a test needs one)
   std::vector<ExaDEM::Vec3> space_vertex, space_normal;
-  std::vector<double> space_rot;
   std::vector<int> vertex_at, normal_at;
   bigint counted_step;
   double local_counts[4];

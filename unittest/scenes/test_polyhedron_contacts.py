@@ -167,7 +167,7 @@ group           floor type 3
 group           grains subtract all floor
 exadem/orient   grains random 991
 velocity        grains create 1.0 4112 loop geom
-pair_style      exadem/polyhedron max_contacts 12
+pair_style      exadem/polyhedron max_contacts 12 {margin}
 pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5
 pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3
 neighbor        0.2 bin
@@ -184,11 +184,11 @@ DUMP = ("dump d all custom {n} final.dump id xu yu zu vx vy vz c_q[1] c_q[2] c_q
 KEYS = ("xu", "yu", "zu", "vx", "vz", "c_q[1]", "c_q[2]", "c_q[4]", "omegax", "omegaz")
 
 
-def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False):
+def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False, margin=""):
     work = tmp_path / name
     work.mkdir()
     scene = SCENE.format(newton=newton, comm_style="tiled" if tiled else "brick",
-                         balance="fix lb all balance 100 1.0 rcb" if tiled else "")
+                         balance="fix lb all balance 100 1.0 rcb" if tiled else "", margin=margin)
     if not split:
         run_lmp(scene + DUMP.format(n=900) + "run 900\n", work, nprocs)
     else:
@@ -215,6 +215,18 @@ def test_bed_ranks_newton_and_restart(tmp_path):
     assert max_diff(one, bed(tmp_path, "split", 2, split=True), KEYS) < 1e-8
 
 
+def test_bed_with_candidates_kept_or_not(tmp_path):
+    """Feature pairs kept between steps within a margin of motion (the default: a tenth
+    of the skin, 0.02 here) find the contacts that testing every feature pair at every
+    step finds: the same trajectories to round-off, on 1 and 2 ranks (ghost images
+    across the periodic sides), with a margin of 0.1 (half the skin) too."""
+    full = bed(tmp_path, "full", 1, margin="feature_margin 0")
+    assert full["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(full, bed(tmp_path, "kept", 1), KEYS) < 1e-8
+    assert max_diff(full, bed(tmp_path, "kept2", 2, newton="on"), KEYS) < 1e-8
+    assert max_diff(full, bed(tmp_path, "wide", 2, margin="feature_margin 0.1"), KEYS) < 1e-8
+
+
 BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
 
 
@@ -225,6 +237,7 @@ BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_
      "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1 rolling 1 0.1\ncomm_modify vel yes\nrun 0",
      "rolling resistance (types 1 1) is for spheres"),
     ("pair_style exadem/polyhedron max_contacts 0", "max_contacts must be >= 1, got 0"),
+    ("pair_style exadem/polyhedron feature_margin -0.1", "feature_margin must be >= 0"),
     ("pair_style exadem/polyhedron 3", "unknown argument '3'"),
 ])
 def test_bad_polyhedron_input_is_named(text, expected):

@@ -1,0 +1,322 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: candidate feature pairs kept from step to step, with the motion
+   account that says when a pair's list no longer holds.
+
+   Each atom (local or ghost) has an orientation q0 it is counted from: the
+   points of its core have turned by at most turned = 2 r |q - q0| since (r its
+   farthest vertex: a rotation by an angle a moves a point at r by
+   2 r sin(a/2) <= 2 r |q - q0|, taking the sign of q0 nearer q; q0 is kept
+   in floats: any fixed q0 bounds the turn between two poses by the triangle
+   inequality, be it a pose's orientation or not). A pair's list
+   keeps the pair's separation x_i - x_j and turned_i + turned_j when it was
+   made; it holds while the separation has changed by less than the margin less
+   both turns (then and now), and neither atom's q0 was renewed since: the
+   candidates' distances have then changed by less than the margin. An atom
+   whose turn passes a quarter of the margin is counted from its orientation
+   again and its pairs are listed again that step (so a list starts with both
+   turns at half the margin at most, and lasts for the other half at least:
+   renewing at half the margin relisted pairs whose two turns had used it all at
+   every step, 7 times as many lists in the octahedra drum).
+
+   At each neighbor list build the atoms' and pairs' indices change: the
+   orientations and the lists of pairs that are still listed the same way round
+   (the same atoms i and j) are carried over to their new indices by atom ID, the
+   rest is listed afresh. Each run's setup starts with nothing.
+
+   Layout: per pair of the neighbor list an int, the place of its list among
+   16-bit words (-1: none yet); there a header (the separation and the turns
+   when listed, j's index, the count of candidates and the room for them, the
+   tick it was listed at) and the candidates. The words lie in blocks of 64k
+   that are never given back nor moved (one growing array, reallocated, held
+   twice the memory in freed copies); a list lies in one block. A list made again
+   takes its old place when the room suffices; places no list uses are squeezed
+   out at a neighbor list build when they pass an eighth of those in use.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_CANDIDATE_CACHE_H
+#define LMP_EXADEM_CANDIDATE_CACHE_H
+
+#include "exadem_feature_candidates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace ExaDEM {
+
+class CandidateCache {
+ public:
+  // At a neighbor list build (carry) or a run's setup (!carry): the atoms' orientations
+  // and the pairs' lists carried over by atom ID from the last list (all fresh without
+  // carry). The pairs: those of the neighbor list (inum, ilist, numneigh, firstneigh,
+  // the neighbor indices masked by mask), index first_pair(ii) + jj from now on.
+  template <class Tag>
+  void open(double margin_in, bool carry, int nall, const Tag *tag, double **quat, int inum,
+            const int *ilist, const int *numneigh, int *const *firstneigh, int mask)
+  {
+    margin = margin_in;
+    tick++;    // (an atom new here is counted from this tick: no list carried to it holds)
+    index_by_tag(carry);
+    // (the buffers of the last build and this one trade places: no allocation once grown)
+    tags_last.swap(tags);
+    q0_last.swap(q0);
+    renewed_last.swap(renewed);
+    pairs_last.swap(pairs_of);
+    npairs_last.swap(npairs_of);
+    place_last.swap(place);
+
+    tags.resize(nall);
+    q0.resize(4 * (size_t) nall);
+    turned.assign(nall, 0.0);
+    renewed.resize(nall);
+    pairs_of.assign(nall, -1);
+    npairs_of.assign(nall, 0);
+    for (int i = 0; i < nall; i++) {
+      tags[i] = (long long) tag[i];
+      const int o = last_index(tags[i]);
+      for (int k = 0; k < 4; k++) q0[4 * (size_t) i + k] = o >= 0 ? q0_last[4 * (size_t) o + k] : (float) quat[i][k];
+      renewed[i] = o >= 0 ? renewed_last[o] : tick;
+    }
+    first.resize(inum + 1);
+    first[0] = 0;
+    for (int ii = 0; ii < inum; ii++) {
+      first[ii + 1] = first[ii] + numneigh[ilist[ii]];
+      pairs_of[ilist[ii]] = first[ii];
+      npairs_of[ilist[ii]] = numneigh[ilist[ii]];
+    }
+    place.assign(first[inum], -1);
+    if (!carry) used = 0;
+    // a list carried stays where it is; its header takes the new index of j
+    size_t live = 0;
+    for (int ii = 0; carry && ii < inum; ii++) {
+      const int i = ilist[ii];
+      const int o = last_index(tags[i]);
+      if (o < 0 || pairs_last[o] < 0) continue;
+      const int from = pairs_last[o], to = from + npairs_last[o];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = firstneigh[i][jj] & mask;
+        for (int q = from; q < to; q++) {
+          if (place_last[q] < 0) continue;
+          Head h = head_at(place_last[q]);
+          if (tags_last[h.j] != tags[j]) continue;
+          place[first[ii] + jj] = place_last[q];
+          h.j = j;
+          set_head(place_last[q], h);
+          live += HEADER + h.room;
+          carried++;
+          place_last[q] = -1;    // (taken: two images of j next to i share no list)
+          break;
+        }
+      }
+    }
+    if (used > live + live / 8 + squeeze_slack) compact();
+  }
+
+  int first_pair(int ii) const { return first[ii]; }
+  int atoms() const { return (int) tags.size(); }
+
+  // once per step before the pairs: each atom's turn; one beyond a quarter of the
+  // margin is counted afresh. core_radius: per atom type.
+  void account(int nall, double **quat, const int *type, const double *core_radius)
+  {
+    tick++;
+    for (int i = 0; i < nall; i++) {
+      const double *q = quat[i];
+      float *q0i = &q0[4 * (size_t) i];
+      double minus = 0.0, plus = 0.0;
+      for (int k = 0; k < 4; k++) {
+        minus += (q[k] - q0i[k]) * (q[k] - q0i[k]);
+        plus += (q[k] + q0i[k]) * (q[k] + q0i[k]);
+      }
+      turned[i] = 2.0 * core_radius[type[i]] * std::sqrt(minus < plus ? minus : plus);
+      if (turned[i] > 0.25 * margin) {
+        for (int k = 0; k < 4; k++) q0i[k] = (float) q[k];
+        renewed[i] = tick;
+        turned[i] = 2.0 * core_radius[type[i]] * distance_to(q, q0i);    // (the floats' rounding)
+      }
+    }
+  }
+
+  // pair p's candidates (count of them; -1: the pair is to be tested in full), listed
+  // again by list_pair(out) when they no longer hold. sep: x_i - x_j.
+  template <class List>
+  const FeatureCandidate *of_pair(int p, int i, int j, Vec3 sep, List &&list_pair, int &count)
+  {
+    const double turn = turned[i] + turned[j];
+    int at = place[p];
+    Head h;
+    bool holds = at >= 0;
+    if (holds) {
+      h = head_at(at);
+      const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
+      holds = h.listed >= renewed[i] && h.listed >= renewed[j] &&
+          std::sqrt(dot(d, d)) + turn + h.moved <= margin;
+    }
+    if (!holds) {
+      scratch.clear();
+      const int n = list_pair([&](FeatureCandidate c) { scratch.push_back(c); });
+      // in the list's old place if it has room, else at the end (the old place is
+      // left to the next squeeze)
+      if (at < 0 || (int) scratch.size() > h.room) {
+        at = place[p] = take(HEADER + (int) scratch.size());
+        h.room = (unsigned short) scratch.size();
+      }
+      // the separation as floats, their rounding counted in
+      for (int k = 0; k < 3; k++) h.sep[k] = (float) (k == 0 ? sep.x : k == 1 ? sep.y : sep.z);
+      const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
+      h.moved = rounded_up(turn + std::sqrt(dot(d, d)));
+      h.j = j;
+      h.count = n < 0 ? FULL : (unsigned short) n;
+      h.listed = tick;
+      set_head(at, h);
+      std::copy(scratch.begin(), scratch.end(), word(at) + HEADER);
+      listed++;
+    }
+    count = h.count == FULL ? -1 : h.count;
+    return word(at) + HEADER;
+  }
+
+  double memory_usage() const
+  {
+    return (double) (q0.capacity() + q0_last.capacity()) * sizeof(float) +
+        (double) turned.capacity() * sizeof(double) +
+        (double) (tags.capacity() + tags_last.capacity()) * sizeof(long long) +
+        (double) (renewed.capacity() + pairs_of.capacity() + npairs_of.capacity() + first.capacity() +
+                  renewed_last.capacity() + pairs_last.capacity() + npairs_last.capacity() +
+                  place.capacity() + place_last.capacity() + order.capacity()) * sizeof(int) +
+        (double) by_tag.capacity() * sizeof(TagAt) +
+        (double) (blocks.size() * (size_t) BLOCK + scratch.capacity()) * sizeof(FeatureCandidate);
+  }
+
+  long long listed = 0, carried = 0;    // pair lists made, carried over a neighbor list build
+  long long squeezed = 0;               // compactions
+  size_t squeeze_slack = 1 << 16;       // words beyond an eighth unused before one (a block)
+
+ private:
+  struct Head {
+    float sep[3];            // x_i - x_j when listed
+    float moved;             // both turns and the separation's rounding then
+    int j;                   // j's index
+    int listed;              // the tick it was listed at
+    unsigned short count;    // candidates (FULL: the pair is tested in full)
+    unsigned short room;     // candidates its place holds
+  };
+  static constexpr int HEADER = sizeof(Head) / sizeof(FeatureCandidate);
+  static constexpr int BLOCK_BITS = 16, BLOCK = 1 << BLOCK_BITS;
+  static constexpr unsigned short FULL = 0xFFFF;
+  struct TagAt {
+    long long tag;
+    int at;    // the atom's index in the last build (-1: none to carry from)
+  };
+
+  double margin = 0.0;
+  int tick = 0;
+  // per atom: ID, q0 (4), turn, the tick q0 was last renewed at, first pair and count
+  // of pairs (as atom i; -1 and 0: none)
+  std::vector<long long> tags;
+  std::vector<float> q0;
+  std::vector<double> turned;
+  std::vector<int> renewed, pairs_of, npairs_of;
+  std::vector<int> first;    // per listed atom ii: its first pair
+  std::vector<int> place;    // per pair: its list (block << BLOCK_BITS | offset; -1: none)
+  std::vector<std::vector<FeatureCandidate>> blocks;
+  size_t used = 0;           // words taken: blocks before the last one whole, and its start
+  std::vector<FeatureCandidate> scratch;
+  // the last build's arrays, while the new ones are made
+  std::vector<long long> tags_last;
+  std::vector<float> q0_last;
+  std::vector<int> renewed_last, pairs_last, npairs_last, place_last;
+  std::vector<TagAt> by_tag;    // the last build's atoms by ID
+  std::vector<int> order;       // (compact())
+
+  Head head_at(int at) const
+  {
+    Head h;
+    std::memcpy(&h, word(at), sizeof h);
+    return h;
+  }
+  void set_head(int at, const Head &h) { std::memcpy(word(at), &h, sizeof h); }
+
+  FeatureCandidate *word(int at) { return blocks[at >> BLOCK_BITS].data() + (at & (BLOCK - 1)); }
+  const FeatureCandidate *word(int at) const
+  {
+    return blocks[at >> BLOCK_BITS].data() + (at & (BLOCK - 1));
+  }
+  // n words after those taken, in the next block when the last has no room for them
+  int take(int n)
+  {
+    size_t at = used;
+    if ((at & (BLOCK - 1)) + n > BLOCK) at = (at | (BLOCK - 1)) + 1;
+    used = at + n;
+    while (blocks.size() <= (used - 1) >> BLOCK_BITS) blocks.emplace_back(BLOCK);
+    return (int) at;
+  }
+
+  static double distance_to(const double *q, const float *q0)
+  {
+    double minus = 0.0, plus = 0.0;
+    for (int k = 0; k < 4; k++) {
+      minus += (q[k] - q0[k]) * (q[k] - q0[k]);
+      plus += (q[k] + q0[k]) * (q[k] + q0[k]);
+    }
+    return std::sqrt(minus < plus ? minus : plus);
+  }
+
+  // The last build's atoms by ID, those with pairs (the atoms i) ahead of their images.
+  // Images counted from different orientations (one came later) carry nothing (-1):
+  // a list holds only against the q0 it was made with (the same tick: the same q0).
+  void index_by_tag(bool carry)
+  {
+    by_tag.clear();
+    for (size_t o = 0; carry && o < tags.size(); o++) by_tag.push_back({tags[o], (int) o});
+    std::sort(by_tag.begin(), by_tag.end(), [&](const TagAt &a, const TagAt &b) {
+      return a.tag != b.tag ? a.tag < b.tag : (pairs_of[a.at] >= 0) > (pairs_of[b.at] >= 0);
+    });
+    size_t kept = 0;
+    for (size_t k = 0; k < by_tag.size(); k++) {
+      if (kept > 0 && by_tag[kept - 1].tag == by_tag[k].tag) {
+        int &o = by_tag[kept - 1].at;
+        if (o >= 0 && renewed[o] != renewed[by_tag[k].at]) o = -1;
+      } else {
+        by_tag[kept++] = by_tag[k];
+      }
+    }
+    by_tag.resize(kept);
+  }
+  int last_index(long long tag) const
+  {
+    const auto k = std::lower_bound(by_tag.begin(), by_tag.end(), tag,
+                                    [](const TagAt &a, long long t) { return a.tag < t; });
+    return k != by_tag.end() && k->tag == tag ? k->at : -1;
+  }
+
+  // the lists moved down over the places no list uses, in their order (a list lands
+  // no later than it was: the places are filled by the same rule, over fewer lists)
+  void compact()
+  {
+    squeezed++;
+    order.clear();
+    for (size_t p = 0; p < place.size(); p++)
+      if (place[p] >= 0) order.push_back((int) p);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return place[a] < place[b]; });
+    used = 0;
+    for (int p : order) {
+      const int n = HEADER + head_at(place[p]).room;
+      const int to = take(n);
+      const FeatureCandidate *from = word(place[p]);
+      std::copy(from, from + n, word(to));    // (to <= from: forward copy)
+      place[p] = to;
+    }
+  }
+
+  static float rounded_up(double m)
+  {
+    const float f = (float) m;
+    return (double) f >= m ? f : std::nextafter(f, INFINITY);
+  }
+};
+
+}    // namespace ExaDEM
+
+#endif

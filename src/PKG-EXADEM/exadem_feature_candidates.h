@@ -1,0 +1,303 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: the feature pairs of two sphero-polyhedra that can touch within
+   a margin of motion, and the contacts found among them alone.
+
+   feature_candidates() lists every feature pair that feature_contacts() could
+   find in contact whose cores are closer than the reach r_i + r_j plus a
+   margin. A rigid motion moves the distance between two core features by no
+   more than it moves their points, so until the points of the two cores have
+   moved by the margin in all (one center against the other, plus each body's
+   turn; the caller keeps that account) no other feature pair comes within
+   reach. candidate_contacts() then finds the contacts feature_contacts() finds,
+   in the same order and with the same values, testing only the listed pairs
+   with the same feature functions (in the turning octahedra drum, 7 candidates
+   per pair of overlapping bounding spheres, of the 420 feature pairs of two
+   octahedra).
+
+   A candidate is one 16-bit word: kind (a FeaturePair, 5 and 6 for a vertex of
+   j against an edge or a face of i), i's feature, j's feature (6 bits each).
+   The list holds, in order: for each vertex of i in turn its candidate faces,
+   edges and vertices of j; for each vertex of j its faces and edges of i; the
+   edge pairs, by i's edge then j's.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_FEATURE_CANDIDATES_H
+#define LMP_EXADEM_FEATURE_CANDIDATES_H
+
+#include "exadem_polyhedron_geometry.h"
+
+#include <cstdint>
+
+namespace ExaDEM {
+
+using FeatureCandidate = std::uint16_t;
+
+// shapes with more vertices, edges or faces than this are tested in full each step
+constexpr int MAX_CANDIDATE_FEATURES = 64;
+
+EXADEM_INLINE FeatureCandidate candidate(int kind, int fi, int fj)
+{
+  return (FeatureCandidate) (kind << 12 | fi << 6 | fj);
+}
+EXADEM_INLINE int candidate_kind(FeatureCandidate c) { return c >> 12; }
+EXADEM_INLINE int candidate_i(FeatureCandidate c) { return (c >> 6) & 63; }
+EXADEM_INLINE int candidate_j(FeatureCandidate c) { return c & 63; }
+
+EXADEM_INLINE double point_segment_distance_sq(Vec3 p, Vec3 a, Vec3 b)
+{
+  const Vec3 ab = b - a;
+  const double nt = dot(p - a, ab), abab = dot(ab, ab);
+  const double t = nt <= 0.0 ? 0.0 : (nt >= abab ? 1.0 : nt / abab);
+  const Vec3 d = p - (a + t * ab);
+  return dot(d, d);
+}
+
+// The closest points of two segments are an end of one and its closest point on
+// the other, or the lines' closest points when both lie inside the segments.
+EXADEM_INLINE double segment_distance_sq(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
+{
+  const auto lower = [](double p, double q) { return q < p ? q : p; };
+  double best = point_segment_distance_sq(a, c, d);
+  best = lower(best, point_segment_distance_sq(b, c, d));
+  best = lower(best, point_segment_distance_sq(c, a, b));
+  best = lower(best, point_segment_distance_sq(d, a, b));
+  const Vec3 u = b - a, v = d - c, w = a - c;
+  const double uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), uw = dot(u, w), vw = dot(v, w);
+  const double det = uu * vv - uv * uv;
+  if (det > 1e-12 * uu * vv) {
+    const double ns = uv * vw - vv * uw, nt = uu * vw - uv * uw;
+    if (ns > 0.0 && ns < det && nt > 0.0 && nt < det) {
+      const Vec3 e = (a + (ns / det) * u) - (c + (nt / det) * v);
+      best = lower(best, dot(e, e));
+    }
+  }
+  return best;
+}
+
+// The candidate feature pairs of bodies i and j within the margin, through out(c)
+// in the order above. Returns their count, or -1 for a body with more than
+// MAX_CANDIDATE_FEATURES vertices, edges or faces (feature_contacts() then).
+template <class Out>
+int feature_candidates(const BodyView &i, const BodyView &j, double margin, Out &&out)
+{
+  constexpr int M = MAX_CANDIDATE_FEATURES;
+  if (i.nv > M || i.ne > M || i.nf > M || j.nv > M || j.ne > M || j.nf > M) return -1;
+  // the bodies grown by half the margin each: what touches them now is a candidate
+  BodyView ig = i, jg = j;
+  ig.radius += 0.5 * margin;
+  ig.bound += 0.5 * margin;
+  jg.radius += 0.5 * margin;
+  jg.bound += 0.5 * margin;
+  if (separated_along_centers(ig, jg)) return 0;
+  const double reach = (ig.radius + jg.radius) * (1.0 + 1e-12);    // (round-off on the safe side)
+  double planes_i[MAX_PLANES], planes_j[MAX_PLANES];
+  const double *plane_i = face_planes(i, planes_i), *plane_j = face_planes(j, planes_j);
+  OverFaces over_j[M], over_i[M];    // i's vertices over j's faces, j's over i's
+  unsigned long long all_far = ~0ull;
+  for (int v = 0; v < i.nv; v++) {
+    over_j[v] = over_faces(j, plane_j, i.vertex[v], reach);
+    all_far &= over_j[v].far;
+  }
+  if (all_far && j.nf > 0) return 0;
+  all_far = ~0ull;
+  for (int v = 0; v < j.nv; v++) {
+    over_i[v] = over_faces(i, plane_i, j.vertex[v], reach);
+    all_far &= over_i[v].far;
+  }
+  if (all_far && i.nf > 0) return 0;
+
+  // The wedge of an edge, where a vertex-edge or edge-edge contact lies, is above one of
+  // the edge's two face planes. While the points move by the margin in all, a point's
+  // height over a plane of body b changes by the margin plus the turn of the plane's
+  // normal times the distance (< reach): by a turn a, at most reach a <= 1.6 reach
+  // margin / r_b for b's farthest vertex at r_b. So what is below both planes by more
+  // than that cannot reach the wedge (and below a face's plane by the margin, the face).
+  auto below = [&](const BodyView &b) {
+    const double r = b.bound - b.radius;
+    return r > 0.0 ? margin * (1.0 + 1.6 * reach / r) : 1e300;
+  };
+  const double below_i = below(i), below_j = below(j);
+  unsigned long long up_j[M], up_i[M];    // i's vertices that high over j's face planes, j's
+  for (int v = 0; v < i.nv; v++) {
+    up_j[v] = 0;
+    for (int f = 0; f < j.nf; f++)
+      up_j[v] |= (unsigned long long) (height_over_face(j, plane_j, f, i.vertex[v]) > -below_j) << f;
+  }
+  for (int v = 0; v < j.nv; v++) {
+    up_i[v] = 0;
+    for (int f = 0; f < i.nf; f++)
+      up_i[v] |= (unsigned long long) (height_over_face(i, plane_i, f, j.vertex[v]) > -below_i) << f;
+  }
+  // whether a point that high over b's face planes (up) may reach the wedge of b's edge
+  // e (an edge without two faces: always)
+  auto beside = [](unsigned long long up, const BodyView &b, int e) {
+    const int f1 = b.edge_faces[2 * e], f2 = b.edge_faces[2 * e + 1];
+    return f1 < 0 || f2 < 0 || (up & ((1ull << f1) | (1ull << f2))) != 0;
+  };
+
+  int count = 0;
+  // vertex va of body a against the faces, edges (and vertices) of body b
+  auto vertex_candidates = [&](const BodyView &a, int va, const BodyView &b, const double *plane_b,
+                               const OverFaces &o, unsigned long long up, bool of_i) {
+    const Vec3 p = a.vertex[va];
+    if (o.hmax >= reach) return;
+    const Vec3 dc = p - b.center;
+    const double lim = b.bound + a.radius + margin;
+    if (dot(dc, dc) > lim * lim) return;
+    auto emit = [&](int kind, int feature) {
+      out(of_i ? candidate(kind, va, feature) : candidate(kind + 4, feature, va));
+      count++;
+    };
+    for (int f = 0; f < b.nf; f++) {
+      // within reach of the face: of its plane, and of the ball about its vertices
+      const double h = height_over_face(b, plane_b, f, p);
+      if (!(h > -margin && h < reach)) continue;
+      const int *fv = b.face_vertices + b.face_offsets[f];
+      const int m = b.face_offsets[f + 1] - b.face_offsets[f];
+      Vec3 mid = {0.0, 0.0, 0.0};
+      for (int k = 0; k < m; k++) mid = mid + b.vertex[fv[k]];
+      mid = (1.0 / m) * mid;
+      double rsq = 0.0;
+      for (int k = 0; k < m; k++) {
+        const Vec3 d = b.vertex[fv[k]] - mid;
+        rsq = dot(d, d) > rsq ? dot(d, d) : rsq;
+      }
+      const double r = std::sqrt(rsq) + reach;
+      if (dot(p - mid, p - mid) < r * r) emit(VERTEX_FACE, f);
+    }
+    for (int e = 0; e < b.ne; e++)
+      if (beside(up, b, e) &&
+          point_segment_distance_sq(p, b.vertex[b.edges[2 * e]], b.vertex[b.edges[2 * e + 1]]) <
+              reach * reach)
+        emit(VERTEX_EDGE, e);
+    if (of_i)
+      for (int v = 0; v < b.nv; v++)
+        if (dot(p - b.vertex[v], p - b.vertex[v]) < reach * reach) emit(VERTEX_VERTEX, v);
+  };
+  for (int v = 0; v < i.nv; v++) vertex_candidates(i, v, j, plane_j, over_j[v], up_j[v], true);
+  for (int v = 0; v < j.nv; v++) vertex_candidates(j, v, i, plane_i, over_i[v], up_i[v], false);
+
+  int near_i[M], near_j[M];
+  const int ni = near_edges(ig, jg, over_j, near_i, M);
+  const int nj = near_edges(jg, ig, over_i, near_j, M);
+  for (int a = 0; a < ni; a++) {
+    const int ei = near_i[a];
+    const Vec3 p = i.vertex[i.edges[2 * ei]], q = i.vertex[i.edges[2 * ei + 1]];
+    const unsigned long long up_ei = up_j[i.edges[2 * ei]] | up_j[i.edges[2 * ei + 1]];
+    for (int b = 0; b < nj; b++) {
+      const int ej = near_j[b];
+      // (the closest point of each edge in the other's wedge: an end of it that high)
+      if (!beside(up_ei, j, ej) || !beside(up_i[j.edges[2 * ej]] | up_i[j.edges[2 * ej + 1]], i, ei))
+        continue;
+      if (segment_distance_sq(p, q, j.vertex[j.edges[2 * ej]], j.vertex[j.edges[2 * ej + 1]]) <
+          reach * reach) {
+        out(candidate(EDGE_EDGE, ei, ej));
+        count++;
+      }
+    }
+  }
+  return count;
+}
+
+// The contacts among the candidates cand[0..n) of feature_candidates(), as
+// feature_contacts() gives them: per vertex the one closest feature (the face it
+// is farthest beyond, if it lies over it, else the first edge, then vertex, in
+// reach), then the edge pairs. Returns the count.
+template <class Emit>
+#if defined(__CUDACC__)
+EXADEM_INLINE
+#else
+EXADEM_VECTOR_CLONES
+#endif
+int candidate_contacts(const BodyView &i, const BodyView &j, const FeatureCandidate *cand, int n,
+                       Emit &&emit, double tol = 1e-9)
+{
+  const double reach = i.radius + j.radius;
+  int count = 0, k = 0;
+  while (k < n && candidate_kind(cand[k]) != EDGE_EDGE) {
+    const bool of_i = candidate_kind(cand[k]) <= VERTEX_FACE;
+    const int v = of_i ? candidate_i(cand[k]) : candidate_j(cand[k]);
+    const BodyView &a = of_i ? i : j, &b = of_i ? j : i;
+    // this vertex's candidates: kinds face, edge, vertex (of b) in turn
+    int end = k + 1;
+    while (end < n && candidate_kind(cand[end]) != EDGE_EDGE &&
+           (candidate_kind(cand[end]) <= VERTEX_FACE) == of_i &&
+           (of_i ? candidate_i(cand[end]) : candidate_j(cand[end])) == v)
+      end++;
+    const int face_kind = of_i ? VERTEX_FACE : VERTEX_FACE + 4;
+    const int edge_kind = of_i ? VERTEX_EDGE : VERTEX_EDGE + 4;
+    auto feature_of_b = [&](FeatureCandidate c) { return of_i ? candidate_j(c) : candidate_i(c); };
+    const Vec3 p = a.vertex[v], dc = p - b.center;
+    int kind = -1, feature = 0;
+    FeatureContact c;
+    if (dot(dc, dc) <= (b.bound + a.radius) * (b.bound + a.radius)) {
+      // the candidate face p is farthest beyond (heights as face_planes() makes them)
+      double hmax = -1e300;
+      int fmax = -1, kk = k;
+      for (; kk < end && candidate_kind(cand[kk]) == face_kind; kk++) {
+        const int f = feature_of_b(cand[kk]);
+        const Vec3 nf = b.face_normal[f];
+        const double h = dot(p, nf) - dot(b.vertex[b.face_vertices[b.face_offsets[f]]], nf);
+        if (h > hmax) {
+          hmax = h;
+          fmax = f;
+        }
+      }
+      if (hmax < reach) {
+        if (hmax > 0.0) {
+          c = vertex_face(a, v, b, fmax);
+          if (c.contact) {
+            kind = VERTEX_FACE;
+            feature = fmax;
+          }
+        }
+        for (; kind < 0 && kk < end && candidate_kind(cand[kk]) == edge_kind; kk++) {
+          const int e = feature_of_b(cand[kk]);
+          c = vertex_edge(a, v, b, e, tol);
+          if (c.contact) {
+            kind = VERTEX_EDGE;
+            feature = e;
+          }
+        }
+        for (; kind < 0 && kk < end; kk++) {
+          if (candidate_kind(cand[kk]) != VERTEX_VERTEX) continue;
+          const int w = candidate_j(cand[kk]);
+          c = vertex_vertex(a, v, b, w, tol);
+          if (c.contact) {
+            kind = VERTEX_VERTEX;
+            feature = w;
+          }
+        }
+      }
+    }
+    if (kind >= 0) {
+      if (of_i) {
+        emit(kind, v, feature, c);
+      } else {
+        c.n = -c.n;    // seen from i
+        emit(kind + 4, feature, v, c);
+      }
+      count++;
+    }
+    k = end;
+  }
+  EdgeLine line_i = {};
+  int line_of = -1;
+  for (; k < n; k++) {
+    const int ei = candidate_i(cand[k]), ej = candidate_j(cand[k]);
+    if (ei != line_of) {
+      line_i = edge_line(i, ei);
+      line_of = ei;
+    }
+    const FeatureContact c = edge_edge(i, ei, line_i, j, ej, edge_line(j, ej), tol);
+    if (c.contact) {
+      emit(EDGE_EDGE, ei, ej, c);
+      count++;
+    }
+  }
+  return count;
+}
+
+}    // namespace ExaDEM
+
+#endif

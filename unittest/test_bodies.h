@@ -1,0 +1,95 @@
+// Bodies placed in space for the geometry tests: random orientations, the
+// space-frame arrays a BodyView needs, and a set of shapes of every kind.
+
+#ifndef EXADEM_TEST_BODIES_H
+#define EXADEM_TEST_BODIES_H
+
+#include "exadem_polyhedron_geometry.h"
+#include "exadem_shape.h"
+#include "exadem_shape_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace ExaDEM {
+namespace test {
+
+struct Quat {
+  double w, x, y, z;
+};
+
+inline Vec3 rotate(const Quat &q, Vec3 v)
+{
+  const Vec3 u = {q.x, q.y, q.z};
+  const Vec3 t = 2.0 * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+
+inline Quat random_quat(std::mt19937 &rng)
+{
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double u1 = uni(rng), u2 = 2 * M_PI * uni(rng), u3 = 2 * M_PI * uni(rng);
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return {b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3)};
+}
+
+inline Quat multiply(const Quat &a, const Quat &b)
+{
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+
+// A shape placed at x with orientation q: the space-frame arrays a BodyView needs.
+struct Placed {
+  const Shape *shape;
+  Vec3 x;
+  Quat q;
+  double radius;
+  std::vector<Vec3> vertex, normal;
+  Placed(const Shape &s, Vec3 pos, Quat rot, double r_override = -1.0) :
+      shape(&s), x(pos), q(rot), radius(r_override >= 0 ? r_override : s.radius)
+  {
+    for (const Vec3 &v : s.vertices) vertex.push_back(pos + rotate(rot, v));
+    for (const Vec3 &n : s.face_normals) normal.push_back(rotate(rot, n));
+  }
+  BodyView view() const
+  {
+    const Shape &s = *shape;
+    return {vertex.data(), normal.data(), s.edge_inward_scale.data(), s.edges.data(), s.edge_faces.data(),
+            s.face_offsets.empty() ? nullptr : s.face_offsets.data(), s.face_vertices.data(),
+            s.vertex_edge_offsets.data(), s.vertex_edges.data(), s.nvertices(), s.nedges(),
+            s.nfaces(), radius, x, s.bounding_radius - s.radius + radius};
+  }
+};
+
+inline std::vector<Shape> test_shapes()
+{
+  std::vector<Shape> shapes;
+  Shape s;
+  for (const char *kind : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"}) {
+    regular_solid(kind, 1.0, 0.08, s);
+    finish_shape(s);
+    shapes.push_back(s);
+  }
+  s = box_shape(0.4, 0.9, 1.6, 0.05);
+  finish_shape(s);
+  shapes.push_back(s);
+  std::vector<Shape> file;
+  std::string err;
+  EXPECT_TRUE(read_shp("examples/shapes/mixed_shapes.shp", file, err)) << err;
+  for (int k : {0, 2, 3}) {
+    file[k].precomputed = false;
+    EXPECT_EQ(finish_shape(file[k]), "");
+    shapes.push_back(file[k]);
+  }
+  return shapes;
+}
+
+}    // namespace test
+}    // namespace ExaDEM
+
+#endif
