@@ -147,6 +147,35 @@ void moved_pairs(double motion_in_margins, int &compared, int &differ, int &new_
   }
 }
 
+// A prism over a regular n-gon: 2n vertices, more than a list takes for n > 32 (its
+// pairs are tested in full)
+Shape prism(int n, double radius)
+{
+  Shape s;
+  s.name = "prism";
+  s.radius = radius;
+  for (int z = 0; z < 2; z++)
+    for (int k = 0; k < n; k++)
+      s.vertices.push_back({0.5 * std::cos(2 * M_PI * k / n), 0.5 * std::sin(2 * M_PI * k / n),
+                            z ? 0.3 : -0.3});
+  auto face = [&](std::vector<int> v) {
+    if (s.face_offsets.empty()) s.face_offsets.push_back(0);
+    s.face_vertices.insert(s.face_vertices.end(), v.begin(), v.end());
+    s.face_offsets.push_back((int) s.face_vertices.size());
+  };
+  std::vector<int> bottom, top;
+  for (int k = 0; k < n; k++) {
+    bottom.push_back(n - 1 - k);
+    top.push_back(n + k);
+    face({k, (k + 1) % n, n + (k + 1) % n, n + k});
+    for (int e : {k, (k + 1) % n, k, n + k, n + k, n + (k + 1) % n}) s.edges.push_back(e);
+  }
+  face(bottom);
+  face(top);
+  EXPECT_EQ(finish_shape(s), "");
+  return s;
+}
+
 }    // namespace
 
 TEST(FeatureCandidates, FindTheFullTestsContactsWithinTheMargin)
@@ -175,7 +204,9 @@ TEST(FeatureCandidates, MissContactsBeyondTheMargin)
 // cache's candidates give the full test's contacts, while most steps reuse lists.
 TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
 {
-  const std::vector<Shape> shapes = test_shapes();
+  std::vector<Shape> shapes = test_shapes();
+  shapes.push_back(prism(36, 0.06));
+  ASSERT_GT(shapes.back().nvertices(), MAX_CANDIDATE_FEATURES);
   std::mt19937 rng(4127);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const int n = 36;
@@ -209,7 +240,7 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
   std::vector<int *> firstneigh;
   std::vector<double> quat_values(4 * n);
   std::vector<double *> quat(n);
-  long long evaluations = 0, touching = 0, differ = 0, relisted_steps = 0;
+  long long evaluations = 0, touching = 0, differ = 0, relisted_steps = 0, in_full = 0;
   std::iota(atom_at.begin(), atom_at.end(), 0);
   for (int step = 0; step < 240; step++) {
     std::vector<Placed> body;
@@ -265,10 +296,13 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
         const auto add = [&](int kind, int fi, int fj, const FeatureContact &c) {
           found.push_back({kind, fi, fj, c});
         };
+        const bool big = vi.nv > MAX_CANDIDATE_FEATURES || vj.nv > MAX_CANDIDATE_FEATURES;
+        if (big != (count < 0)) differ++;    // (the big ones tested in full, they alone)
         if (count >= 0)
           candidate_contacts(vi, vj, cand, count, add);
         else
           feature_contacts(vi, vj, add);
+        if (big && count < 0) in_full++;
         const std::vector<Found> full = full_test(vi, vj);
         evaluations++;
         if (!full.empty()) touching++;
@@ -279,12 +313,13 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
     for (int a = 0; a < n; a++) q[a] = multiply(spin[a], q[a]);
   }
   std::printf("[ measured ] %lld pair evaluations (%lld touching): %lld lists made, %lld carried "
-              "over list builds, %lld squeezes, %lld differ\n", evaluations, touching, cache.listed,
-              cache.carried, cache.squeezed, differ);
+              "over list builds, %lld squeezes, %lld tested in full, %lld differ\n", evaluations,
+              touching, cache.listed, cache.carried, cache.squeezed, in_full, differ);
   EXPECT_GT(touching, 2000);
   EXPECT_EQ(differ, 0);
   EXPECT_GT(cache.carried, 500);                 // lists outlive the builds
   EXPECT_LT(cache.listed, evaluations / 3);     // and most steps reuse them
   EXPECT_GT(relisted_steps, 100);               // (the motions do call for new ones)
   EXPECT_GT(cache.squeezed, 5);
+  EXPECT_GT(in_full, 100);    // (pairs with the prism)
 }
