@@ -264,8 +264,9 @@ class CandidateCache {
   }
 
   // The last build's atoms by ID, those with pairs (the atoms i) ahead of their images.
-  // Images counted from different orientations (one came later) carry nothing (-1):
-  // a list holds only against the q0 it was made with (the same tick: the same q0).
+  // The images of one ID take its q0 by ID when they appear and turn alike, so they
+  // agree; should they not (same tick, same q0), the ID carries nothing (-1): a list
+  // holds only against the q0 it was made with.
   void index_by_tag(bool carry)
   {
     by_tag.clear();
