@@ -7,16 +7,17 @@
    farthest vertex: a rotation by an angle a moves a point at r by
    2 r sin(a/2) <= 2 r |q - q0|, taking the sign of q0 nearer q; q0 is kept
    in floats: any fixed q0 bounds the turn between two poses by the triangle
-   inequality, be it a pose's orientation or not). A pair's list
-   keeps the pair's separation x_i - x_j and turned_i + turned_j when it was
-   made; it holds while the separation has changed by less than the margin less
-   both turns (then and now), and neither atom's q0 was renewed since: the
-   candidates' distances have then changed by less than the margin. An atom
-   whose turn passes a quarter of the margin is counted from its orientation
-   again and its pairs are listed again that step (so a list starts with both
-   turns at half the margin at most, and lasts for the other half at least:
-   renewing at half the margin relisted pairs whose two turns had used it all at
-   every step, 7 times as many lists in the octahedra drum).
+   inequality, be it a pose's orientation or not). When turned passes a quarter
+   of the margin, q0 becomes the orientation now and turned is added to the
+   atom's spent turn. A pair's list keeps the pair's separation x_i - x_j, both
+   atoms' spent turns and turned_i + turned_j when it was made; it holds while
+   the change of the separation, plus both turns now, plus what both spent
+   since, plus both turns then, stays within the margin: by the triangle
+   inequality through the q0s in between, the candidates' distances have then
+   changed by less than the margin. (A renewed q0 leaves the lists made before
+   it valid, with the same bound; those made after start from it. Making an
+   atom's lists again at each renewal made a third more lists in the octahedra
+   drum, and renewing at half the margin 7 times as many.)
 
    At each neighbor list build the atoms' and pairs' indices change: the
    orientations and the lists of pairs that are still listed the same way round
@@ -26,7 +27,7 @@
    Layout: per pair of the neighbor list an int, the place of its list among
    16-bit words (-1: none yet); there a header (the separation and the turns
    when listed, j's index, the count of candidates and the room for them, the
-   tick it was listed at) and the candidates. The words lie in blocks of 64k
+   atoms' spent turns then) and the candidates. The words lie in blocks of 64k
    that are never given back nor moved (one growing array, reallocated, held
    twice the memory in freed copies); a list lies in one block. A list made again
    takes its old place when the room suffices; places no list uses are squeezed
@@ -56,12 +57,11 @@ class CandidateCache {
             const int *ilist, const int *numneigh, int *const *firstneigh, int mask)
   {
     margin = margin_in;
-    tick++;    // (an atom new here is counted from this tick: no list carried to it holds)
     index_by_tag(carry);
     // (the buffers of the last build and this one trade places: no allocation once grown)
     tags_last.swap(tags);
     q0_last.swap(q0);
-    renewed_last.swap(renewed);
+    spent_last.swap(spent);
     pairs_last.swap(pairs_of);
     npairs_last.swap(npairs_of);
     place_last.swap(place);
@@ -69,14 +69,16 @@ class CandidateCache {
     tags.resize(nall);
     q0.resize(4 * (size_t) nall);
     turned.assign(nall, 0.0);
-    renewed.resize(nall);
+    spent.resize(nall);
+    carried_atom.assign(nall, 0);
     pairs_of.assign(nall, -1);
     npairs_of.assign(nall, 0);
     for (int i = 0; i < nall; i++) {
       tags[i] = (long long) tag[i];
       const int o = last_index(tags[i]);
       for (int k = 0; k < 4; k++) q0[4 * (size_t) i + k] = o >= 0 ? q0_last[4 * (size_t) o + k] : (float) quat[i][k];
-      renewed[i] = o >= 0 ? renewed_last[o] : tick;
+      spent[i] = o >= 0 ? spent_last[o] : 0.0;
+      carried_atom[i] = o >= 0;
     }
     first.resize(inum + 1);
     first[0] = 0;
@@ -96,6 +98,7 @@ class CandidateCache {
       const int from = pairs_last[o], to = from + npairs_last[o];
       for (int jj = 0; jj < numneigh[i]; jj++) {
         const int j = firstneigh[i][jj] & mask;
+        if (!carried_atom[j]) continue;    // (counted afresh: no list made before holds)
         for (int q = from; q < to; q++) {
           if (place_last[q] < 0) continue;
           Head h = head_at(place_last[q]);
@@ -120,7 +123,6 @@ class CandidateCache {
   // margin is counted afresh. core_radius: per atom type.
   void account(int nall, double **quat, const int *type, const double *core_radius)
   {
-    tick++;
     for (int i = 0; i < nall; i++) {
       const double *q = quat[i];
       float *q0i = &q0[4 * (size_t) i];
@@ -131,9 +133,10 @@ class CandidateCache {
       }
       turned[i] = 2.0 * core_radius[type[i]] * std::sqrt(minus < plus ? minus : plus);
       if (turned[i] > 0.25 * margin) {
+        const double before = turned[i];
         for (int k = 0; k < 4; k++) q0i[k] = (float) q[k];
-        renewed[i] = tick;
         turned[i] = 2.0 * core_radius[type[i]] * distance_to(q, q0i);    // (the floats' rounding)
+        spent[i] += before + turned[i];    // (the old q0 to the new one, at most)
       }
     }
   }
@@ -150,8 +153,8 @@ class CandidateCache {
     if (holds) {
       h = head_at(at);
       const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
-      holds = h.listed >= renewed[i] && h.listed >= renewed[j] &&
-          std::sqrt(dot(d, d)) + turn + h.moved <= margin;
+      holds = std::sqrt(dot(d, d)) + turn + (spent[i] - h.spent_i) + (spent[j] - h.spent_j) +
+              h.moved <= margin;
     }
     if (!holds) {
       scratch.clear();
@@ -168,7 +171,8 @@ class CandidateCache {
       h.moved = rounded_up(turn + std::sqrt(dot(d, d)));
       h.j = j;
       h.count = n < 0 ? FULL : (unsigned short) n;
-      h.listed = tick;
+      h.spent_i = rounded_down(spent[i]);
+      h.spent_j = rounded_down(spent[j]);
       set_head(at, h);
       std::copy(scratch.begin(), scratch.end(), word(at) + HEADER);
       listed++;
@@ -182,8 +186,10 @@ class CandidateCache {
     return (double) (q0.capacity() + q0_last.capacity()) * sizeof(float) +
         (double) turned.capacity() * sizeof(double) +
         (double) (tags.capacity() + tags_last.capacity()) * sizeof(long long) +
-        (double) (renewed.capacity() + pairs_of.capacity() + npairs_of.capacity() + first.capacity() +
-                  renewed_last.capacity() + pairs_last.capacity() + npairs_last.capacity() +
+        (double) (spent.capacity() + spent_last.capacity()) * sizeof(double) +
+        (double) carried_atom.capacity() +
+        (double) (pairs_of.capacity() + npairs_of.capacity() + first.capacity() +
+                  pairs_last.capacity() + npairs_last.capacity() +
                   place.capacity() + place_last.capacity() + order.capacity()) * sizeof(int) +
         (double) by_tag.capacity() * sizeof(TagAt) +
         (double) (blocks.size() * (size_t) BLOCK + scratch.capacity()) * sizeof(FeatureCandidate);
@@ -198,7 +204,7 @@ class CandidateCache {
     float sep[3];            // x_i - x_j when listed
     float moved;             // both turns and the separation's rounding then
     int j;                   // j's index
-    int listed;              // the tick it was listed at
+    float spent_i, spent_j;    // the atoms' spent turns then (rounded down)
     unsigned short count;    // candidates (FULL: the pair is tested in full)
     unsigned short room;     // candidates its place holds
   };
@@ -211,13 +217,14 @@ class CandidateCache {
   };
 
   double margin = 0.0;
-  int tick = 0;
-  // per atom: ID, q0 (4), turn, the tick q0 was last renewed at, first pair and count
+  // per atom: ID, q0 (4), turn since q0, turns spent before q0, first pair and count
   // of pairs (as atom i; -1 and 0: none)
   std::vector<long long> tags;
   std::vector<float> q0;
   std::vector<double> turned;
-  std::vector<int> renewed, pairs_of, npairs_of;
+  std::vector<double> spent;
+  std::vector<char> carried_atom;    // whether its state came from the last build
+  std::vector<int> pairs_of, npairs_of;
   std::vector<int> first;    // per listed atom ii: its first pair
   std::vector<int> place;    // per pair: its list (block << BLOCK_BITS | offset; -1: none)
   std::vector<std::vector<FeatureCandidate>> blocks;
@@ -226,7 +233,8 @@ class CandidateCache {
   // the last build's arrays, while the new ones are made
   std::vector<long long> tags_last;
   std::vector<float> q0_last;
-  std::vector<int> renewed_last, pairs_last, npairs_last, place_last;
+  std::vector<double> spent_last;
+  std::vector<int> pairs_last, npairs_last, place_last;
   std::vector<TagAt> by_tag;    // the last build's atoms by ID
   std::vector<int> order;       // (compact())
 
@@ -265,8 +273,8 @@ class CandidateCache {
 
   // The last build's atoms by ID, those with pairs (the atoms i) ahead of their images.
   // The images of one ID take its q0 by ID when they appear and turn alike, so they
-  // agree; should they not (same tick, same q0), the ID carries nothing (-1): a list
-  // holds only against the q0 it was made with.
+  // agree; should they not (q0 and spent turn), the ID carries nothing (-1): a list
+  // holds only against the turns it was made with.
   void index_by_tag(bool carry)
   {
     by_tag.clear();
@@ -278,7 +286,9 @@ class CandidateCache {
     for (size_t k = 0; k < by_tag.size(); k++) {
       if (kept > 0 && by_tag[kept - 1].tag == by_tag[k].tag) {
         int &o = by_tag[kept - 1].at;
-        if (o >= 0 && renewed[o] != renewed[by_tag[k].at]) o = -1;
+        if (o >= 0 && (spent[o] != spent[by_tag[k].at] ||
+                       std::memcmp(&q0[4 * (size_t) o], &q0[4 * (size_t) by_tag[k].at], 4 * sizeof(float))))
+          o = -1;
       } else {
         by_tag[kept++] = by_tag[k];
       }
@@ -311,6 +321,11 @@ class CandidateCache {
     }
   }
 
+  static float rounded_down(double m)
+  {
+    const float f = (float) m;
+    return (double) f <= m ? f : std::nextafter(f, -INFINITY);
+  }
   static float rounded_up(double m)
   {
     const float f = (float) m;
