@@ -199,6 +199,23 @@ int feature_candidates(const BodyView &i, const BodyView &j, double margin, Out 
   return count;
 }
 
+// Whether p is beyond one of the two face planes beside edge e of b (heights as
+// face_planes() makes them; an edge without two faces: yes). A contact in the edge's
+// wedge is; the wedge test alone, with its tolerance, also takes points inside a flat
+// edge's faces, which feature_contacts() passes over by this test too (asked here of
+// the contacts found only: it cost 15% of the turning drum when asked of each candidate).
+EXADEM_INLINE bool beyond_a_face_beside(const BodyView &b, int e, Vec3 p)
+{
+  const int f1 = b.edge_faces[2 * e], f2 = b.edge_faces[2 * e + 1];
+  if (f1 < 0 || f2 < 0) return true;
+  for (int s = 0; s < 2; s++) {
+    const int f = s ? f2 : f1;
+    const Vec3 n = b.face_normal[f];
+    if (dot(p, n) - dot(b.vertex[b.face_vertices[b.face_offsets[f]]], n) > 0.0) return true;
+  }
+  return false;
+}
+
 // The contacts among the candidates cand[0..n) of feature_candidates(), as
 // feature_contacts() gives them: per vertex the one closest feature (the face it
 // is farthest beyond, if it lies over it, else the first edge, then vertex, in
@@ -254,7 +271,7 @@ int candidate_contacts(const BodyView &i, const BodyView &j, const FeatureCandid
         for (; kind < 0 && kk < end && candidate_kind(cand[kk]) == edge_kind; kk++) {
           const int e = feature_of_b(cand[kk]);
           c = vertex_edge(a, v, b, e, tol);
-          if (c.contact) {
+          if (c.contact && beyond_a_face_beside(b, e, p)) {
             kind = VERTEX_EDGE;
             feature = e;
           }
@@ -290,7 +307,11 @@ int candidate_contacts(const BodyView &i, const BodyView &j, const FeatureCandid
       line_of = ei;
     }
     const FeatureContact c = edge_edge(i, ei, line_i, j, ej, edge_line(j, ej), tol);
-    if (c.contact) {
+    // (each edge's closest point beyond a face plane beside the other: an end of it is)
+    const Vec3 ai = i.vertex[i.edges[2 * ei]], bi = i.vertex[i.edges[2 * ei + 1]];
+    const Vec3 aj = j.vertex[j.edges[2 * ej]], bj = j.vertex[j.edges[2 * ej + 1]];
+    if (c.contact && (beyond_a_face_beside(j, ej, ai) || beyond_a_face_beside(j, ej, bi)) &&
+        (beyond_a_face_beside(i, ei, aj) || beyond_a_face_beside(i, ei, bj))) {
       emit(EDGE_EDGE, ei, ej, c);
       count++;
     }
