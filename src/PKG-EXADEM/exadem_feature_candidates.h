@@ -221,12 +221,7 @@ EXADEM_INLINE bool beyond_a_face_beside(const BodyView &b, int e, Vec3 p)
 // is farthest beyond, if it lies over it, else the first edge, then vertex, in
 // reach), then the edge pairs. Returns the count.
 template <class Emit>
-#if defined(__CUDACC__)
-EXADEM_INLINE
-#else
-EXADEM_VECTOR_CLONES
-#endif
-int candidate_contacts(const BodyView &i, const BodyView &j, const FeatureCandidate *cand, int n,
+EXADEM_FEATURE_LOOP int candidate_contacts(const BodyView &i, const BodyView &j, const FeatureCandidate *cand, int n,
                        Emit &&emit, double tol = 1e-9)
 {
   const double reach = i.radius + j.radius;

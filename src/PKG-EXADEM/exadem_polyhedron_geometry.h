@@ -29,6 +29,14 @@
 
 #include "exadem_contact_law.h"
 
+// A pair's feature loop: inlined on the device, compiled on the host also for AVX2 and
+// AVX-512 (EXADEM_VECTOR_CLONES)
+#if defined(__CUDACC__)
+#define EXADEM_FEATURE_LOOP EXADEM_INLINE
+#else
+#define EXADEM_FEATURE_LOOP EXADEM_VECTOR_CLONES
+#endif
+
 namespace ExaDEM {
 
 // A body placed in space: its vertices and face normals already in the space
@@ -338,15 +346,10 @@ EXADEM_INLINE bool separated_along_centers(const BodyView &i, const BodyView &j)
 // feature_of_j, contact) for each, kind a FeaturePair (for a vertex of j
 // against a feature of i, kind is VERTEX_EDGE or VERTEX_FACE and the contact
 // is still given from i's side: n from j to i). Returns the count.
-// (on the host compiled for the processor's vector width too: EXADEM_VECTOR_CLONES)
+// (on the host compiled for the processor's vector width too)
 template <class Emit>
-#if defined(__CUDACC__)
-EXADEM_INLINE
-#else
-EXADEM_VECTOR_CLONES
-#endif
-int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
-                                   double tol = 1e-9)
+EXADEM_FEATURE_LOOP int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
+                                         double tol = 1e-9)
 {
   int count = 0;
   int feature = 0;
