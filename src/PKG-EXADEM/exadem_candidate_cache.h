@@ -9,29 +9,35 @@
    in floats: any fixed q0 bounds the turn between two poses by the triangle
    inequality, be it a pose's orientation or not). When turned passes a quarter
    of the margin, q0 becomes the orientation now and turned is added to the
-   atom's spent turn. A pair's list keeps the pair's separation x_i - x_j, both
-   atoms' spent turns and turned_i + turned_j when it was made; it holds while
-   the change of the separation, plus both turns now, plus what both spent
-   since, plus both turns then, stays within the margin: by the triangle
+   atom's spent turn. A pair's list keeps the pair's separation x_i - x_j and
+   its base: both atoms' spent turns less turned_i + turned_j when it was made.
+   It holds while the change of the separation, plus both turns now, plus both
+   spent turns now, less the base, stays within the margin: by the triangle
    inequality through the q0s in between, the candidates' distances have then
    changed by less than the margin. (A renewed q0 leaves the lists made before
    it valid, with the same bound; those made after start from it. Making an
    atom's lists again at each renewal made a third more lists in the octahedra
-   drum, and renewing at half the margin 7 times as many.)
+   drum, and renewing at half the margin 7 times as many.) The spent turns start
+   from 0 at each neighbor list build, the bases of the lists carried taking
+   off what their atoms had spent: the bases stay within a margin of 0, where
+   floats hold them finely.
 
    At each neighbor list build the atoms' and pairs' indices change: the
    orientations and the lists of pairs that are still listed the same way round
    (the same atoms i and j) are carried over to their new indices by atom ID, the
-   rest is listed afresh. Each run's setup starts with nothing.
+   rest is listed afresh (and so are lists that no longer hold). Each run's setup
+   starts with nothing.
 
    Layout: per pair of the neighbor list an int, the place of its list among
-   16-bit words (-1: none yet); there a header (the separation and the turns
-   when listed, j's index, the count of candidates and the room for them, the
-   atoms' spent turns then) and the candidates. The words lie in blocks of 64k
-   that are never given back nor moved (one growing array, reallocated, held
-   twice the memory in freed copies); a list lies in one block. A list made again
-   takes its old place when the room suffices; places no list uses are squeezed
-   out at a neighbor list build when they pass an eighth of those in use.
+   16-bit words (-1: none yet); there a 24-byte header (the separation and the
+   base, j's index, the count of candidates and the room for them) and the
+   candidates. The words lie in blocks of 64k that are never given back nor
+   moved (one growing array, reallocated, held twice the memory in freed
+   copies); a list lies in one block. A list made again takes its old place when
+   the room suffices; words no candidate uses (lists gone, room left by shorter
+   lists) are squeezed out at a neighbor list build when they pass an eighth of
+   those in use. (Rooms kept at their largest held twice the candidates once a
+   settled bed, with 20 candidates a list, began to flow with 7.)
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_CANDIDATE_CACHE_H
@@ -59,14 +65,12 @@ class CandidateCache {
     margin = margin_in;
     index_by_tag(carry);
     // (the buffers of the last build and this one trade places: no allocation once grown)
-    tags_last.swap(tags);
     q0_last.swap(q0);
     spent_last.swap(spent);
     pairs_last.swap(pairs_of);
     npairs_last.swap(npairs_of);
     place_last.swap(place);
 
-    tags.resize(nall);
     q0.resize(4 * (size_t) nall);
     turned.assign(nall, 0.0);
     spent.resize(nall);
@@ -74,10 +78,9 @@ class CandidateCache {
     pairs_of.assign(nall, -1);
     npairs_of.assign(nall, 0);
     for (int i = 0; i < nall; i++) {
-      tags[i] = (long long) tag[i];
-      const int o = last_index(tags[i]);
+      const int o = last_index(tag[i]);
       for (int k = 0; k < 4; k++) q0[4 * (size_t) i + k] = o >= 0 ? q0_last[4 * (size_t) o + k] : (float) quat[i][k];
-      spent[i] = o >= 0 ? spent_last[o] : 0.0;
+      spent[i] = 0.0;
       carried_atom[i] = o >= 0;
     }
     first.resize(inum + 1);
@@ -87,13 +90,17 @@ class CandidateCache {
       pairs_of[ilist[ii]] = first[ii];
       npairs_of[ilist[ii]] = numneigh[ilist[ii]];
     }
+    // (room to spare, so that the array follows the pair count without reallocating
+    // at each build)
+    if (place.capacity() < (size_t) first[inum]) place.reserve(first[inum] + first[inum] / 8);
     place.assign(first[inum], -1);
     if (!carry) used = 0;
-    // a list carried stays where it is; its header takes the new index of j
+    // a list carried stays where it is; its header takes the new index of j, and its
+    // base the spent turns that start afresh
     size_t live = 0;
     for (int ii = 0; carry && ii < inum; ii++) {
       const int i = ilist[ii];
-      const int o = last_index(tags[i]);
+      const int o = last_index(tag[i]);
       if (o < 0 || pairs_last[o] < 0) continue;
       const int from = pairs_last[o], to = from + npairs_last[o];
       for (int jj = 0; jj < numneigh[i]; jj++) {
@@ -102,17 +109,21 @@ class CandidateCache {
         for (int q = from; q < to; q++) {
           if (place_last[q] < 0) continue;
           Head h = head_at(place_last[q]);
-          if (tags_last[h.j] != tags[j]) continue;
-          place[first[ii] + jj] = place_last[q];
-          h.j = j;
-          set_head(place_last[q], h);
-          live += HEADER + h.room;
-          carried++;
+          if (tags[h.j] != (long long) tag[j]) continue;
+          h.base = rounded_down((double) h.base - spent_last[o] - spent_last[h.j]);
+          if (h.base >= -margin) {    // (else it holds no longer)
+            place[first[ii] + jj] = place_last[q];
+            h.j = j;
+            set_head(place_last[q], h);
+            live += HEADER + candidates(h);
+            carried++;
+          }
           place_last[q] = -1;    // (taken: two images of j next to i share no list)
           break;
         }
       }
     }
+    tags.assign(tag, tag + nall);
     if (used > live + live / 8 + squeeze_slack) compact();
   }
 
@@ -153,8 +164,7 @@ class CandidateCache {
     if (holds) {
       h = head_at(at);
       const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
-      holds = std::sqrt(dot(d, d)) + turn + (spent[i] - h.spent_i) + (spent[j] - h.spent_j) +
-              h.moved <= margin;
+      holds = std::sqrt(dot(d, d)) + turn + spent[i] + spent[j] - h.base <= margin;
     }
     if (!holds) {
       scratch.clear();
@@ -168,11 +178,9 @@ class CandidateCache {
       // the separation as floats, their rounding counted in
       for (int k = 0; k < 3; k++) h.sep[k] = (float) (k == 0 ? sep.x : k == 1 ? sep.y : sep.z);
       const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
-      h.moved = rounded_up(turn + std::sqrt(dot(d, d)));
+      h.base = rounded_down(spent[i] + spent[j] - (turn + std::sqrt(dot(d, d))));
       h.j = j;
       h.count = n < 0 ? FULL : (unsigned short) n;
-      h.spent_i = rounded_down(spent[i]);
-      h.spent_j = rounded_down(spent[j]);
       set_head(at, h);
       std::copy(scratch.begin(), scratch.end(), word(at) + HEADER);
       listed++;
@@ -185,12 +193,12 @@ class CandidateCache {
   {
     return (double) (q0.capacity() + q0_last.capacity()) * sizeof(float) +
         (double) turned.capacity() * sizeof(double) +
-        (double) (tags.capacity() + tags_last.capacity()) * sizeof(long long) +
+        (double) tags.capacity() * sizeof(long long) +
         (double) (spent.capacity() + spent_last.capacity()) * sizeof(double) +
         (double) carried_atom.capacity() +
         (double) (pairs_of.capacity() + npairs_of.capacity() + first.capacity() +
                   pairs_last.capacity() + npairs_last.capacity() +
-                  place.capacity() + place_last.capacity() + order.capacity()) * sizeof(int) +
+                  place.capacity() + place_last.capacity()) * sizeof(int) +
         (double) by_tag.capacity() * sizeof(TagAt) +
         (double) (blocks.size() * (size_t) BLOCK + scratch.capacity()) * sizeof(FeatureCandidate);
   }
@@ -202,12 +210,12 @@ class CandidateCache {
  private:
   struct Head {
     float sep[3];            // x_i - x_j when listed
-    float moved;             // both turns and the separation's rounding then
+    float base;              // spent turns less both turns and the separation's rounding then
     int j;                   // j's index
-    float spent_i, spent_j;    // the atoms' spent turns then (rounded down)
     unsigned short count;    // candidates (FULL: the pair is tested in full)
     unsigned short room;     // candidates its place holds
   };
+  static int candidates(const Head &h) { return h.count == FULL ? 0 : h.count; }
   static constexpr int HEADER = sizeof(Head) / sizeof(FeatureCandidate);
   static constexpr int BLOCK_BITS = 16, BLOCK = 1 << BLOCK_BITS;
   static constexpr unsigned short FULL = 0xFFFF;
@@ -231,12 +239,10 @@ class CandidateCache {
   size_t used = 0;           // words taken: blocks before the last one whole, and its start
   std::vector<FeatureCandidate> scratch;
   // the last build's arrays, while the new ones are made
-  std::vector<long long> tags_last;
   std::vector<float> q0_last;
   std::vector<double> spent_last;
   std::vector<int> pairs_last, npairs_last, place_last;
   std::vector<TagAt> by_tag;    // the last build's atoms by ID
-  std::vector<int> order;       // (compact())
 
   Head head_at(int at) const
   {
@@ -302,21 +308,25 @@ class CandidateCache {
     return k != by_tag.end() && k->tag == tag ? k->at : -1;
   }
 
-  // the lists moved down over the places no list uses, in their order (a list lands
-  // no later than it was: the places are filled by the same rule, over fewer lists)
+  // the lists moved down over the words no candidate uses, in their order, with room
+  // for their candidates only (a list lands no later than it was: the places are
+  // filled by the same rule, over fewer words)
   void compact()
   {
     squeezed++;
+    std::vector<int> &order = place_last;    // (free once the lists are carried)
     order.clear();
     for (size_t p = 0; p < place.size(); p++)
       if (place[p] >= 0) order.push_back((int) p);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return place[a] < place[b]; });
     used = 0;
     for (int p : order) {
-      const int n = HEADER + head_at(place[p]).room;
-      const int to = take(n);
+      Head h = head_at(place[p]);
+      h.room = (unsigned short) candidates(h);
+      const int to = take(HEADER + h.room);
       const FeatureCandidate *from = word(place[p]);
-      std::copy(from, from + n, word(to));    // (to <= from: forward copy)
+      std::copy(from + HEADER, from + HEADER + h.room, word(to) + HEADER);    // (to <= from: forward copy)
+      set_head(to, h);
       place[p] = to;
     }
   }
@@ -325,11 +335,6 @@ class CandidateCache {
   {
     const float f = (float) m;
     return (double) f <= m ? f : std::nextafter(f, -INFINITY);
-  }
-  static float rounded_up(double m)
-  {
-    const float f = (float) m;
-    return (double) f >= m ? f : std::nextafter(f, INFINITY);
   }
 };
 

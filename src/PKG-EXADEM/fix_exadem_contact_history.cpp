@@ -35,6 +35,14 @@ int FixExaDEMContactHistory::open_slot()
     free_slots.pop_back();
   } else {
     slot = (int) chain.size();
+    // a quarter more room at a time, kept over builds: the pool follows the contact
+    // count up without doubling, and reallocating it at each build as the count crept
+    // up left the freed copies in the heap
+    if (chain.size() == chain.capacity()) {
+      const size_t room = chain.size() + chain.size() / 4 + 64;
+      chain.reserve(room);
+      pool.reserve(room * dnum);
+    }
     pool.resize(pool.size() + dnum);
     chain.push_back(-1);
   }
@@ -139,12 +147,8 @@ void FixExaDEMContactHistory::post_neighbor()
     firstvalue = (double **) memory->smalloc(maxatom * sizeof(double *), "exadem/history:firstvalue");
   }
 
-  size_t contacts = 0;
-  for (int i = 0; i < nlocal; i++) contacts += npartner[i];
   pool.clear();
-  pool.reserve(contacts * dnum);
   chain.clear();
-  chain.reserve(contacts);
   free_slots.clear();
 
   const tagint *tag = atom->tag;
