@@ -43,23 +43,31 @@ inline Quat multiply(const Quat &a, const Quat &b)
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
-// A shape placed at x with orientation q: the space-frame arrays a BodyView needs.
+// A shape placed at x with orientation q: its vertices in space, its rotation (the
+// view turns the normals, as the pair style's does).
 struct Placed {
   const Shape *shape;
   Vec3 x;
   Quat q;
   double radius;
-  std::vector<Vec3> vertex, normal;
-  Placed(const Shape &s, Vec3 pos, Quat rot, double r_override = -1.0) :
-      shape(&s), x(pos), q(rot), radius(r_override >= 0 ? r_override : s.radius)
+  std::vector<Vec3> vertex;
+  double rot[9];    // by rows; its columns are the axes turned
+  Placed(const Shape &s, Vec3 pos, Quat q_in, double r_override = -1.0) :
+      shape(&s), x(pos), q(q_in), radius(r_override >= 0 ? r_override : s.radius)
   {
-    for (const Vec3 &v : s.vertices) vertex.push_back(pos + rotate(rot, v));
-    for (const Vec3 &n : s.face_normals) normal.push_back(rotate(rot, n));
+    for (const Vec3 &v : s.vertices) vertex.push_back(pos + rotate(q, v));
+    const Vec3 axes[3] = {rotate(q, {1.0, 0.0, 0.0}), rotate(q, {0.0, 1.0, 0.0}), rotate(q, {0.0, 0.0, 1.0})};
+    for (int c = 0; c < 3; c++) {
+      rot[c] = axes[c].x;
+      rot[3 + c] = axes[c].y;
+      rot[6 + c] = axes[c].z;
+    }
   }
   BodyView view() const
   {
     const Shape &s = *shape;
-    return {vertex.data(), normal.data(), s.edge_inward_scale.data(), s.edges.data(), s.edge_faces.data(),
+    return {vertex.data(), nullptr, s.face_normals.data(), rot, s.edge_inward.data(),
+            s.edges.data(), s.edge_faces.data(),
             s.face_offsets.empty() ? nullptr : s.face_offsets.data(), s.face_vertices.data(),
             s.vertex_edge_offsets.data(), s.vertex_edges.data(), s.nvertices(), s.nedges(),
             s.nfaces(), radius, x, s.bounding_radius - s.radius + radius};

@@ -75,7 +75,7 @@ double segment_distance(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
 double point_face_distance(Vec3 p, const Placed &b, int f)
 {
   const Shape &s = *b.shape;
-  const Vec3 n = b.normal[f];
+  const Vec3 n = rotate(b.q, s.face_normals[f]);    // (turned here, not as the view turns it)
   const int *fv = s.face(f);
   const int m = s.face_size(f);
   const double h = dot(p - b.vertex[fv[0]], n);

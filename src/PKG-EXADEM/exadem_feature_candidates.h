@@ -78,10 +78,15 @@ EXADEM_INLINE double segment_distance_sq(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
 // in the order above. Returns their count, or -1 for a body with more than
 // MAX_CANDIDATE_FEATURES vertices, edges or faces (feature_contacts() then).
 template <class Out>
-int feature_candidates(const BodyView &i, const BodyView &j, double margin, Out &&out)
+int feature_candidates(const BodyView &i_turned, const BodyView &j_turned, double margin, Out &&out)
 {
   constexpr int M = MAX_CANDIDATE_FEATURES;
-  if (i.nv > M || i.ne > M || i.nf > M || j.nv > M || j.ne > M || j.nf > M) return -1;
+  if (i_turned.nv > M || i_turned.ne > M || i_turned.nf > M || j_turned.nv > M ||
+      j_turned.ne > M || j_turned.nf > M)
+    return -1;
+  Vec3 normals_i[M], normals_j[M];    // (every vertex meets every face plane: turned once)
+  const BodyView i = with_placed_normals(i_turned, normals_i, M);
+  const BodyView j = with_placed_normals(j_turned, normals_j, M);
   // the bodies grown by half the margin each: what touches them now is a candidate
   BodyView ig = i, jg = j;
   ig.radius += 0.5 * margin;
@@ -210,7 +215,7 @@ EXADEM_INLINE bool beyond_a_face_beside(const BodyView &b, int e, Vec3 p)
   if (f1 < 0 || f2 < 0) return true;
   for (int s = 0; s < 2; s++) {
     const int f = s ? f2 : f1;
-    const Vec3 n = b.face_normal[f];
+    const Vec3 n = face_normal_of(b, f);
     if (dot(p, n) - dot(b.vertex[b.face_vertices[b.face_offsets[f]]], n) > 0.0) return true;
   }
   return false;
@@ -248,7 +253,7 @@ EXADEM_FEATURE_LOOP int candidate_contacts(const BodyView &i, const BodyView &j,
       int fmax = -1, kk = k;
       for (; kk < end && candidate_kind(cand[kk]) == face_kind; kk++) {
         const int f = feature_of_b(cand[kk]);
-        const Vec3 nf = b.face_normal[f];
+        const Vec3 nf = face_normal_of(b, f);
         const double h = dot(p, nf) - dot(b.vertex[b.face_vertices[b.face_offsets[f]]], nf);
         if (h > hmax) {
           hmax = h;

@@ -39,13 +39,16 @@
 
 namespace ExaDEM {
 
-// A body placed in space: its vertices and face normals already in the space
-// frame; the topology (flat arrays) as the shape has it.
+// A body placed in space: its vertices in the space frame, its face normals turned
+// there when asked (face_normal_of()), the topology (flat arrays) as the shape has
+// it. (Normals placed per body cost 24 bytes per face, a fifth of an octahedron's
+// memory; turning the few a pair asks for costs less than reading them.)
 struct BodyView {
   const Vec3 *vertex;          // nv
-  const Vec3 *face_normal;     // nf
-  const double *edge_inward_scale;    // 2 per edge: the inward vector of the edge into each
-                                      // adjacent face is this times face normal x edge (0: none)
+  const Vec3 *face_normal;     // nf in the space frame, or null: body_normal turned by rot
+  const Vec3 *body_normal;     // nf in the body frame
+  const double *rot;           // 9: body to space frame, by rows
+  const Vec3 *edge_inward;     // 2 per edge: into each face beside it, body frame (0: none)
   const int *edges;            // 2 per edge
   const int *edge_faces;       // 2 per edge: the faces beside it, -1 for none
   const int *face_offsets;     // nf + 1
@@ -57,6 +60,31 @@ struct BodyView {
   Vec3 center;      // bounding sphere of the rounded body: center and radius
   double bound;
 };
+
+// A body-frame vector of b in the space frame.
+EXADEM_INLINE Vec3 turned(const BodyView &b, Vec3 v)
+{
+  const double *r = b.rot;
+  return {r[0] * v.x + r[1] * v.y + r[2] * v.z, r[3] * v.x + r[4] * v.y + r[5] * v.z,
+          r[6] * v.x + r[7] * v.y + r[8] * v.z};
+}
+
+// Face f's outward normal in the space frame.
+EXADEM_INLINE Vec3 face_normal_of(const BodyView &b, int f)
+{
+  return b.face_normal ? b.face_normal[f] : turned(b, b.body_normal[f]);
+}
+
+// b with all its normals turned into normal[0..nf) (room for max), for the loops over
+// every face; b itself when it has more faces or normals placed already.
+EXADEM_INLINE BodyView with_placed_normals(const BodyView &b, Vec3 *normal, int max)
+{
+  if (b.face_normal || b.nf > max) return b;
+  for (int f = 0; f < b.nf; f++) normal[f] = face_normal_of(b, f);
+  BodyView placed = b;
+  placed.face_normal = normal;
+  return placed;
+}
 
 enum FeaturePair { VERTEX_VERTEX = 0, VERTEX_EDGE = 1, VERTEX_FACE = 2, EDGE_EDGE = 3 };
 
@@ -101,17 +129,13 @@ EXADEM_INLINE bool in_vertex_cone(const BodyView &b, int v, Vec3 d, double tol)
 }
 
 // Direction d (perpendicular to edge e of body b, away from it) in the edge's
-// wedge: towards the inside of neither adjacent face. (The inward vectors come
-// from the placed normals and vertices: no rotation is kept per body.)
+// wedge: towards the inside of neither adjacent face.
 EXADEM_INLINE bool in_edge_wedge(const BodyView &b, int e, Vec3 d, double tol)
 {
   const double dl = length(d);
-  const Vec3 u = b.vertex[b.edges[2 * e + 1]] - b.vertex[b.edges[2 * e]];
   for (int s = 0; s < 2; s++) {
-    const int f = b.edge_faces[2 * e + s];
-    if (f < 0) continue;
-    const Vec3 w = b.edge_inward_scale[2 * e + s] * cross(b.face_normal[f], u);
-    if (dot(d, w) > tol * dl) return false;
+    if (b.edge_faces[2 * e + s] < 0) continue;
+    if (dot(d, turned(b, b.edge_inward[2 * e + s])) > tol * dl) return false;
   }
   return true;
 }
@@ -150,7 +174,7 @@ EXADEM_INLINE FeatureContact vertex_face(const BodyView &i, int vi, const BodyVi
 {
   FeatureContact c;
   const Vec3 p = i.vertex[vi];
-  const Vec3 n = j.face_normal[fj];
+  const Vec3 n = face_normal_of(j, fj);
   const int *f = j.face_vertices + j.face_offsets[fj];
   const int m = j.face_offsets[fj + 1] - j.face_offsets[fj];
   const double h = dot(p - j.vertex[f[0]], n);
@@ -200,12 +224,13 @@ EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const EdgeLine
 }
 
 // Face planes of body b: p is height_over_face(b, plane, f, p) beyond face f's plane.
-// plane[f] = n_f . (a vertex of f), for the first MAX_PLANES faces; a body with more
-// faces leaves plane null and the heights are taken from the vertices.
+// plane[f] = n_f . (a vertex of f), for a body of at most MAX_PLANES faces with its
+// normals placed (with_placed_normals()); other bodies leave plane null and the
+// heights are taken from the vertices.
 constexpr int MAX_PLANES = 64;
 EXADEM_INLINE const double *face_planes(const BodyView &b, double *plane)
 {
-  if (b.nf > MAX_PLANES) return nullptr;
+  if (b.nf > MAX_PLANES || !b.face_normal) return nullptr;
   for (int f = 0; f < b.nf; f++)
     plane[f] = dot(b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]);
   return plane;
@@ -214,7 +239,7 @@ EXADEM_INLINE const double *face_planes(const BodyView &b, double *plane)
 EXADEM_INLINE double height_over_face(const BodyView &b, const double *plane, int f, Vec3 p)
 {
   if (plane) return dot(p, b.face_normal[f]) - plane[f];
-  return dot(p - b.vertex[b.face_vertices[b.face_offsets[f]]], b.face_normal[f]);
+  return dot(p - b.vertex[b.face_vertices[b.face_offsets[f]]], face_normal_of(b, f));
 }
 
 // Where a point p is against the face planes of body b, the reach being reach:
@@ -348,13 +373,17 @@ EXADEM_INLINE bool separated_along_centers(const BodyView &i, const BodyView &j)
 // is still given from i's side: n from j to i). Returns the count.
 // (on the host compiled for the processor's vector width too)
 template <class Emit>
-EXADEM_FEATURE_LOOP int feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit,
-                                         double tol = 1e-9)
+EXADEM_FEATURE_LOOP int feature_contacts(const BodyView &i_turned, const BodyView &j_turned,
+                                         Emit &&emit, double tol = 1e-9)
 {
   int count = 0;
   int feature = 0;
   FeatureContact c;
-  if (separated_along_centers(i, j)) return 0;
+  if (separated_along_centers(i_turned, j_turned)) return 0;
+  // (every vertex meets every face plane: the normals turned once)
+  Vec3 normals_i[MAX_PLANES], normals_j[MAX_PLANES];
+  const BodyView i = with_placed_normals(i_turned, normals_i, MAX_PLANES);
+  const BodyView j = with_placed_normals(j_turned, normals_j, MAX_PLANES);
   double planes_i[MAX_PLANES], planes_j[MAX_PLANES];
   const double *plane_i = face_planes(i, planes_i), *plane_j = face_planes(j, planes_j);
   const double reach = i.radius + j.radius;

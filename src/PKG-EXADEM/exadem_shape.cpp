@@ -455,7 +455,7 @@ void build_topology(Shape &s)
   for (int k = 0; k < nf; k++) s.face_normals[k] = normalized(face_area_vector(s, k));
   const auto de = directed_edges(s);
   s.edge_faces.assign(2 * ne, -1);
-  s.edge_inward_scale.assign(2 * ne, 0.0);
+  s.edge_inward.assign(2 * ne, Vec3{0.0, 0.0, 0.0});
   for (int e = 0; e < ne; e++) {
     const int a = s.edges[2 * e], b = s.edges[2 * e + 1];
     const auto f1 = de.find({a, b});
@@ -469,7 +469,7 @@ void build_topology(Shape &s)
       const Vec3 across = cross(s.face_normals[f], s.vertices[b] - s.vertices[a]);
       double side = 0.0;
       for (int i = 0; i < s.face_size(f); i++) side += dot(s.vertices[s.face(f)[i]] - s.vertices[a], across);
-      s.edge_inward_scale[2 * e + k] = (side < 0.0 ? -1.0 : 1.0) / std::sqrt(dot(across, across));
+      s.edge_inward[2 * e + k] = ((side < 0.0 ? -1.0 : 1.0) / std::sqrt(dot(across, across))) * across;
     }
   }
   s.vertex_edge_offsets.assign(nv + 1, 0);

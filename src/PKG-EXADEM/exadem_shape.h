@@ -40,9 +40,8 @@ struct Shape {
   // topology for contact detection (finish_shape() sets it)
   std::vector<Vec3> face_normals;      // outward unit normals, body frame
   std::vector<int> edge_faces;         // 2 per edge: the faces on its two sides (-1: none)
-  std::vector<double> edge_inward_scale;    // 2 per edge: this times face normal x (second
-                                            // end - first end) is the unit vector in the
-                                            // face, across the edge into it (0: no face)
+  std::vector<Vec3> edge_inward;       // 2 per edge: the unit vector in the face beside it,
+                                       // across the edge into the face (0: no face)
   std::vector<int> vertex_edge_offsets, vertex_edges;    // edges at vertex v:
                                                          // vertex_edges[offsets[v] .. offsets[v+1])
 

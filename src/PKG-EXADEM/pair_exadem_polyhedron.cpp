@@ -58,7 +58,8 @@ static inline int count_class(int kind)
 }
 
 PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
-    PairExaDEMSphere(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), cache_build(-1),
+    PairExaDEMSphere(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), any_listed(false),
+    cache_build(-1),
     shapes(nullptr), avec(nullptr), counted_step(-1),
     deep_contacts(0), deep_warned(false)
 {
@@ -129,41 +130,47 @@ void PairExaDEMPolyhedron::init_style()
   }
   margin = feature_margin >= 0.0 ? feature_margin : 0.1 * neighbor->skin;
   cache_build = -1;
+  // two spheres have one feature pair: a list of it would only cost memory and time
+  listed_types.assign((atom->ntypes + 1) * (atom->ntypes + 1), 0);
+  any_listed = false;
+  for (int t = 1; t <= atom->ntypes; t++)
+    for (int u = 1; u <= atom->ntypes; u++) {
+      const ExaDEM::Shape *s = shapes->shape_of_type(t), *r = shapes->shape_of_type(u);
+      const bool listed = margin > 0.0 && s && r && (s->nvertices() > 1 || r->nvertices() > 1);
+      listed_types[t * (atom->ntypes + 1) + u] = listed;
+      any_listed = any_listed || listed;
+    }
   if (minimal)
     error->all(FLERR, "pair exadem/polyhedron: the shape of type {} has Minkowski radius 0: the "
                "contact law needs rounded bodies (radius > 0)", minimal);
 }
 
 /* ----------------------------------------------------------------------
-   vertices and face normals of every atom (local and ghost) in space
+   vertices of every atom (local and ghost) in space
 ------------------------------------------------------------------------- */
 
 void PairExaDEMPolyhedron::place_bodies()
 {
   const int nall = atom->nlocal + atom->nghost;
   vertex_at.resize(nall + 1);
-  normal_at.resize(nall + 1);
-  vertex_at[0] = normal_at[0] = 0;
-  for (int i = 0; i < nall; i++) {
-    const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
-    vertex_at[i + 1] = vertex_at[i] + s->nvertices();
-    normal_at[i + 1] = normal_at[i] + s->nfaces();
-  }
+  vertex_at[0] = 0;
+  for (int i = 0; i < nall; i++)
+    vertex_at[i + 1] = vertex_at[i] + shapes->shape_of_type(atom->type[i])->nvertices();
   space_vertex.resize(vertex_at[nall]);
-  space_normal.resize(normal_at[nall]);
+  rotation.resize(9 * (size_t) nall);
   double **x = atom->x, **quat = avec->quat;
   for (int i = 0; i < nall; i++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
     double rot[3][3];
     MathExtra::quat_to_mat(quat[i], rot);
-    auto turn = [&](const Vec3 &b) {
-      return Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
-                  rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
-                  rot[2][0] * b.x + rot[2][1] * b.y + rot[2][2] * b.z};
-    };
+    std::memcpy(&rotation[9 * (size_t) i], rot, sizeof rot);
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-    for (int v = 0; v < s->nvertices(); v++) space_vertex[vertex_at[i] + v] = xi + turn(s->vertices[v]);
-    for (int f = 0; f < s->nfaces(); f++) space_normal[normal_at[i] + f] = turn(s->face_normals[f]);
+    for (int v = 0; v < s->nvertices(); v++) {
+      const Vec3 &b = s->vertices[v];
+      space_vertex[vertex_at[i] + v] = xi + Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
+                                                 rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
+                                                 rot[2][0] * b.x + rot[2][1] * b.y + rot[2][2] * b.z};
+    }
   }
 }
 
@@ -171,8 +178,10 @@ ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
 {
   const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
   return {space_vertex.data() + vertex_at[i],
-          space_normal.data() + normal_at[i],
-          s.edge_inward_scale.data(),
+          nullptr,
+          s.face_normals.data(),
+          rotation.data() + 9 * (size_t) i,
+          s.edge_inward.data(),
           s.edges.data(),
           s.edge_faces.data(),
           s.face_offsets.empty() ? nullptr : s.face_offsets.data(),
@@ -196,8 +205,7 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
   if (neighbor->ago == 0) check_deep_contacts();    // (collective: every rank builds together)
   if (list->inum == 0) return;
   place_bodies();
-  const bool keep = margin > 0.0;
-  if (keep) {
+  if (any_listed) {
     if (neighbor->ncalls != cache_build || update->setupflag ||
         atom->nlocal + atom->nghost != cache.atoms()) {
       // (a setup starts afresh: shapes and coefficients may have changed)
@@ -273,7 +281,7 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
         found.push_back({kind, fi, fj, c});
       };
       int ncand = -1;
-      const ExaDEM::FeatureCandidate *cand = keep ?
+      const ExaDEM::FeatureCandidate *cand = listed_types[type[i] * (atom->ntypes + 1) + type[j]] ?
           cache.of_pair(cache.first_pair(ii) + jj, i, j, del, [&](auto out) {
             return ExaDEM::feature_candidates(vi_grown, vj_grown, margin, out);
           }, ncand) : nullptr;
@@ -434,6 +442,6 @@ void PairExaDEMPolyhedron::read_restart(FILE *fp)
 double PairExaDEMPolyhedron::memory_usage()
 {
   return PairExaDEMSphere::memory_usage() +
-      (double) (space_vertex.capacity() + space_normal.capacity()) * sizeof(Vec3) +
+      (double) space_vertex.capacity() * sizeof(Vec3) + (double) rotation.capacity() * sizeof(double) +
       cache.memory_usage();
 }

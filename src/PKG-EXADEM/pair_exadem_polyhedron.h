@@ -54,14 +54,17 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   // (exadem_candidate_cache.h): as given (< 0: a tenth of the neighbor skin), in use
   double feature_margin, margin;
   ExaDEM::CandidateCache cache;
+  std::vector<char> listed_types;    // per type pair (ntypes + 1 square): whether the cache lists it
+  bool any_listed;
   bigint cache_build;             // the neighbor list build the cache was opened at
   std::vector<double> core_reach;    // per type: the distance of the farthest vertex
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
-  // per atom (local and ghost): its vertices and face normals in space (the edges'
-  // inward vectors are made from them where a test needs one)
-  std::vector<ExaDEM::Vec3> space_vertex, space_normal;
-  std::vector<int> vertex_at, normal_at;
+  // per atom (local and ghost): its vertices in space and its rotation (9, by rows:
+  // the face normals are turned where a test asks for one)
+  std::vector<ExaDEM::Vec3> space_vertex;
+  std::vector<int> vertex_at;
+  std::vector<double> rotation;
   bigint counted_step;
   double local_counts[4];
   // per type: the radius of the ball about the mass center inside the core; pair

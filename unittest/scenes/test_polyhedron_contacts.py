@@ -160,7 +160,7 @@ region          bed block 0 6 0 6 0.95 8.5 units box
 create_atoms    1 region bed
 set             type 1 type/fraction 2 0.5 4021
 exadem/shape    1 octahedron 0.8 radius 0.08 density 1.0
-exadem/shape    2 cube 0.6 radius 0.06 density 2.0
+exadem/shape    2 {grain2}
 exadem/shape    3 box 6 6 0.4 radius 0.05 density 1.0
 create_atoms    3 single 3 3 0 units box
 group           floor type 3
@@ -184,11 +184,13 @@ DUMP = ("dump d all custom {n} final.dump id xu yu zu vx vy vz c_q[1] c_q[2] c_q
 KEYS = ("xu", "yu", "zu", "vx", "vz", "c_q[1]", "c_q[2]", "c_q[4]", "omegax", "omegaz")
 
 
-def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False, margin=""):
+def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False, margin="",
+        grain2="cube 0.6 radius 0.06 density 2.0"):
     work = tmp_path / name
     work.mkdir()
     scene = SCENE.format(newton=newton, comm_style="tiled" if tiled else "brick",
-                         balance="fix lb all balance 100 1.0 rcb" if tiled else "", margin=margin)
+                         balance="fix lb all balance 100 1.0 rcb" if tiled else "", margin=margin,
+                         grain2=grain2)
     if not split:
         run_lmp(scene + DUMP.format(n=900) + "run 900\n", work, nprocs)
     else:
@@ -225,6 +227,17 @@ def test_bed_with_candidates_kept_or_not(tmp_path):
     assert max_diff(full, bed(tmp_path, "kept", 1), KEYS) < 1e-8
     assert max_diff(full, bed(tmp_path, "kept2", 2, newton="on"), KEYS) < 1e-8
     assert max_diff(full, bed(tmp_path, "wide", 2, margin="feature_margin 0.1"), KEYS) < 1e-8
+
+
+def test_bed_of_spheres_and_octahedra_with_candidates_kept_or_not(tmp_path):
+    """Two spheres (one-vertex shapes) are tested without a list, a sphere and an
+    octahedron or the floor with one: the same trajectories as testing every feature
+    pair, on 1 and 2 ranks."""
+    spheres = "sphere radius 0.35 density 2.0"
+    full = bed(tmp_path, "full", 1, margin="feature_margin 0", grain2=spheres)
+    assert full["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(full, bed(tmp_path, "kept", 1, grain2=spheres), KEYS) < 1e-8
+    assert max_diff(full, bed(tmp_path, "kept2", 2, newton="on", grain2=spheres), KEYS) < 1e-8
 
 
 BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
