@@ -41,8 +41,8 @@ namespace ExaDEM {
 
 // A body placed in space: its vertices in the space frame, its face normals turned
 // there when asked (face_normal_of()), the topology (flat arrays) as the shape has
-// it. (Normals placed per body cost 24 bytes per face, a fifth of an octahedron's
-// memory; turning the few a pair asks for costs less than reading them.)
+// it. (Normals placed per body cost 24 bytes per face, 192 per octahedron; turning
+// the few a pair asks for costs about as much time as reading them.)
 struct BodyView {
   const Vec3 *vertex;          // nv
   const Vec3 *face_normal;     // nf in the space frame, or null: body_normal turned by rot
