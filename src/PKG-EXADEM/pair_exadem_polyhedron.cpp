@@ -146,7 +146,7 @@ void PairExaDEMPolyhedron::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   vertices of every atom (local and ghost) in space
+   vertices and rotation of every atom (local and ghost)
 ------------------------------------------------------------------------- */
 
 void PairExaDEMPolyhedron::place_bodies()
