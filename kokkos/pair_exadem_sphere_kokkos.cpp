@@ -185,7 +185,7 @@ struct ExaDEMSphereLoop {
     double *hist = &d.d_history(d.nhist * q);
     int &touch = d.d_touch(q);
     if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
-      const int b = batch.b.add(i, j, coeff, touch != 0, hist);
+      const int b = batch.b.add(i, j, coeff, touch != 0, hist, del, radi, d.radius(j));
       batch.hist[b] = hist;
       batch.touch[b] = &touch;
       if (batch.b.full()) flush(batch, ev, a_f, a_torque);

@@ -277,7 +277,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
 
       if (update_history && rsq < radsum * radsum && rsq > 0.0) {
         const int b = batch.add(i, j, prow + typej, slot >= 0,
-                                slot >= 0 ? slots + NHIST * slot : nullptr);
+                                slot >= 0 ? slots + NHIST * slot : nullptr, del, radi, radj);
         batch_flag[b] = &flag[q];
         batch_slot[b] = slot;
         if (batch.full()) flush();

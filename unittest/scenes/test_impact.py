@@ -184,3 +184,73 @@ run 6000
     dn = 2 * R - (x[ids.index(2)][2] - x[ids.index(1)][2])
     lmp.close()
     assert abs(dn / (MASS * g / kn) - 1) < 1e-6
+
+
+def test_two_materials_impacting_at_the_same_steps():
+    """Two head-on impacts in one run, of spheres of two types whose type pairs have
+    different stiffness and restitution, starting at the same step: their contacts
+    are evaluated together (in one batch of exadem/sphere's loop), each with its
+    own coefficients. Each must match its own analytic contact time and
+    restitution, as a lone impact does."""
+    materials = {1: (KN, 0.9, -1.5), 2: (3 * KN, 0.3, 1.5)}    # type: kn, e, y
+    dt = min(analytic_tc(e, kn) for kn, e, _ in materials.values()) / 50
+    vn = 1.0
+    gap = 20.37 * vn * dt
+    lines = """
+        units lj
+        atom_style sphere
+        atom_modify map array sort 0 0
+        boundary f f f
+        comm_modify vel yes
+        region box block -3 3 -3 3 -3 3
+        create_box 2 box
+        pair_style exadem/sphere
+    """
+    for t, (kn, e, y) in materials.items():    # atoms 2t-1 and 2t, approaching along x
+        lines += f"""
+        create_atoms {t} single {-R - gap/2} {y} 0
+        create_atoms {t} single {R + gap/2} {y} 0
+        pair_coeff {t} {t} kn {kn} kt {kn * 2 / 7} mu 0.5 restitution {e}
+        set atom {2 * t - 1} vx {vn/2}
+        set atom {2 * t} vx {-vn/2}
+        """
+    lmp = new_lammps()
+    commands(lmp, lines + f"""
+        pair_coeff 1 2 kn {KN} kt {KN * 2 / 7} mu 0.5 restitution 0.5
+        set atom * diameter {2*R} density {RHO}
+        neighbor 0.1 bin
+        neigh_modify every 1 delay 0 check no
+        fix 1 all nve/sphere
+        timestep {dt}
+        run 0
+    """)
+    prev = {t: gap for t in materials}
+    t_in, t_out, e_out = {}, {}, {}
+    time = 0.0
+    while len(e_out) < len(materials) and time < 100:
+        lmp.command("run 1 pre no post no")
+        time += dt
+        ids = list(lmp.numpy.extract_atom("id")[:4])
+        x = lmp.numpy.extract_atom("x")
+        v = lmp.numpy.extract_atom("v")
+        for t in materials:
+            if t in e_out:
+                continue
+            a, b = ids.index(2 * t - 1), ids.index(2 * t)
+            g = float(np.linalg.norm(x[b] - x[a]) - 2 * R)
+            if t not in t_in and g < 0.0:
+                t_in[t] = time - dt * g / (g - prev[t])
+            elif t in t_in and t not in t_out and g >= 0.0:
+                t_out[t] = time - dt * g / (g - prev[t])
+            elif t in t_out:    # one step after the separation: the settled velocities
+                e_out[t] = -(v[a][0] - v[b][0]) / vn
+            prev[t] = g
+    lmp.close()
+    assert t_in[1] == pytest.approx(t_in[2], abs=dt), "the impacts begin at the same step"
+    for t, (kn, e, _) in materials.items():
+        err_t = (t_out[t] - t_in[t]) / analytic_tc(e, kn) - 1
+        err_e = e_out[t] / e - 1
+        report(f"type {t} impact (kn {kn:g}, e {e}) beside the other: contact time error "
+               f"{err_t:+.3%}, restitution error {err_e:+.3%}")
+        assert abs(err_t) < 0.01
+        assert abs(err_e) < 0.01
