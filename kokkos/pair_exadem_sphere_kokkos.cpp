@@ -213,9 +213,8 @@ struct ExaDEMSphereLoop {
   template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
   {
     ExaDEM::SphereContactBatch<NHIST> &b = batch.b;
-    const ExaDEM::SphereAtoms atoms = {d.x.data(),      d.v.data(),    d.omega.data(),
-                                       d.radius.data(), d.rmass.data(), d.mask.data(),
-                                       d.freeze_bit,    d.coeffs.data()};
+    const ExaDEM::SphereAtoms atoms = {d.v.data(),    d.omega.data(), d.rmass.data(),
+                                       d.mask.data(), d.freeze_bit,    d.coeffs.data()};
     if (EVFLAG && d.eflag_either)
       b.template evaluate<ROLLING, true>(d.dt, atoms);
     else

@@ -52,7 +52,7 @@ constexpr int SPHERE_BATCH = 32;
 // The per-atom arrays (flat, 3 values per atom for vectors) that a batch reads,
 // and the coefficient sets.
 struct SphereAtoms {
-  const double *x, *v, *omega, *radius, *rmass;
+  const double *v, *omega, *rmass;
   const int *mask;
   int freeze_bit;    // atoms with it in their mask are frozen (walls of infinite mass)
   const ContactParams *coeffs;
@@ -150,8 +150,8 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
       p.mur = c.mur;
     }
     SpherePairForce out;
-    sphere_contact<ROLLING>(p, del, dot(del, del), b.radius_i[k], b.radius_j[k], dv, wi, wj, meff, dt,
-                            true, ENERGY, b.touched[k] != 0, h, out);
+    sphere_contact<ROLLING>(p, del, dot(del, del), b.radius_i[k], b.radius_j[k], dv, wi, wj, meff,
+                            dt, true, ENERGY, b.touched[k] != 0, h, out);
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
     b.force[0][k] = out.force.x;

@@ -189,7 +189,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   // the pairs in contact, evaluated a batch at a time (exadem_sphere_batch.h), and
   // where their results go: atoms, flag entry, slot in the pool (-1: none yet)
   ExaDEM::SphereContactBatch<NHIST> batch;
-  const ExaDEM::SphereAtoms atoms = {x, v, omega, radius, rmass, mask, freeze_bit, coeff_table};
+  const ExaDEM::SphereAtoms atoms = {v, omega, rmass, mask, freeze_bit, coeff_table};
   constexpr int B = ExaDEM::SPHERE_BATCH;
   int batch_slot[B];
   int *batch_flag[B];
