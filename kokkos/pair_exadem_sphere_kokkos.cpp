@@ -185,7 +185,7 @@ struct ExaDEMSphereLoop {
     double *hist = &d.d_history(d.nhist * q);
     int &touch = d.d_touch(q);
     if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
-      const int b = batch.b.add(i, j, coeff, touch != 0, hist, del, radi, d.radius(j));
+      const int b = batch.b.add(i, j, coeff, touch != 0, hist);
       batch.hist[b] = hist;
       batch.touch[b] = &touch;
       if (batch.b.full()) flush(batch, ev, a_f, a_torque);
@@ -213,8 +213,9 @@ struct ExaDEMSphereLoop {
   template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
   {
     ExaDEM::SphereContactBatch<NHIST> &b = batch.b;
-    const ExaDEM::SphereAtoms atoms = {d.v.data(),    d.omega.data(), d.rmass.data(),
-                                       d.mask.data(), d.freeze_bit,    d.coeffs.data()};
+    const ExaDEM::SphereAtoms atoms = {d.x.data(),      d.v.data(),    d.omega.data(),
+                                       d.radius.data(), d.rmass.data(), d.mask.data(),
+                                       d.freeze_bit,    d.coeffs.data()};
     if (EVFLAG && d.eflag_either)
       b.template evaluate<ROLLING, true>(d.dt, atoms);
     else

@@ -4,12 +4,11 @@
    A contact's force is a long chain of dependent square roots and divisions;
    evaluated one after the other, contacts wait on it. The loops of
    exadem/sphere (and of exadem/sphere/kk on the host) collect the pairs in
-   contact instead, BATCH at a time (SphereContactBatch::add: their atoms,
-   separation, radii and history, which the caller's test of the overlap has
-   read already), evaluate them with sphere_contact() in a loop the compiler
+   contact instead, BATCH at a time (SphereContactBatch::add: their atoms and
+   history), evaluate them with sphere_contact() in a loop the compiler
    vectorizes (evaluate(): the contacts of a batch are independent; it reads
-   the rest of the atoms' data itself, straight into the vector lanes), and
-   scatter the forces, torques and history back themselves.
+   the atoms' data itself, straight into the vector lanes), and scatter the
+   forces, torques and history back themselves.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_SPHERE_BATCH_H
@@ -52,7 +51,7 @@ constexpr int SPHERE_BATCH = 32;
 // The per-atom arrays (flat, 3 values per atom for vectors) that a batch reads,
 // and the coefficient sets.
 struct SphereAtoms {
-  const double *v, *omega, *rmass;
+  const double *x, *v, *omega, *radius, *rmass;
   const int *mask;
   int freeze_bit;    // atoms with it in their mask are frozen (walls of infinite mass)
   const ContactParams *coeffs;
@@ -61,36 +60,25 @@ struct SphereAtoms {
 template <int NHIST> struct SphereContactBatch {
   static constexpr int B = SPHERE_BATCH;
   int n = 0;
-  // in: the pairs' atoms, coefficient sets (index in SphereAtoms::coeffs),
-  // whether each has history from the last step, separation x_i - x_j and radii
+  // in: the pairs' atoms, coefficient sets (index in SphereAtoms::coeffs), and
+  // whether each has history from the last step
   int atom_i[B], atom_j[B], param[B], touched[B];
-  double del[3][B], radius_i[B], radius_j[B];
-  // whether all pairs have the same coefficient set: read once, not per pair (the
-  // gathers of a lane each are most of what a batch costs)
-  bool one_param = true;
   double hist[NHIST][B];    // in: the last step's; out: this step's
-  // out: the forces on i, the torques and energies
-  double force[3][B], torque_i[3][B], torque_j[3][B], evdwl[B];
+  // out: the forces on i, the torques, energies, and the atoms' separation
+  double force[3][B], torque_i[3][B], torque_j[3][B], evdwl[B], del[3][B];
 
   bool full() const { return n == B; }
 
-  // A pair of atoms i and j at separation d = x_i - x_j, with radii radi and
-  // radj, in contact (0 < |d|^2 < (radi + radj)^2), with coefficient set coeff:
-  // touch, whether it has history from the last step, and h its history (null:
-  // zeros). Returns its place in the batch.
-  int add(int i, int j, int coeff, bool touch, const double *h, Vec3 d, double radi, double radj)
+  // A pair of atoms i and j in contact (0 < rsq < (radi + radj)^2), with
+  // coefficient set coeff: touch, whether it has history from the last step, and
+  // h its history (null: zeros). Returns its place in the batch.
+  int add(int i, int j, int coeff, bool touch, const double *h)
   {
     const int k = n++;
     atom_i[k] = i;
     atom_j[k] = j;
     param[k] = coeff;
-    one_param = (k == 0 || one_param) && coeff == param[0];
     touched[k] = touch;
-    del[0][k] = d.x;
-    del[1][k] = d.y;
-    del[2][k] = d.z;
-    radius_i[k] = radi;
-    radius_j[k] = radj;
     for (int q = 0; q < NHIST; q++) hist[q][k] = h ? h[q] : 0.0;
     return k;
   }
@@ -110,22 +98,20 @@ template <int NHIST> struct SphereContactBatch {
 // (internal linkage: each library file that uses it has its own, processor-picked
 // copies)
 namespace {
-// ONE_PARAM: all pairs have the batch's first coefficient set.
-template <bool ROLLING, bool ENERGY, bool ONE_PARAM, int NHIST>
+template <bool ROLLING, bool ENERGY, int NHIST>
 EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, const SphereAtoms &a,
                                                 double dt)
 {
   const int n = b.n;
-  if (n == 0) return;
-  const ContactParams first = a.coeffs[b.param[0]];
-  // (the contacts are independent; their atoms' velocities, spins and masses
-  // are read here, into the lanes, not copied into the batch first; not 'omp
-  // simd', whose per-lane copies of the locals would be loads in memory the
-  // branches of the law cannot be merged over)
+  // (the contacts are independent; their atoms' data are read here, into the
+  // lanes, not copied into the batch first; not 'omp simd', whose per-lane copies
+  // of the locals would be loads in memory the branches of the law cannot be
+  // merged over)
 #pragma GCC ivdep
   for (int k = 0; k < n; k++) {
     const int i = b.atom_i[k], j = b.atom_j[k];
-    const Vec3 del = {b.del[0][k], b.del[1][k], b.del[2][k]};
+    const Vec3 del = {a.x[3 * i] - a.x[3 * j], a.x[3 * i + 1] - a.x[3 * j + 1],
+                      a.x[3 * i + 2] - a.x[3 * j + 2]};
     const Vec3 dv = {a.v[3 * i] - a.v[3 * j], a.v[3 * i + 1] - a.v[3 * j + 1],
                      a.v[3 * i + 2] - a.v[3 * j + 2]};
     const Vec3 wi = {a.omega[3 * i], a.omega[3 * i + 1], a.omega[3 * i + 2]};
@@ -136,7 +122,7 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) h[m] = b.hist[m][k];
     // (field by field: the fields a scene without rolling never reads stay unread)
-    const ContactParams &c = ONE_PARAM ? first : a.coeffs[b.param[k]];
+    const ContactParams &c = a.coeffs[b.param[k]];
     ContactParams p;
     p.kn = c.kn;
     p.kt = c.kt;
@@ -150,8 +136,8 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
       p.mur = c.mur;
     }
     SpherePairForce out;
-    sphere_contact<ROLLING>(p, del, dot(del, del), b.radius_i[k], b.radius_j[k], dv, wi, wj, meff,
-                            dt, true, ENERGY, b.touched[k] != 0, h, out);
+    sphere_contact<ROLLING>(p, del, dot(del, del), a.radius[i], a.radius[j], dv, wi, wj, meff, dt,
+                            true, ENERGY, b.touched[k] != 0, h, out);
 #pragma GCC unroll 8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
     b.force[0][k] = out.force.x;
@@ -163,6 +149,9 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
     b.torque_j[0][k] = out.torque_j.x;
     b.torque_j[1][k] = out.torque_j.y;
     b.torque_j[2][k] = out.torque_j.z;
+    b.del[0][k] = del.x;
+    b.del[1][k] = del.y;
+    b.del[2][k] = del.z;
     if (ENERGY) b.evdwl[k] = out.evdwl;
   }
 }
@@ -172,10 +161,7 @@ template <int NHIST>
 template <bool ROLLING, bool ENERGY>
 inline void SphereContactBatch<NHIST>::evaluate(double dt, const SphereAtoms &a)
 {
-  if (one_param)
-    evaluate_sphere_batch<ROLLING, ENERGY, true, NHIST>(*this, a, dt);
-  else
-    evaluate_sphere_batch<ROLLING, ENERGY, false, NHIST>(*this, a, dt);
+  evaluate_sphere_batch<ROLLING, ENERGY, NHIST>(*this, a, dt);
 }
 
 }    // namespace ExaDEM

@@ -189,7 +189,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   // the pairs in contact, evaluated a batch at a time (exadem_sphere_batch.h), and
   // where their results go: atoms, flag entry, slot in the pool (-1: none yet)
   ExaDEM::SphereContactBatch<NHIST> batch;
-  const ExaDEM::SphereAtoms atoms = {v, omega, rmass, mask, freeze_bit, coeff_table};
+  const ExaDEM::SphereAtoms atoms = {x, v, omega, radius, rmass, mask, freeze_bit, coeff_table};
   constexpr int B = ExaDEM::SPHERE_BATCH;
   int batch_slot[B];
   int *batch_flag[B];
@@ -277,7 +277,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
 
       if (update_history && rsq < radsum * radsum && rsq > 0.0) {
         const int b = batch.add(i, j, prow + typej, slot >= 0,
-                                slot >= 0 ? slots + NHIST * slot : nullptr, del, radi, radj);
+                                slot >= 0 ? slots + NHIST * slot : nullptr);
         batch_flag[b] = &flag[q];
         batch_slot[b] = slot;
         if (batch.full()) flush();
