@@ -52,8 +52,8 @@ for name, (med, all_rates, rss) in res.items():
           f"  max RSS {rss:6.1f} MB")
 print(f"ratio exadem/sphere / gran/hooke/history: speed {ours[0] / ref[0]:.3f}x, "
       f"max RSS {ours[2] / ref[2]:.3f}")
-# The machine's speed may drift within a round's few seconds less than across rounds:
-# the ratio of the two runs of each round, side by side.
+# A machine's speed drifts less within a round (seconds) than across rounds: the
+# ratio of the two runs of each round too.
 per_round = sorted(a / b for a, b in zip(ours[1], ref[1]))
 print(f"ratio within each round: median {statistics.median(per_round):.3f}x "
       f"(min {per_round[0]:.3f}, max {per_round[-1]:.3f})")
