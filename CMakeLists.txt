@@ -46,6 +46,11 @@ exadem_register_styles(${EXADEM_PKG_DIR} ${EXADEM_KOKKOS_DIR})
 add_subdirectory(${LAMMPS_ROOT}/cmake lammps)
 exadem_add_to_lammps(${EXADEM_PKG_DIR} ${EXADEM_KOKKOS_DIR})
 
+# lmp from this build's driver (src/lmp/main.cpp), which makes the errors of one rank
+# visible when the output goes to files.
+set_property(TARGET lmp PROPERTY SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/lmp/main.cpp)
+target_include_directories(lmp PRIVATE ${EXADEM_PKG_DIR})
+
 # lmp next to liblammps at the top of the build tree.
 set_target_properties(lmp lammps PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}

@@ -224,7 +224,7 @@ template <class DeviceType, class PlainWall>
 const double *FixExaDEMWallKokkos<DeviceType, PlainWall>::stored_contact(int i, int key) const
 {
   const double *h = &history[i][key * this->nhist];
-  return h[5] != 0.0 ? h : nullptr;    // (a contact's flag; a row without it is zeros)
+  return h[ExaDEM::WALL_FLAG] != 0.0 ? h : nullptr;    // (a row without the flag is zeros)
 }
 
 template <class DeviceType, class PlainWall>

@@ -56,7 +56,7 @@ class Scene:
     seeds: tuple
     mus: tuple = (0.1, 0.5)
     settle: float = 0.16    # settling time (s)
-    quench: float = 0.04    # then the viscous quench (s)
+    quench: float = 0.06    # then the viscous quench (s)
     frame: float = 0.02     # interval of the dumped states (s)
 
     def n(self):

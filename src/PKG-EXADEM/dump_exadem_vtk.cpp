@@ -38,7 +38,8 @@ DumpExaDEMVTK::DumpExaDEMVTK(LAMMPS *lmp, int narg, char **arg) :
   for (int iarg = 5; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "resolution") != 0 || iarg + 1 >= narg)
       error->all(FLERR, "dump {} exadem/vtk: unknown keyword '{}'; expected resolution R", id, arg[iarg]);
-    resolution = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    resolution = (int) ExaDEM::whole_number(lmp, fmt::format("dump {} exadem/vtk", id), "resolution",
+                                              arg[iarg + 1]);
     // (the file grows as R^2: about 15 kB per octahedron per snapshot at R = 2, 4 MB at 32)
     if (resolution < 1 || resolution > 32)
       error->all(FLERR, "dump {} exadem/vtk: resolution must be in 1..32 (segments per quarter turn "

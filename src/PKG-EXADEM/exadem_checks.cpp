@@ -12,7 +12,9 @@
 #include "variable.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <mpi.h>
 
@@ -22,9 +24,26 @@ namespace ExaDEM {
 
 double finite_number(LAMMPS *lmp, const std::string &where, const std::string &what, const char *word)
 {
-  const double value = utils::numeric(FLERR, word, false, lmp);
+  // (all of the word must be the number: '1e4x' or '' is no number)
+  char *end = nullptr;
+  const double value = std::strtod(word, &end);
+  if (end == word || *end != '\0')
+    lmp->error->all(FLERR, "{}: {} expects a number, got '{}'", where, what, word);
   if (!std::isfinite(value))
     lmp->error->all(FLERR, "{}: {} {} is not a finite number", where, what, word);
+  return value;
+}
+
+long long whole_number(LAMMPS *lmp, const std::string &where, const std::string &what,
+                       const char *word, long long most)
+{
+  char *end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(word, &end, 10);
+  if (end == word || *end != '\0')
+    lmp->error->all(FLERR, "{}: {} expects a whole number, got '{}'", where, what, word);
+  if (errno == ERANGE || value > most || value < -most)
+    lmp->error->all(FLERR, "{}: {} {} is too large (at most {})", where, what, word, most);
   return value;
 }
 
@@ -47,18 +66,24 @@ double finite_variable(LAMMPS *lmp, const std::string &where, int ivar, const st
   return value;
 }
 
+static bool on_stderr = false;
+
+bool error_one_on_stderr()
+{
+  return on_stderr;
+}
+
 void error_one_text(LAMMPS *lmp, const std::string &file, int line, const std::string &message)
 {
-  int me = 0;
-  MPI_Comm_rank(lmp->world, &me);
-  const std::string text = fmt::format("ERROR on proc {}: {}\n", me, message);
-  if (lmp->screen) fflush(lmp->screen);
-  if (lmp->logfile) {
-    fputs(text.c_str(), lmp->logfile);
-    fflush(lmp->logfile);
+  // error->one writes to this rank's screen and log, flushed by the lmp driver
+  // before it aborts; a rank with no screen (all but 0) also needs stderr
+  if (!lmp->screen) {
+    int me = 0;
+    MPI_Comm_rank(lmp->world, &me);
+    fputs(fmt::format("ERROR on proc {}: {}\n", me, message).c_str(), stderr);
+    fflush(stderr);
+    on_stderr = true;
   }
-  fputs(text.c_str(), stderr);
-  fflush(stderr);
   lmp->error->one(file, line, message);
 }
 

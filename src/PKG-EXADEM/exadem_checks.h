@@ -25,6 +25,10 @@ namespace ExaDEM {
 double finite_number(LAMMPS_NS::LAMMPS *lmp, const std::string &where, const std::string &what,
                      const char *word);
 
+// word as a whole number of magnitude at most 'most' (by default any int).
+long long whole_number(LAMMPS_NS::LAMMPS *lmp, const std::string &where, const std::string &what,
+                       const char *word, long long most = 2147483647LL);
+
 // v of unit length, divided by its largest component first so that its squares can
 // neither overflow nor underflow; an error when v is zero or not finite.
 Vec3 unit_direction(LAMMPS_NS::LAMMPS *lmp, const std::string &where, const std::string &what, Vec3 v);
@@ -33,10 +37,10 @@ Vec3 unit_direction(LAMMPS_NS::LAMMPS *lmp, const std::string &where, const std:
 double finite_variable(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int ivar,
                        const std::string &name);
 
-// Stops the run on this rank alone (error->one), the message also on stderr and in the
-// log of this rank, flushed: LAMMPS writes a one-rank error only to that rank's screen
-// and log, which ranks other than 0 do not have, and the abort that follows drops what
-// the buffers hold (an HPC job with its output in files would show nothing).
+// Stops the run on this rank alone (error->one), the message also on stderr when this
+// rank has no screen (ranks other than 0): LAMMPS writes a one-rank error only to that
+// rank's screen and log, so without it a run through the Python API, or with another
+// driver than this build's lmp (src/lmp/main.cpp), would show nothing.
 [[noreturn]] void error_one_text(LAMMPS_NS::LAMMPS *lmp, const std::string &file, int line,
                                  const std::string &message);
 template <typename... Args>
@@ -45,6 +49,9 @@ template <typename... Args>
 {
   error_one_text(lmp, file, line, fmt::vformat(format, fmt::make_format_args(args...)));
 }
+
+// Whether error_one has written its message to stderr (the lmp driver then does not).
+bool error_one_on_stderr();
 
 }    // namespace ExaDEM
 

@@ -13,13 +13,14 @@
 #include "lammps.h"
 #include "utils.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
 namespace ExaDEM {
 
-static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion or rolling";
+static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion, rolling or damping";
 
 static double value_of(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg)
 {
@@ -34,8 +35,8 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
   Error *error = lmp->error;
   const std::string key = arg[iarg];
   ContactParams &p = spec.params;
-  static const char *keys[] = {"kn", "kt", "mu", "cohesion", "rolling"};
-  for (int k = 0; k < 5; k++)
+  static const char *keys[] = {"kn", "kt", "mu", "cohesion", "rolling", "damping"};
+  for (int k = 0; k < 6; k++)
     if (key == keys[k]) {
       if (spec.given & (1u << k)) error->all(FLERR, "{}: keyword '{}' given twice", where, key);
       spec.given |= 1u << k;
@@ -79,6 +80,14 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
       p.gamman = value;
     }
     spec.damping = key;
+    return 2;
+  }
+  if (key == "damping") {
+    const std::string how = iarg + 1 < narg ? arg[iarg + 1] : "";
+    if (how != "per_contact" && how != "per_pair")
+      error->all(FLERR, "{}: keyword 'damping' expects per_contact or per_pair, got '{}'", where,
+                 iarg + 1 < narg ? arg[iarg + 1] : "nothing");
+    p.damping_per_pair = how == "per_pair";
     return 2;
   }
   if (key == "cohesion" || key == "rolling") {
@@ -127,6 +136,22 @@ ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int 
     iarg += used;
   }
   return finish_contact_keywords(lmp, where, spec);
+}
+
+std::string contact_params_problem(const ContactParams &p)
+{
+  const double all[] = {p.kn, p.kt, p.mu, p.damp_ratio, p.gamman, p.fc, p.dncut, p.kr, p.mur};
+  for (double v : all)
+    if (!std::isfinite(v)) return "a value is not a finite number";
+  if (!(p.kn > 0.0)) return fmt::format("kn {} is not > 0", p.kn);
+  if (p.kt < 0.0 || p.mu < 0.0 || p.gamman < 0.0 || p.fc < 0.0 || p.kr < 0.0 || p.mur < 0.0)
+    return "kt, mu, gamman, cohesion or rolling is negative";
+  if (p.damp_ratio < 0.0 || p.damp_ratio > 1.0)
+    return fmt::format("damping ratio {} is outside [0, 1]", p.damp_ratio);
+  if (p.fc > 0.0 && !(p.dncut > 0.0)) return fmt::format("cohesion distance {} is not > 0", p.dncut);
+  if (p.damping_per_pair != 0 && p.damping_per_pair != 1)
+    return fmt::format("damping flag {} is neither 0 nor 1", p.damping_per_pair);
+  return "";
 }
 
 void report_time_scale(LAMMPS *lmp, const std::string &who, const std::string &what,

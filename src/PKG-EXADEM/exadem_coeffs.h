@@ -2,6 +2,7 @@
    PKG-EXADEM: the contact-law keywords, parsed once for every user.
 
    kn K kt K mu M (damp Z | restitution E | gamman G) [cohesion FC DNCUT] [rolling KR MUR]
+   [damping per_contact | per_pair]
 
    pair_coeff lines and wall fixes accept the same words with the same checks.
 ------------------------------------------------------------------------- */
@@ -24,7 +25,7 @@ struct ContactSpec {
   ContactParams params;
   bool has_kn = false, has_kt = false, has_mu = false;
   std::string damping;    // the damping keyword used, empty if none yet
-  unsigned given = 0;     // the keywords given (bits: kn kt mu cohesion rolling), each once
+  unsigned given = 0;     // the keywords given (bits: kn kt mu cohesion rolling damping), each once
 };
 
 // Parses the law keyword at arg[iarg] and its values into spec. Returns the number
@@ -40,6 +41,10 @@ ContactParams finish_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string 
 // Parses a list made only of law keywords (a pair_coeff line past I J).
 ContactParams parse_contact_keywords(LAMMPS_NS::LAMMPS *lmp, const std::string &where, int narg,
                                      char **arg);
+
+// What is wrong with a parameter set read back from a file (a restart file's
+// table), with the checks the keywords apply; empty when nothing is.
+std::string contact_params_problem(const ContactParams &p);
 
 // On rank 0: logs a time scale of the contacts ('what', e.g. "shortest collision
 // time", its symbol, e.g. "t_c", and a detail such as the types) with the ratio to

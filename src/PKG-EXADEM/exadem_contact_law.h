@@ -63,7 +63,18 @@ struct ContactParams {
   double dncut = 0.0;       // separation at which the cohesive force has fallen to zero
   double kr = 0.0;          // rolling spring stiffness, moment per radian (0: no rolling resistance)
   double mur = 0.0;         // rolling friction: moment cap mur R_eff F_n
+  // Sphero-polyhedra: 0 sizes each feature contact's dashpot with the pair's whole
+  // m_eff (ExaDEM's choice: n simultaneous contacts damp like n dashpots), 1 with
+  // m_eff / n, so that the n together give the pair the restitution asked for.
+  int damping_per_pair = 0;
 };
+
+// The mass a feature contact's law is evaluated with when the pair (or a body and a
+// wall surface) has n contacts in overlap at once.
+EXADEM_INLINE double contact_mass(const ContactParams &p, double meff, int n)
+{
+  return (p.damping_per_pair && n > 1) ? meff / n : meff;
+}
 
 // Effective mass of a contact; a frozen particle acts as a wall of infinite mass.
 EXADEM_INLINE double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)

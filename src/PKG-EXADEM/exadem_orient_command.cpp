@@ -32,7 +32,7 @@ void ExaDEMOrientCommand::command(int narg, char **arg)
 
   if (strcmp(arg[1], "random") == 0) {
     if (narg != 3) error->all(FLERR, "exadem/orient: 'random' expects a seed");
-    const int seed = utils::inumeric(FLERR, arg[2], false, lmp);
+    const int seed = (int) ExaDEM::whole_number(lmp, "exadem/orient", "random SEED", arg[2]);
     if (seed <= 0) error->all(FLERR, "exadem/orient: the seed must be > 0, got {}", arg[2]);
     // uniform on the rotations (Shoemake 1992), the same for an atom whatever
     // the number of ranks: the generator is reset from the seed and the position

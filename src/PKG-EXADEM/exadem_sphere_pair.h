@@ -5,19 +5,17 @@
    exadem/sphere/kk, so both update the same history and apply the same forces:
    whether the pair interacts, the velocity-Verlet corrections of the onset and
    end of a contact, the setup replay of the last step, and the law of
-   exadem_contact_law.h.
+   exadem_contact_law.h, by the step of exadem_contact_record.h.
 
-   History of a contact (nhist values at hist): the tangential spring force on i
-   (3 values), the normal velocity of the last drift (the next step extrapolates
-   from it), and the dashpot force of the last step (or the settlement of a
-   contact that just ended), which the setup of a continued run replays; with
-   rolling resistance the rolling moment on i follows (3 values).
+   History of a contact (nhist values at hist): the contact record of
+   exadem_contact_record.h (5 values), then with rolling resistance the rolling
+   moment on i (3 values).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_SPHERE_PAIR_H
 #define LMP_EXADEM_SPHERE_PAIR_H
 
-#include "exadem_contact_law.h"
+#include "exadem_contact_record.h"
 
 // Inlined into each loop that calls it (it is most of the loop).
 #if defined(__CUDACC__)
@@ -30,8 +28,8 @@
 
 namespace ExaDEM {
 
-constexpr int SPHERE_HISTORY = 5;            // values per contact
-constexpr int SPHERE_HISTORY_ROLLING = 8;    // with rolling resistance
+constexpr int SPHERE_HISTORY = RECORD_VALUES;              // values per contact
+constexpr int SPHERE_HISTORY_ROLLING = RECORD_VALUES + 3;  // with rolling resistance
 
 // What one pair applies: force on i (j gets its opposite), torques on i and j.
 struct SpherePairForce {
@@ -40,6 +38,14 @@ struct SpherePairForce {
 };
 
 enum SpherePairOutcome { PAIR_APART = 0, PAIR_FORCE = 1, PAIR_BAD_DISTANCE = -1 };
+
+// The history of a pair apart: the record that separation_step() left, no moment.
+template <bool ROLLING> EXADEM_PAIR_INLINE void clear_history(double *hist, const ContactRecord &rec)
+{
+  store_record(hist, rec);
+  if (ROLLING)
+    for (int m = RECORD_VALUES; m < SPHERE_HISTORY_ROLLING; m++) hist[m] = 0.0;
+}
 
 // A pair in contact, 0 < rsq < (radi + radj)^2 (rsq = |del|^2): the rest of
 // sphere_pair() below, which calls it, and the batches of exadem/sphere's loop.
@@ -69,32 +75,20 @@ EXADEM_PAIR_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double 
   const double arm_j = radj - 0.5 * dn;
   const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
 
-  // a contact without history (overlapping from the start) has no last velocity
-  const double vn_half_last = touch ? hist[3] : dot(vrel, n);
-  ContactForce c =
-      contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, {hist[0], hist[1], hist[2]});
+  ContactRecord rec = load_record(hist);
+  const ContactForce c = contact_step(p, n, dn, dn_prev, vrel, meff, dt, update_history, touch, rec);
+  if (update_history) store_record(hist, rec);
   const bool replay = !update_history && touch;
-  if (update_history) {
-    hist[0] = c.ft.x;
-    hist[1] = c.ft.y;
-    hist[2] = c.ft.z;
-    hist[3] = c.vn_half;
-    hist[4] = c.fn - static_normal_force(p, dn);    // the dashpot's part
-  } else if (replay) {
-    // setup: the contact as the last step left it
-    c.fn = static_normal_force(p, dn) + hist[4];
-    c.ft = {hist[0], hist[1], hist[2]};
-    c.force = c.fn * n + c.ft;
-  }
 
   Vec3 mroll = {0.0, 0.0, 0.0};    // rolling moment on i
   if (ROLLING && p.kr > 0.0) {
-    mroll = {hist[5], hist[6], hist[7]};
+    double *moment = hist + RECORD_VALUES;
+    mroll = {moment[0], moment[1], moment[2]};
     if (!replay) mroll = rolling_moment(p, n, wi - wj, c.fn, radi * radj / radsum, dt, mroll);
     if (update_history) {
-      hist[5] = mroll.x;
-      hist[6] = mroll.y;
-      hist[7] = mroll.z;
+      moment[0] = mroll.x;
+      moment[1] = mroll.y;
+      moment[2] = mroll.z;
     }
   }
 
@@ -120,7 +114,6 @@ EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi
                               Vec3 wi, Vec3 wj, double meff, double dt, bool update_history,
                               bool energy, int &touch, double *hist, SpherePairForce &out)
 {
-  const int nhist = ROLLING ? SPHERE_HISTORY_ROLLING : SPHERE_HISTORY;
   const double rsq = dot(del, del);
   const double radsum = radi + radj;
   const double range = COHESION ? radsum - interaction_overlap(p) : radsum;
@@ -133,18 +126,16 @@ EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi
   // step from the history instead: its velocities are not half a step back.
   if (rsq >= range * range) {
     if (!touch) return PAIR_APART;
-    double fc = hist[4];    // setup: the settlement the last step applied
+    double fc = load_record(hist).fdamp;    // setup: the settlement the last step applied
     if (update_history) {
       const Vec3 del_prev = del - dt * dv;
       const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-      const bool ended = dn_prev > 0.0;
-      fc = ended ? separation_force(p, dn_prev, radsum - std::sqrt(rsq),
-                                    dot(dv, (1.0 / std::sqrt(rsq)) * del), meff, dt)
-                 : 0.0;
+      const double r = std::sqrt(rsq);
+      ContactRecord rec;
+      fc = separation_step(p, dn_prev, radsum - r, dot(dv, (1.0 / r) * del), meff, dt, rec);
+      clear_history<ROLLING>(hist, rec);
       // the flag stays up one step after a separation, for a setup to replay it
-      for (int m = 0; m < nhist; m++) hist[m] = 0.0;
-      hist[4] = fc;
-      touch = ended;
+      touch = dn_prev > 0.0;
     }
     if (fc == 0.0) return PAIR_APART;
     out.force = (fc / std::sqrt(rsq)) * del;
@@ -159,13 +150,13 @@ EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi
     const double r = std::sqrt(rsq);
     const Vec3 n = (1.0 / r) * del;
     const double dn = radsum - r;
-    double fsettle = hist[4];
+    double fsettle = load_record(hist).fdamp;
     if (update_history) {
       const Vec3 del_prev = del - dt * dv;
       const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
-      fsettle = dn_prev > 0.0 ? separation_force(p, dn_prev, dn, dot(dv, n), meff, dt) : 0.0;
-      for (int m = 0; m < nhist; m++) hist[m] = 0.0;
-      hist[4] = fsettle;
+      ContactRecord rec;
+      fsettle = separation_step(p, dn_prev, dn, dot(dv, n), meff, dt, rec);
+      clear_history<ROLLING>(hist, rec);
       touch = 1;
     }
     if (energy) out.evdwl = elastic_energy(p, dn, {0.0, 0.0, 0.0});

@@ -3,14 +3,14 @@
 
    The body of the wall fixes' loop, shared by the plain fixes and their Kokkos
    variants: the law of exadem_contact_law.h with infinite mass and radius on
-   the wall's side, the velocity-Verlet corrections of the onset and end of a
-   contact, and the setup replay of the last step. The wall is any type with
-   the members of the surfaces in exadem_wall_surfaces.h.
+   the wall's side, by the step of exadem_contact_record.h (the velocity-Verlet
+   corrections of the onset and end of a contact, the setup replay of the last
+   step). The wall is any type with the members of the surfaces in
+   exadem_wall_surfaces.h.
 
-   History of a contact (at h): the tangential spring force (3 values), the
-   normal velocity of the last drift, the dashpot force of the last step (or
-   the settlement of a contact that just ended), the contact flag (kept one
-   step after a separation); with rolling resistance the rolling moment (3).
+   History of a contact (at h): the contact record (5 values), the contact flag
+   (kept one step after a separation); with rolling resistance the rolling
+   moment (3).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_WALL_CONTACT_H
@@ -20,8 +20,9 @@
 
 namespace ExaDEM {
 
-constexpr int WALL_HISTORY = 6;            // values per contact
-constexpr int WALL_HISTORY_ROLLING = 9;    // with rolling resistance
+constexpr int WALL_FLAG = RECORD_VALUES;                  // (index of the contact flag)
+constexpr int WALL_HISTORY = RECORD_VALUES + 1;           // values per contact
+constexpr int WALL_HISTORY_ROLLING = RECORD_VALUES + 4;   // with rolling resistance
 
 // What the wall applies to the particle: force and torque (the rolling moment,
 // couple, included) at the contact point, and the elastic energy stored.
@@ -35,7 +36,7 @@ struct WallContactForce {
 // the loops ask this before they read anything else of the atom.
 EXADEM_INLINE bool wall_in_play(const ContactParams &law, double dn, const double *h)
 {
-  return dn > interaction_overlap(law) || h[5] != 0.0;
+  return dn > interaction_overlap(law) || h[WALL_FLAG] != 0.0;
 }
 
 // The ball of radius r centered at ball, at overlap dn with surface s of wall along
@@ -62,15 +63,16 @@ EXADEM_PAIR_INLINE void wall_contact(const ContactParams &law, const Surface &wa
   if (dn <= 0.0) {
     // apart: the cohesive attraction if within reach, and the settlement of an
     // overlap that ended during the last drift
-    double fc = h[4];    // setup: the settlement the last step applied
+    double fc = load_record(h).fdamp;    // setup: the settlement the last step applied
     if (update_history) {
       Vec3 n_prev;
       const double dn_prev = wall.overlap(ball - dt * vi, r, s, true, n_prev);
-      const bool ended = dn_prev > 0.0;
-      fc = ended ? separation_force(law, dn_prev, dn, dot(dv, n), m, dt) : 0.0;
-      for (int k = 0; k < (rolling ? WALL_HISTORY_ROLLING : WALL_HISTORY); k++) h[k] = 0.0;
-      h[4] = fc;
-      h[5] = (ended || in_reach) ? 1.0 : 0.0;
+      ContactRecord rec;
+      fc = separation_step(law, dn_prev, dn, dot(dv, n), m, dt, rec);
+      store_record(h, rec);
+      if (rolling)
+        for (int k = WALL_HISTORY; k < WALL_HISTORY_ROLLING; k++) h[k] = 0.0;
+      h[WALL_FLAG] = (dn_prev > 0.0 || in_reach) ? 1.0 : 0.0;
     }
     out.force = (static_normal_force(law, dn) + fc) * n;
     if (body) out.torque = cross(out.contact - xi, out.force);
@@ -84,34 +86,25 @@ EXADEM_PAIR_INLINE void wall_contact(const ContactParams &law, const Surface &wa
     dn_prev = wall.overlap(ball - dt * vi, r, s, true, n_prev);
   }
   const Vec3 vrel = dv - arm * cross(wi, n);
-  const bool touched = h[5] != 0.0;
-  // a contact without history (overlapping from the start) has no last velocity
-  const double vn_half_last = touched ? h[3] : dot(vrel, n);
-  ContactForce c = contact_force(law, n, dn, dn_prev, vrel, vn_half_last, m, dt, {h[0], h[1], h[2]});
-  const bool replay = !update_history && touched;
+  const bool touched = h[WALL_FLAG] != 0.0;
+  ContactRecord rec = load_record(h);
+  const ContactForce c = contact_step(law, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec);
   if (update_history) {
-    h[0] = c.ft.x;
-    h[1] = c.ft.y;
-    h[2] = c.ft.z;
-    h[3] = c.vn_half;
-    h[4] = c.fn - static_normal_force(law, dn);    // the dashpot's part
-    h[5] = 1.0;
-  } else if (replay) {
-    c.fn = static_normal_force(law, dn) + h[4];    // setup: as the last step left it
-    c.ft = {h[0], h[1], h[2]};
-    c.force = c.fn * n + c.ft;
+    store_record(h, rec);
+    h[WALL_FLAG] = 1.0;
   }
+  const bool replay = !update_history && touched;
   out.force = c.force;
   // (fn n passes through a sphere's center, not through a body's)
   out.torque = cross(out.contact - xi, body ? c.force : c.ft);
   out.energy = elastic_energy(law, dn, c.ft);
   if (rolling) {
-    Vec3 couple = {h[6], h[7], h[8]};
+    Vec3 couple = {h[WALL_HISTORY], h[WALL_HISTORY + 1], h[WALL_HISTORY + 2]};
     if (!replay) couple = rolling_moment(law, n, wi - wall.omega(), c.fn, r, dt, couple);
     if (update_history) {
-      h[6] = couple.x;
-      h[7] = couple.y;
-      h[8] = couple.z;
+      h[WALL_HISTORY] = couple.x;
+      h[WALL_HISTORY + 1] = couple.y;
+      h[WALL_HISTORY + 2] = couple.z;
     }
     out.couple = couple;
     out.torque = out.torque + couple;

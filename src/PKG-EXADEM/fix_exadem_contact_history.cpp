@@ -9,11 +9,12 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair.h"
+#include "pair_exadem_sphere.h"
 #include "update.h"
 
 #include <climits>
@@ -243,5 +244,37 @@ void FixExaDEMContactHistory::write_restart(FILE *fp)
   if (comm->me == 0) {
     int size = 0;
     fwrite(&size, sizeof(int), 1, fp);
+  }
+}
+
+// An atom's partners and their contacts, as FixNeighHistory reads them, unless the
+// file holds contacts of an older layout of the pair style (fewer values per
+// contact), which the style widens to the present one.
+void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  const double *buf = &extra[nlocal][m];
+  const int size = static_cast<int>(buf[0]), n = static_cast<int>(buf[1]);
+  const int width = n > 0 ? (size - 2) / n - 1 : dnum;
+  if (n >= 0 && width == dnum && size == 2 + n * (1 + dnum)) {
+    FixNeighHistory::unpack_restart(nlocal, nth);
+    return;
+  }
+  const auto *style = dynamic_cast<const PairExaDEMSphere *>(force->pair);
+  if (n < 0 || !style || width != style->older_history_size() || size != 2 + n * (1 + width))
+    ExaDEM::error_one(lmp, FLERR, "fix EXADEM/HISTORY: restart: the contact history of atom {} "
+                      "({} values for {} contacts) does not match the {} values per contact of "
+                      "the pair style: the file is damaged", atom->tag[nlocal], size, n, dnum);
+  if (ipage_atom == nullptr) allocate_pages();
+  npartner[nlocal] = n;
+  maxpartner = MAX(maxpartner, n);
+  partner[nlocal] = ipage_atom->get(n);
+  valuepartner[nlocal] = dpage_atom->get(dnum * n);
+  for (int k = 0; k < n; k++) {
+    const double *contact = buf + 2 + k * (1 + width);
+    partner[nlocal][k] = static_cast<tagint>(contact[0]);
+    style->widen_history(contact + 1, &valuepartner[nlocal][dnum * k]);
   }
 }

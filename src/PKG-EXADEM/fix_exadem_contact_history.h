@@ -41,6 +41,7 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   void pre_exchange() override;
   void post_neighbor() override;
   void write_restart(FILE *) override;
+  void unpack_restart(int, int) override;
   double memory_usage() override;
 
   // The history of neighbor jj of atom i, nullptr if the pair has none (for

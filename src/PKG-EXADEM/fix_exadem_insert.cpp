@@ -4,6 +4,8 @@
 
 #include "fix_exadem_insert.h"
 
+#include "exadem_checks.h"
+
 #include "fix_exadem_wall.h"
 #ifndef EXADEM_SPHERES_ONLY
 #include "atom_vec_polyhedron.h"
@@ -59,8 +61,8 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
       "[diameter D ...] [density RHO ...] [attempts K]";
   if (narg < 5) error->all(FLERR, "{}: {}", where, syntax);
   if (!domain->box_exist) error->all(FLERR, "{}: define the box first", where);
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  nmax = utils::inumeric(FLERR, arg[4], false, lmp);
+  nevery = (int) ExaDEM::whole_number(lmp, where, "N", arg[3]);
+  nmax = (int) ExaDEM::whole_number(lmp, where, "M", arg[4]);
   if (nevery < 1) error->all(FLERR, "{}: N (steps between insertions) must be >= 1, got {}", where, arg[3]);
   if (nmax < 1) error->all(FLERR, "{}: M (particles per insertion) must be >= 1, got {}", where, arg[4]);
 
@@ -77,8 +79,8 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + n >= narg) error->all(FLERR, "{}: keyword '{}' expects {} value(s)", where, arg[iarg], n);
   };
   auto positive = [&](const char *what, const char *word) {
-    const double v = utils::numeric(FLERR, word, false, lmp);
-    if (!(v > 0.0) || !std::isfinite(v))
+    const double v = ExaDEM::finite_number(lmp, where, what, word);
+    if (!(v > 0.0))
       error->all(FLERR, "{}: {} must be a finite number > 0, got {}", where, what, word);
     return v;
   };
@@ -100,7 +102,7 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(key, "seed") == 0) {
       need(iarg, 1);
-      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      seed = (int) ExaDEM::whole_number(lmp, where, "seed", arg[iarg + 1]);
       if (seed <= 0) error->all(FLERR, "{}: seed must be > 0, got {}", where, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(key, "rate") == 0 || strcmp(key, "volume_fraction") == 0) {
@@ -119,14 +121,14 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(key, "total") == 0) {
       need(iarg, 1);
-      total = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      total = ExaDEM::whole_number(lmp, where, "total", arg[iarg + 1], MAXBIGINT);
       if (total < 1) error->all(FLERR, "{}: total must be >= 1, got {}", where, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(key, "types") == 0) {
       if (!types.empty()) error->all(FLERR, "{}: keyword 'types' given twice", where);
       iarg++;
       while (iarg + 1 < narg && is_number(arg[iarg]) && is_number(arg[iarg + 1])) {
-        const int t = utils::inumeric(FLERR, arg[iarg], false, lmp);
+        const int t = (int) ExaDEM::whole_number(lmp, where, "types T", arg[iarg]);
         if (t < 1 || t > atom->ntypes)
           error->all(FLERR, "{}: type {} does not exist (types are 1 to {})", where, arg[iarg], atom->ntypes);
         if (std::find(types.begin(), types.end(), t) != types.end())
@@ -149,8 +151,8 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
       } else if (strcmp(arg[iarg + 1], "gaussian") == 0) {
         scale_kind = GAUSSIAN;
         scale_a = positive("scale gaussian MEAN", arg[iarg + 2]);
-        scale_b = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-        if (!(scale_b >= 0.0) || !std::isfinite(scale_b) || !(scale_a - 3.0 * scale_b > 0.0))
+        scale_b = ExaDEM::finite_number(lmp, where, "scale gaussian SD", arg[iarg + 3]);
+        if (!(scale_b >= 0.0) || !(scale_a - 3.0 * scale_b > 0.0))
           error->all(FLERR, "{}: scale gaussian MEAN SD needs 0 <= SD < MEAN/3 (the sizes are drawn "
                      "within 3 SD of the mean), got {} {}", where, arg[iarg + 2], arg[iarg + 3]);
       } else {
@@ -161,16 +163,14 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(key, "velocity") == 0) {
       need(iarg, 3);
       for (int k = 0; k < 3; k++) {
-        velocity[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
-        if (!std::isfinite(velocity[k]))
-          error->all(FLERR, "{}: velocity {} is not a finite number", where, arg[iarg + 1 + k]);
+        velocity[k] = ExaDEM::finite_number(lmp, where, "velocity", arg[iarg + 1 + k]);
       }
       iarg += 4;
     } else if (strcmp(key, "orient") == 0) {
       need(iarg, 2);
       if (strcmp(arg[iarg + 1], "random") != 0)
         error->all(FLERR, "{}: orient expects 'random SEED', got '{}'", where, arg[iarg + 1]);
-      orient_seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      orient_seed = (int) ExaDEM::whole_number(lmp, where, "orient random SEED", arg[iarg + 2]);
       if (orient_seed <= 0) error->all(FLERR, "{}: orient random SEED must be > 0, got {}", where, arg[iarg + 2]);
       orient_random = true;
       iarg += 3;
@@ -182,7 +182,7 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
       numbers(iarg, "density", density);
     } else if (strcmp(key, "attempts") == 0) {
       need(iarg, 1);
-      attempts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      attempts = (int) ExaDEM::whole_number(lmp, where, "attempts", arg[iarg + 1]);
       if (attempts < 1) error->all(FLERR, "{}: attempts must be >= 1, got {}", where, arg[iarg + 1]);
       iarg += 2;
     } else {
@@ -260,6 +260,7 @@ void FixExaDEMInsert::post_constructor()
   const double rhi[3] = {region->extent_xhi, region->extent_yhi, region->extent_zhi};
   for (int k = 0; k < 3; k++)
     extent = std::min(extent, std::min(rhi[k], domain->boxhi[k]) - std::max(rlo[k], domain->boxlo[k]));
+  if (!(extent > 0.0)) error->all(FLERR, "{}: region {} does not reach into the box", where, region_id);
   const double scale_min = scale_kind == UNIFORM ? scale_a : scale_kind == GAUSSIAN ? scale_a - 3.0 * scale_b : 1.0;
   for (size_t k = 0; k < types.size(); k++)
     if (2.0 * type_bound((int) k) * scale_min > extent)
@@ -794,6 +795,10 @@ void FixExaDEMInsert::restart(char *buf)
   if (list[0] != RESTART_TAG)
     error->all(FLERR, "{}: the restart file's record of this fix is not one of exadem/insert (layout "
                "tag {}, expected {})", where, list[0], RESTART_TAG);
+  for (int k = 1; k <= RESTART_VALUES; k++)
+    if (!std::isfinite(list[k]) || list[k] < 0.0)
+      error->all(FLERR, "{}: the restart file's record of this fix is damaged (value {} is {})",
+                 where, k, list[k]);
   first_step = (bigint) list[1];
   events = (bigint) list[2];
   inserted = (bigint) list[3];

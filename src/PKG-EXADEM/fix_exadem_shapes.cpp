@@ -13,6 +13,8 @@
 #include "modify.h"
 
 #include <cstring>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 using namespace LAMMPS_NS;
@@ -74,9 +76,12 @@ void FixExaDEMShapes::set_atom(int i, double density) const
 }
 
 /* ----------------------------------------------------------------------
-   restart: the type map and the shapes as .shp text (finished shapes, so
-   written with preCompDone y: they read back exactly, unchanged)
+   restart: a header line with the text's length, the type map and the shapes
+   as .shp text (finished shapes, so written with preCompDone y: they read back
+   exactly, unchanged). Files from before the header start with the type count.
 ------------------------------------------------------------------------- */
+
+static const char SHAPES_HEADER[] = "exadem/shapes restart 2 ";
 
 void FixExaDEMShapes::write_restart(FILE *fp)
 {
@@ -90,7 +95,8 @@ void FixExaDEMShapes::write_restart(FILE *fp)
   std::vector<ExaDEM::Shape> finished = shapes;
   for (ExaDEM::Shape &s : finished) s.precomputed = true;
   if (!finished.empty()) text << ExaDEM::format_shp(finished);
-  const std::string str = text.str();
+  const std::string body = text.str();
+  const std::string str = fmt::format("{}{}\n{}", SHAPES_HEADER, body.size(), body);
   if (comm->me == 0) {
     int size = (int) str.size() + 1;
     fwrite(&size, sizeof(int), 1, fp);
@@ -100,21 +106,45 @@ void FixExaDEMShapes::write_restart(FILE *fp)
 
 void FixExaDEMShapes::restart(char *buf)
 {
-  std::istringstream in(buf);
-  size_t ntypes = 0;
+  const std::string damaged = "exadem shapes from the restart file: the record is damaged";
+  const char *text = buf;
+  const size_t prefix = sizeof(SHAPES_HEADER) - 1;
+  if (strncmp(buf, SHAPES_HEADER, prefix) == 0) {
+    // the text must end where the header says: stops a damaged record from being
+    // read beyond its end
+    char *end = nullptr;
+    const long long length = strtoll(buf + prefix, &end, 10);
+    if (end == buf + prefix || *end != '\n' || length < 0 || length > (1LL << 40) ||
+        memchr(end + 1, '\0', (size_t) length + 1) != end + 1 + length)
+      error->all(FLERR, "{} (its length does not match its header)", damaged);
+    text = end + 1;
+  }
+  std::istringstream in(text);
+  long long ntypes = -1;
   in >> ntypes;
+  if (!in || ntypes < 0 || ntypes > atom->ntypes + 1)
+    error->all(FLERR, "{} (type count {} for {} atom types)", damaged, ntypes, atom->ntypes);
   type_shape.assign(ntypes, -1);
   type_density.assign(ntypes, 1.0);
-  for (size_t t = 0; t < ntypes; t++) in >> type_shape[t] >> type_density[t];
+  for (long long t = 0; t < ntypes; t++) {
+    in >> type_shape[t] >> type_density[t];
+    if (!in || !std::isfinite(type_density[t]) || !(type_density[t] > 0.0) || type_shape[t] < -1)
+      error->all(FLERR, "{} (type {}: shape {}, density {})", damaged, t, type_shape[t],
+                 type_density[t]);
+  }
   std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   shapes.clear();
-  if (rest.find('<') == std::string::npos) return;
-  std::string err;
-  if (!ExaDEM::parse_shp(rest, "restart file", shapes, err))
-    error->all(FLERR, "exadem shapes from the restart file: {}", err);
-  for (ExaDEM::Shape &s : shapes) {
-    err = ExaDEM::finish_shape(s);
-    if (!err.empty()) error->all(FLERR, "exadem shape {} from the restart file: {}", s.name, err);
+  if (rest.find('<') != std::string::npos) {
+    std::string err;
+    if (!ExaDEM::parse_shp(rest, "restart file", shapes, err))
+      error->all(FLERR, "exadem shapes from the restart file: {}", err);
+    for (ExaDEM::Shape &s : shapes) {
+      err = ExaDEM::finish_shape(s);
+      if (!err.empty()) error->all(FLERR, "exadem shape {} from the restart file: {}", s.name, err);
+    }
   }
+  for (long long t = 0; t < ntypes; t++)
+    if (type_shape[t] >= (int) shapes.size())
+      error->all(FLERR, "{} (type {} has shape {} of {})", damaged, t, type_shape[t], shapes.size());
   grow_types();
 }

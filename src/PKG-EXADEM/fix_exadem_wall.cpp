@@ -247,6 +247,10 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
     }
     // a polyhedron with the balls at its vertices
     const double r = contact_balls(i, balls);
+    if (law.damping_per_pair) {
+      polyhedron_shared_contacts(wall, i, balls, r, update_history, ref);
+      continue;
+    }
     for (int b = 0; b < (int) balls.size(); b++)
       for (int s = 0; s < nsurf; s++) {
         Vec3 n;
@@ -255,6 +259,34 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
         if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
           contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref);
       }
+  }
+}
+
+// damping per_pair: a body's contacts with one surface share its mass, m / n for the
+// n balls in overlap now or at the last step (those that ended then settle with the
+// share they were damped with), so that together they damp as one contact would
+template <class Surface>
+void FixExaDEMWall::polyhedron_shared_contacts(const Surface &wall, int i,
+                                               const std::vector<Vec3> &balls, double r,
+                                               bool update_history, const Vec3 &ref)
+{
+  const int nsurf = nsurfaces();
+  const int first = first_contact[i];
+  for (int s = 0; s < nsurf; s++) {
+    int in_overlap = 0, flagged = 0;
+    Vec3 n;
+    for (int b = 0; b < (int) balls.size(); b++) {
+      in_overlap += wall.overlap(balls[b], r, s, false, n) > 0.0;
+      const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
+      flagged += slot >= 0 && pool.values(slot)[ExaDEM::WALL_FLAG] != 0.0;
+    }
+    const double mass = ExaDEM::contact_mass(law, atom->rmass[i], MAX(in_overlap, flagged));
+    for (int b = 0; b < (int) balls.size(); b++) {
+      const double dn = wall.overlap(balls[b], r, s, false, n);
+      const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
+      if (ExaDEM::wall_in_play(law, dn, slot < 0 ? fresh : pool.values(slot)))
+        contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref, mass);
+    }
   }
 }
 
@@ -294,7 +326,7 @@ template <class Surface>
 __attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, int i, int key,
                                                          const Vec3 &ball, double r, double dn,
                                                          const Vec3 &n, bool update_history,
-                                                         const Vec3 &ref)
+                                                         const Vec3 &ref, double mass)
 {
   int slot = pool.find(first_contact[i], key);
   double *h = slot < 0 ? fresh : pool.values(slot);
@@ -302,13 +334,14 @@ __attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, in
   const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
   const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
   ExaDEM::WallContactForce out;
-  ExaDEM::wall_contact(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, atom->rmass[i],
+  if (mass == 0.0) mass = atom->rmass[i];
+  ExaDEM::wall_contact(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
                        update->dt, update_history, nhist == ExaDEM::WALL_HISTORY_ROLLING,
                        avec != nullptr, h, out);
-  if (slot < 0 && h[5] != 0.0) {    // a contact began
+  if (slot < 0 && h[ExaDEM::WALL_FLAG] != 0.0) {    // a contact began
     slot = pool.open(first_contact[i], key);
     for (int k = 0; k < nhist; k++) pool.values(slot)[k] = fresh[k];
-  } else if (slot >= 0 && h[5] == 0.0) {
+  } else if (slot >= 0 && h[ExaDEM::WALL_FLAG] == 0.0) {
     pool.close(first_contact[i], slot);
   }
   for (int k = 0; k < nhist; k++) fresh[k] = 0.0;
@@ -485,11 +518,27 @@ void FixExaDEMWall::unpack_restart(int nlocal, int nth)
   if (static_cast<int>(buf[1]) != nhist)
     ExaDEM::error_one(lmp, FLERR, "{}: restart: {} values per wall contact, not {} (rolling "
                       "resistance on or off)", where, static_cast<int>(buf[1]), nhist);
-  // keys of vertices beyond those of spheres: the shapes are known at the next init
-  const int n = static_cast<int>(buf[2]);
+  // the record must be as long as its count says, its keys those of a surface and
+  // a vertex, its values finite: else the file is damaged
+  const double count = buf[2];
+  const int n = static_cast<int>(count);
+  const tagint tag = atom->tag[nlocal];
+  if (!(count >= 0.0 && count <= MOST_VERTEX_SLOTS) || n != count ||
+      static_cast<int>(buf[0]) != 3 + n * (1 + nhist))
+    ExaDEM::error_one(lmp, FLERR, "{}: restart: the wall contacts of atom {} are damaged (count {}, "
+                      "record of {} values)", where, tag, count, buf[0]);
   for (int c = 0; c < n; c++) {
-    const int key = static_cast<int>(buf[3 + c * (1 + nhist)]);
-    if (key >= nkeys) set_keys(key - key % nsurfaces() + nsurfaces());
+    const double *record = buf + 3 + c * (1 + nhist);
+    const double key = record[0];
+    if (!(key >= 0.0 && key < (double) nsurfaces() * MOST_VERTEX_SLOTS) || key != (int) key)
+      ExaDEM::error_one(lmp, FLERR, "{}: restart: atom {} has a wall contact of key {}: the file is "
+                        "damaged", where, tag, key);
+    for (int k = 1; k <= nhist; k++)
+      if (!std::isfinite(record[k]))
+        ExaDEM::error_one(lmp, FLERR, "{}: restart: atom {} has a wall contact history value {}: "
+                          "the file is damaged", where, tag, record[k]);
+    // keys of vertices beyond those of spheres: the shapes are known at the next init
+    if (key >= nkeys) set_keys((int) key - (int) key % nsurfaces() + nsurfaces());
   }
   unpack_exchange(nlocal, const_cast<double *>(buf + 2));
 }

@@ -83,7 +83,11 @@ class FixExaDEMWall : public Fix {
   template <class Surface> void list_near_atoms(const Surface &wall, double in_reach, double margin);
   template <class Surface>
   void contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
-                  double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref);
+                  double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref,
+                  double mass = 0.0);    // (0: the atom's mass)
+  template <class Surface>
+  void polyhedron_shared_contacts(const Surface &wall, int i, const std::vector<ExaDEM::Vec3> &balls,
+                                  double r, bool update_history, const ExaDEM::Vec3 &ref);
 
   // For the subclass's argument loop: a contact-law keyword at arg[iarg] is parsed
   // and its word count returned (0 if it is none); finish_law() after the loop and
@@ -100,6 +104,7 @@ class FixExaDEMWall : public Fix {
   // zeroed one for it; clear_contacts() drops those of an atom that came anew.
   int nhist;    // values per contact
   int nkeys;    // keys per atom: surfaces times the most vertices
+  static constexpr int MOST_VERTEX_SLOTS = 1 << 20;    // bound on the vertices a key can name
   virtual const double *stored_contact(int i, int key) const;
   virtual double *new_contact(int i, int key);
   virtual void clear_contacts(int i);

@@ -115,20 +115,28 @@ ExaDEM::PlaneSurface FixExaDEMWallPlane::surface() const
    and continues from there)
 ------------------------------------------------------------------------- */
 
+// a layout tag first (files from before it hold the 10 values alone)
+static constexpr double PLANE_RESTART_TAG = 20261222.0;
+
 void FixExaDEMWallPlane::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[10] = {point.x,    point.y,         point.z,         (double) point_step,
-                     velocity.x, velocity.y,      velocity.z,      next_velocity.x,
-                     next_velocity.y, next_velocity.z};
-  int size = 10 * sizeof(double);
+  double list[11] = {PLANE_RESTART_TAG, point.x, point.y, point.z, (double) point_step,
+                     velocity.x, velocity.y, velocity.z, next_velocity.x, next_velocity.y,
+                     next_velocity.z};
+  int size = 11 * sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 10, fp);
+  fwrite(list, sizeof(double), 11, fp);
 }
 
 void FixExaDEMWallPlane::restart(char *buf)
 {
   const double *list = (const double *) buf;
+  if (list[0] == PLANE_RESTART_TAG) list++;
+  for (int k = 0; k < 10; k++)
+    if (!std::isfinite(list[k]))
+      error->all(FLERR, "{}: the restart file's record of this wall is damaged (value {} is {})",
+                 where, k + 1, list[k]);
   point = {list[0], list[1], list[2]};
   point_step = (bigint) list[3];
   velocity = {list[4], list[5], list[6]};

@@ -7,6 +7,7 @@
 #include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 #include "exadem_coeffs.h"
+#include "exadem_contact_record.h"
 #include "fix_exadem_shapes.h"
 
 #include "atom.h"
@@ -30,10 +31,27 @@ using ExaDEM::FeatureContact;
 using ExaDEM::Vec3;
 
 // A history slot per feature contact (the history fix chains a pair's slots):
-// its key, the tangential spring force on i (3), the normal velocity of the last
-// drift, and the dashpot force of the last step (which the setup of a continued
-// run replays).
-static constexpr int SLOT = 6;
+// its key, the contact record of exadem_contact_record.h, and the contact at the
+// last step, for the settlement of its end: its overlap (0 once it ended), normal
+// (on i) and the lever arms from both centers (relative, so that they hold in any
+// periodic image).
+static constexpr int SLOT_OVERLAP = 1 + ExaDEM::RECORD_VALUES, SLOT_NORMAL = SLOT_OVERLAP + 1,
+                     SLOT_ARM_I = SLOT_NORMAL + 3, SLOT_ARM_J = SLOT_ARM_I + 3,
+                     SLOT = SLOT_ARM_J + 3;
+// The slot of the layout before the geometry (a restart file's): key and record.
+static constexpr int OLD_SLOT = 1 + ExaDEM::RECORD_VALUES;
+
+static inline void store_vec(double *h, Vec3 v)
+{
+  h[0] = v.x;
+  h[1] = v.y;
+  h[2] = v.z;
+}
+
+static inline Vec3 load_vec(const double *h)
+{
+  return {h[0], h[1], h[2]};
+}
 
 // key of a feature pair: kind (0..6, see feature_contacts()) and the features of
 // i and j, exact in a double; 0 means none
@@ -90,9 +108,11 @@ void PairExaDEMPolyhedron::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "max_contacts") != 0 || iarg + 1 >= narg)
       error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K,"
                  " feature_margin D or stability check|warn", arg[iarg]);
-    max_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-    if (max_contacts < 1)
-      error->all(FLERR, "pair_style exadem/polyhedron: max_contacts must be >= 1, got {}", arg[iarg + 1]);
+    max_contacts = (int) ExaDEM::whole_number(lmp, "pair_style exadem/polyhedron", "max_contacts",
+                                              arg[iarg + 1]);
+    if (max_contacts < 1 || max_contacts > MOST_CONTACTS)
+      error->all(FLERR, "pair_style exadem/polyhedron: max_contacts must be in [1, {}] (contacts "
+                 "kept per pair of bodies), got {}", MOST_CONTACTS, arg[iarg + 1]);
   }
   check_atom_style();
 }
@@ -268,117 +288,143 @@ void PairExaDEMPolyhedron::evaluate_pairs()
 
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const auto forget = [&]() {    // the pair's contacts have ended
-        if (!touch[jj] || !update_history) return;
-        for (int s = touch[jj] - 1; s >= 0;) {
-          const int after = store->next_slot(s);
-          store->close_slot(s);
-          s = after;
-        }
-        touch[jj] = 0;
-      };
       const Vec3 xj = {x[j][0], x[j][1], x[j][2]};
       const Vec3 del = xi - xj;
       const double radsum = radius[i] + radius[j] + reach;
-      if (dot(del, del) >= radsum * radsum) {    // bounding spheres apart
-        forget();
-        continue;
-      }
-      if (!(dot(del, del) > 0.0))
-        ExaDEM::error_one(lmp, FLERR, "pair exadem/polyhedron: atoms {} and {} at the same or a NaN "
-                          "position", atom->tag[i], atom->tag[j]);
-      // cores in each other beyond their inner balls: features miss such contacts
-      const double inner = core_inradius[type[i]] * avec->scale[i] + core_inradius[type[j]] * avec->scale[j];
-      if (dot(del, del) < inner * inner) deep_contacts++;
-
-      // With cohesion, features attract out to a gap dncut: they are looked for with
-      // both radii grown by dncut/2 (the contact point, mid-overlap, is unchanged)
-      const ContactParams &p = params(type[i], type[j]);
-      const double grow = -0.5 * ExaDEM::interaction_overlap(p);
-      ExaDEM::BodyView vi_grown = bi, vj_grown = view(j);
-      vi_grown.radius += grow;
-      vi_grown.bound += grow;
-      vj_grown.radius += grow;
-      vj_grown.bound += grow;
-      found.clear();
-      const auto add = [&](int kind, int fi, int fj, FeatureContact c) {
-        c.dn -= 2.0 * grow;
-        found.push_back({kind, fi, fj, c});
-      };
-      int ncand = -1;
-      const ExaDEM::FeatureCandidate *cand = listed_types[type[i] * (atom->ntypes + 1) + type[j]] ?
-          cache.of_pair(cache.first_pair(ii) + jj, i, j, del, [&](auto out) {
-            return ExaDEM::feature_candidates(vi_grown, vj_grown, margin, out);
-          }, ncand) : nullptr;
-      if (ncand >= 0)
-        ExaDEM::candidate_contacts(vi_grown, vj_grown, cand, ncand, add);
-      else
-        ExaDEM::feature_contacts(vi_grown, vj_grown, add);
-      if (found.empty()) {
-        forget();
-        continue;
-      }
       const int first = touch[jj] - 1;    // the pair's slots: a chain from here
+      const bool near = dot(del, del) < radsum * radsum;    // bounding spheres overlap
+      if (!near && first < 0) continue;
+      const ContactParams &p = params(type[i], type[j]);
+      found.clear();
+      if (near) {
+        if (!(dot(del, del) > 0.0))
+          ExaDEM::error_one(lmp, FLERR, "pair exadem/polyhedron: atoms {} and {} at the same or a "
+                            "NaN position", atom->tag[i], atom->tag[j]);
+        // cores in each other beyond their inner balls: features miss such contacts
+        const double inner = core_inradius[type[i]] * avec->scale[i] + core_inradius[type[j]] * avec->scale[j];
+        if (dot(del, del) < inner * inner) deep_contacts++;
 
-      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
-                                                 mask[j] & freeze_group_bit);
+        // With cohesion, features attract out to a gap dncut: they are looked for with
+        // both radii grown by dncut/2 (the contact point, mid-overlap, is unchanged)
+        const double grow = -0.5 * ExaDEM::interaction_overlap(p);
+        ExaDEM::BodyView vi_grown = bi, vj_grown = view(j);
+        vi_grown.radius += grow;
+        vi_grown.bound += grow;
+        vj_grown.radius += grow;
+        vj_grown.bound += grow;
+        const auto add = [&](int kind, int fi, int fj, FeatureContact c) {
+          c.dn -= 2.0 * grow;
+          found.push_back({kind, fi, fj, c});
+        };
+        int ncand = -1;
+        const ExaDEM::FeatureCandidate *cand = listed_types[type[i] * (atom->ntypes + 1) + type[j]] ?
+            cache.of_pair(cache.first_pair(ii) + jj, i, j, del, [&](auto out) {
+              return ExaDEM::feature_candidates(vi_grown, vj_grown, margin, out);
+            }, ncand) : nullptr;
+        if (ncand >= 0)
+          ExaDEM::candidate_contacts(vi_grown, vj_grown, cand, ncand, add);
+        else
+          ExaDEM::feature_contacts(vi_grown, vj_grown, add);
+      }
+      if (found.empty() && first < 0) continue;
+
+      // damping per_pair: each of the n contacts in overlap takes m_eff / n
+      int in_overlap = 0;
+      for (const Found &fc : found) in_overlap += fc.c.dn > 0.0;
+      const double meff_pair = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
+                                                      mask[j] & freeze_group_bit);
+      const double meff = ExaDEM::contact_mass(p, meff_pair, in_overlap);
       const Vec3 vi = {v[i][0], v[i][1], v[i][2]}, vj = {v[j][0], v[j][1], v[j][2]};
       const Vec3 wi = {omega[i][0], omega[i][1], omega[i][2]};
       const Vec3 wj = {omega[j][0], omega[j][1], omega[j][2]};
-      kept.clear();
+      kept.clear();    // the slots of contacts in overlap now (then those kept one step more)
       Vec3 fij = {0.0, 0.0, 0.0}, ti = {0.0, 0.0, 0.0}, tj = {0.0, 0.0, 0.0};
       double evdwl = 0.0;
+      const auto apply = [&](const Vec3 &arm_i, const Vec3 &arm_j, const Vec3 &force) {
+        fij = fij + force;
+        ti = ti + cross(arm_i, force);
+        tj = tj - cross(arm_j, force);
+      };
 
       for (const Found &fc : found) {
         const FeatureContact &c = fc.c;
         if (c.dn <= 0.0) {
           // apart, within the cohesion distance: the attraction alone, no history
-          const Vec3 force = ExaDEM::static_normal_force(p, c.dn) * c.n;
-          fij = fij + force;
-          ti = ti + cross(c.point - xi, force);
-          tj = tj - cross(c.point - xj, force);
+          apply(c.point - xi, c.point - xj, ExaDEM::static_normal_force(p, c.dn) * c.n);
           if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, {0.0, 0.0, 0.0});
           continue;
         }
-        // this feature pair's slot, if it touched at the last step
+        // this feature pair's slot, if it has one; in overlap at the last step if the
+        // slot's overlap is (else it ended and is settled: this is a new onset)
         const double key = slot_key(fc.kind, fc.fi, fc.fj);
         int slot = first;
         while (slot >= 0 && store->slot_values(slot)[0] != key) slot = store->next_slot(slot);
-        const bool had = slot >= 0;
         double fresh[SLOT] = {};
-        double *h = had ? store->slot_values(slot) : fresh;
+        double *h = slot >= 0 ? store->slot_values(slot) : fresh;
+        const bool had = h[SLOT_OVERLAP] > 0.0;
 
         const Vec3 arm_i = c.point - xi, arm_j = c.point - xj;
         const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j);
-        const double vn_half = dot(vrel, c.n);
         // one step back the overlap was smaller by the approach of the last drift
-        const double dn_prev = had ? c.dn : c.dn + vn_half * dt;
-        ExaDEM::ContactForce cf = ExaDEM::contact_force(p, c.n, c.dn, dn_prev, vrel,
-                                                        had ? h[4] : vn_half, meff, dt,
-                                                        {h[1], h[2], h[3]});
+        const double dn_prev = had ? c.dn : c.dn + dot(vrel, c.n) * dt;
+        ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
+        const ExaDEM::ContactForce cf = ExaDEM::contact_step(p, c.n, c.dn, dn_prev, vrel, meff, dt,
+                                                             update_history, had, rec);
         if (update_history) {
-          if (!had) {    // (open_slot may move the pool: h is taken after it)
+          if (slot < 0) {    // (open_slot may move the pool: h is taken after it)
             slot = store->open_slot();
             h = store->slot_values(slot);
           }
-          kept.push_back(slot);
           h[0] = key;
-          h[1] = cf.ft.x;
-          h[2] = cf.ft.y;
-          h[3] = cf.ft.z;
-          h[4] = cf.vn_half;
-          h[5] = cf.fn - ExaDEM::static_normal_force(p, c.dn);
-        } else if (had) {
-          cf.fn = ExaDEM::static_normal_force(p, c.dn) + h[5];    // setup: as the last step left it
-          cf.ft = {h[1], h[2], h[3]};
-          cf.force = cf.fn * c.n + cf.ft;
+          ExaDEM::store_record(h + 1, rec);
+          h[SLOT_OVERLAP] = c.dn;
+          store_vec(h + SLOT_NORMAL, c.n);
+          store_vec(h + SLOT_ARM_I, arm_i);
+          store_vec(h + SLOT_ARM_J, arm_j);
         }
-        fij = fij + cf.force;
-        ti = ti + cross(arm_i, cf.force);
-        tj = tj - cross(arm_j, cf.force);
+        if (slot >= 0) kept.push_back(slot);
+        apply(arm_i, arm_j, cf.force);
         if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, cf.ft);
         if (i < nlocal) local_counts[count_class(fc.kind)] += (newton_pair || j < nlocal) ? 1.0 : 0.5;
       }
+
+      // The pair's contacts of the last step not in overlap now. One that ended during
+      // the last drift owes the settlement of its dashpot (separation_step, with the
+      // mass share of the last step's contacts) and is kept one step more, its overlap
+      // 0, for a setup to replay; one settled at the last step is let go. (A contact
+      // that changed kind, a vertex sliding off a face, goes on under another key.)
+      if (first >= 0) {
+        int in_overlap_last = 0;
+        for (int s = first; s >= 0; s = store->next_slot(s))
+          in_overlap_last += store->slot_values(s)[SLOT_OVERLAP] > 0.0;
+        const double meff_last = ExaDEM::contact_mass(p, meff_pair, in_overlap_last);
+        const size_t matched = kept.size();
+        for (int s = first; s >= 0; s = store->next_slot(s)) {
+          if (std::find(kept.begin(), kept.begin() + matched, s) != kept.begin() + matched) continue;
+          double *h = store->slot_values(s);
+          const Vec3 n = load_vec(h + SLOT_NORMAL);
+          const Vec3 arm_i = load_vec(h + SLOT_ARM_I), arm_j = load_vec(h + SLOT_ARM_J);
+          ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
+          double settle = rec.fdamp;    // (setup: what the last step applied)
+          if (update_history) {
+            const double dn_last = h[SLOT_OVERLAP];
+            if (!(dn_last > 0.0)) continue;
+            const double vn_half =
+                dot(ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j), n);
+            const double dn = dn_last - vn_half * dt;    // moved on by this drift
+            if (!(dn < 0.0)) continue;
+            settle = ExaDEM::separation_step(p, dn_last, dn, vn_half, meff_last, dt, rec);
+            if (settle == 0.0) continue;
+            ExaDEM::store_record(h + 1, rec);
+            h[SLOT_OVERLAP] = 0.0;
+            kept.push_back(s);
+          } else if (h[SLOT_OVERLAP] > 0.0) {
+            continue;
+          }
+          apply(arm_i, arm_j, settle * n);
+        }
+      }
+
       // the pair's chain becomes the slots kept; those of contacts that ended are freed
       if (update_history) {
         if ((int) kept.size() > max_contacts)
@@ -439,29 +485,59 @@ void PairExaDEMPolyhedron::feature_counts(double *counts)
 }
 
 /* ----------------------------------------------------------------------
-   a pair's history seen from the other atom: keys mirrored, springs reversed
+   a pair's history seen from the other atom: keys mirrored, springs and normals
+   reversed, lever arms swapped
 ------------------------------------------------------------------------- */
 
 void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
 {
   target[0] = swapped_key(source[0]);
-  for (int k = 1; k <= 3; k++) target[k] = -source[k];
-  target[4] = source[4];
-  target[5] = source[5];
+  ExaDEM::mirror_record(source + 1, target + 1);
+  target[SLOT_OVERLAP] = source[SLOT_OVERLAP];
+  for (int k = 0; k < 3; k++) {
+    target[SLOT_NORMAL + k] = -source[SLOT_NORMAL + k];
+    target[SLOT_ARM_I + k] = source[SLOT_ARM_J + k];
+    target[SLOT_ARM_J + k] = source[SLOT_ARM_I + k];
+  }
 }
 
-// restart: max_contacts, then the coefficients (feature_margin, which changes no
-// result, is not kept)
+// A feature contact of a restart file written before the slots kept the contact's
+// geometry (key and record): marked as in overlap at the last step (a positive
+// overlap), with no normal, so that it goes on as a contact and, should it end at the
+// first step, settles nothing.
+int PairExaDEMPolyhedron::older_history_size() const
+{
+  return OLD_SLOT;
+}
+
+void PairExaDEMPolyhedron::widen_history(const double *old, double *values) const
+{
+  for (int k = 0; k < SLOT; k++) values[k] = k < OLD_SLOT ? old[k] : 0.0;
+  values[SLOT_OVERLAP] = 1.0;
+}
+
+// restart: a layout tag and max_contacts, then the coefficients (feature_margin,
+// which changes no result, is not kept). Older files start with max_contacts.
+static constexpr int POLYHEDRON_SETTINGS_TAG = 0x45584450;    // "PDXE"
+
 void PairExaDEMPolyhedron::write_restart(FILE *fp)
 {
-  fwrite(&max_contacts, sizeof(int), 1, fp);
+  const int head[2] = {POLYHEDRON_SETTINGS_TAG, max_contacts};
+  fwrite(head, sizeof(int), 2, fp);
   PairExaDEMSphere::write_restart(fp);
 }
 
 void PairExaDEMPolyhedron::read_restart(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
+    if (max_contacts == POLYHEDRON_SETTINGS_TAG)
+      utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
+  }
   MPI_Bcast(&max_contacts, 1, MPI_INT, 0, world);
+  if (max_contacts < 1 || max_contacts > MOST_CONTACTS)
+    error->all(FLERR, "pair_style exadem/polyhedron: the restart file's max_contacts {} is not in "
+               "[1, {}]: the file is damaged", max_contacts, MOST_CONTACTS);
   PairExaDEMSphere::read_restart(fp);
 }
 

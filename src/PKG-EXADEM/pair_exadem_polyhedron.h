@@ -34,6 +34,8 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   void settings(int, char **) override;
   void init_style() override;
   void transfer_history(double *, double *) override;
+  int older_history_size() const override;
+  void widen_history(const double *, double *) const override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   double memory_usage() override;
@@ -49,6 +51,7 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   bool loops_over_flat_pairs() const override { return false; }
 
  private:
+  static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)
   // candidate feature pairs kept between steps within this margin of motion
   // (exadem_candidate_cache.h): as given (< 0: a tenth of the neighbor skin), in use

@@ -11,6 +11,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_dummy.h"
@@ -438,7 +439,7 @@ void PairExaDEMSphere::init_style()
   if (fix_history && nhistory != nhist)    // (nhistory: the size the history fix has)
     error->all(FLERR, "{}: the contact history changed size after the first run (rolling resistance"
                " turned on or off, or max_contacts changed)", label);
-  if (restart_nhistory && restart_nhistory != nhist)
+  if (restart_nhistory && restart_nhistory != nhist && restart_nhistory != older_history_size())
     error->all(FLERR, "{}: the restart file's contact history has {} values per pair, these "
                "coefficients need {} (rolling on/off, max_contacts)", label, restart_nhistory, nhist);
   nhistory = nhist;
@@ -494,8 +495,37 @@ void PairExaDEMSphere::init_style()
                "diameter and density, or the data file's)", label, bad_all);
   MPI_Allreduce(&dyn[1], &maxrad_dynamic[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&frz[1], &maxrad_frozen[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  if (with_cohesion) check_cohesion_range();
 
   report_collision_time();
+}
+
+/* ----------------------------------------------------------------------
+   The cohesion range DNCUT is a gap, added to every neighbor cutoff: one that
+   spans the box lists every pair with every other (memory and time without
+   bound), one beyond a particle diameter multiplies the neighbor lists by
+   (1 + DNCUT/d)^3.
+------------------------------------------------------------------------- */
+
+void PairExaDEMSphere::check_cohesion_range()
+{
+  const int ntypes = atom->ntypes;
+  const double box = MAX(domain->xprd, MAX(domain->yprd, domain->zprd));
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const ContactParams &p = params(i, j);
+      if (!(p.fc > 0.0)) continue;
+      if (p.dncut > box)
+        error->all(FLERR, "{}: pair_coeff {} {}: cohesion distance DNCUT {} is larger than the box "
+                   "({}): every pair would be a neighbor; DNCUT is the gap at which attraction "
+                   "ends, usually a fraction of a diameter", label, i, j, p.dncut, box);
+      const double diameter = 2.0 * MAX(MAX(maxrad_dynamic[i], maxrad_frozen[i]),
+                                        MAX(maxrad_dynamic[j], maxrad_frozen[j]));
+      if (comm->me == 0 && diameter > 0.0 && p.dncut > diameter)
+        error->warning(FLERR, "{}: pair_coeff {} {}: cohesion distance DNCUT {} exceeds the "
+                       "largest diameter {}: the neighbor lists grow by (1 + DNCUT/d)^3", label,
+                       i, j, p.dncut, diameter);
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -660,7 +690,8 @@ int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numne
       const double *h = fix_history->contact_values(i, jj);
       const bool kept = h != nullptr;
       // in reach, or just apart with the dashpot's settlement still to apply
-      if (!(r > 0.0) || !(dn > ExaDEM::interaction_overlap(p) || (kept && h[4] != 0.0))) continue;
+      const double fdamp = kept ? ExaDEM::load_record(h).fdamp : 0.0;
+      if (!(r > 0.0) || !(dn > ExaDEM::interaction_overlap(p) || fdamp != 0.0)) continue;
       if (rows) {
         const Vec3 n = (1.0 / r) * del;
         const Vec3 point = Vec3{x[i][0], x[i][1], x[i][2]} - (radius[i] - 0.5 * dn) * n;
@@ -668,7 +699,7 @@ int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numne
         row[0] = tag[i];
         row[1] = tag[j];
         row[2] = dn;
-        row[3] = ExaDEM::static_normal_force(p, dn) + (kept ? h[4] : 0.0);
+        row[3] = ExaDEM::static_normal_force(p, dn) + fdamp;
         for (int k = 0; k < 3; k++) row[4 + k] = (kept && dn > 0.0) ? h[k] : 0.0;
         row[7] = point.x;
         row[8] = point.y;
@@ -699,19 +730,27 @@ void PairExaDEMSphere::write_data_all(FILE *fp)
         fprintf(fp, " damp %.17g", p.damp_ratio);
       if (p.fc > 0.0) fprintf(fp, " cohesion %.17g %.17g", p.fc, p.dncut);
       if (p.kr > 0.0) fprintf(fp, " rolling %.17g %.17g", p.kr, p.mur);
+      if (p.damping_per_pair) fprintf(fp, " damping per_pair");
       fprintf(fp, "\n");
     }
 }
 
 /* ----------------------------------------------------------------------
-   restart: the coefficient table (history lives in fix neigh/history)
+   restart: the coefficient table (history lives in fix neigh/history), after
+   a layout tag, the type count, the record size and the history size, all
+   checked on reading. Files written before the tag existed start with the
+   history size and are still read.
 ------------------------------------------------------------------------- */
+
+static constexpr int COEFF_TABLE_TAG = 0x45584443;    // "CDXE"
+static constexpr int MOST_HISTORY = 4096;
+static constexpr int OLD_RECORD = 9 * sizeof(double);
 
 void PairExaDEMSphere::write_restart(FILE *fp)
 {
-  // the history layout the restart's neighbor history is written with
-  fwrite(&nhistory, sizeof(int), 1, fp);
   const int ntypes = atom->ntypes;
+  const int head[4] = {COEFF_TABLE_TAG, ntypes, (int) sizeof(ContactParams), nhistory};
+  fwrite(head, sizeof(int), 4, fp);
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       const int k = i * (ntypes_alloc + 1) + j;
@@ -723,9 +762,26 @@ void PairExaDEMSphere::write_restart(FILE *fp)
 void PairExaDEMSphere::read_restart(FILE *fp)
 {
   allocate();
-  if (comm->me == 0) utils::sfread(FLERR, &restart_nhistory, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&restart_nhistory, 1, MPI_INT, 0, world);
   const int ntypes = atom->ntypes;
+  int head[4] = {0, ntypes, OLD_RECORD, 0};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &head[0], sizeof(int), 1, fp, nullptr, error);
+    if (head[0] == COEFF_TABLE_TAG)
+      utils::sfread(FLERR, &head[1], sizeof(int), 3, fp, nullptr, error);
+    else
+      head[3] = head[0];    // the layout before the tag: the history size first
+  }
+  MPI_Bcast(head, 4, MPI_INT, 0, world);
+  // records of the layout before 'damping' (9 values) read into the front of the present one
+  const int record = head[2];
+  if (head[1] != ntypes || (record != (int) sizeof(ContactParams) && record != OLD_RECORD))
+    error->all(FLERR, "{}: the restart file's coefficient table is for {} atom types of {}-byte "
+               "records, not {} of {}: the file is damaged or not written by this package",
+               label, head[1], head[2], ntypes, sizeof(ContactParams));
+  restart_nhistory = head[3];
+  if (restart_nhistory < 0 || restart_nhistory > MOST_HISTORY)
+    error->all(FLERR, "{}: the restart file's contact history size {} is not in [0, {}]: the file "
+               "is damaged", label, restart_nhistory, MOST_HISTORY);
   const int n = ntypes_alloc + 1;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -733,10 +789,17 @@ void PairExaDEMSphere::read_restart(FILE *fp)
       ContactParams p;
       if (comm->me == 0) {
         utils::sfread(FLERR, &given, sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &p, sizeof(ContactParams), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &p, record, 1, fp, nullptr, error);
       }
       MPI_Bcast(&given, 1, MPI_INT, 0, world);
       MPI_Bcast(&p, sizeof(ContactParams), MPI_BYTE, 0, world);
+      if (given != 0 && given != 1)
+        error->all(FLERR, "{}: the restart file's coefficients of types {} {} are damaged (flag {})",
+                   label, i, j, given);
+      const std::string problem = given ? ExaDEM::contact_params_problem(p) : "";
+      if (!problem.empty())
+        error->all(FLERR, "{}: the restart file's coefficients of types {} {} are damaged: {}",
+                   label, i, j, problem);
       coeff_given[i * n + j] = coeff_given[j * n + i] = given;
       coeffs[i * n + j] = coeffs[j * n + i] = p;
     }
@@ -762,10 +825,8 @@ double PairExaDEMSphere::memory_usage()
 
 void PairExaDEMSphere::transfer_history(double *source, double *target)
 {
-  for (int k = 0; k < 3; k++) target[k] = -source[k];
-  target[3] = source[3];
-  target[4] = source[4];
-  for (int k = HISTORY_BASE; k < nhistory; k++) target[k] = -source[k];
+  ExaDEM::mirror_record(source, target);
+  for (int k = ExaDEM::RECORD_VALUES; k < nhistory; k++) target[k] = -source[k];    // rolling moment
 }
 
 double PairExaDEMSphere::atom2cut(int i)

@@ -45,9 +45,14 @@ class PairExaDEMSphere : public Pair {
 
   // The interacting pairs with both atoms in the group, each once over all ranks,
   // as the last step evaluated them; rows of CONTACT_COLUMNS values (see the
-  // package README, compute exadem/contacts) go to rows when given. Returns the count.
+  // page of compute exadem/contacts, doc/src/compute_exadem_contacts.rst) go to rows when given. Returns the count.
   static constexpr int CONTACT_COLUMNS = 13;
   virtual int contacts(int groupbit, double **rows) const;
+
+  // The values per contact of an older history layout this style reads from restart
+  // files (0: none), and one such contact into the present layout.
+  virtual int older_history_size() const { return 0; }
+  virtual void widen_history(const double *, double *) const {}
 
   // Coefficients of type pair (i,j), 1-based types.
   const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
@@ -87,6 +92,7 @@ class PairExaDEMSphere : public Pair {
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }
   // whether the force loop reads the history fix's flat pair list
   virtual bool loops_over_flat_pairs() const { return true; }
+  void check_cohesion_range();
   void report_collision_time();
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   const char *label;    // "pair_style NAME", for messages

@@ -62,6 +62,32 @@ def run_lmp(script_text, workdir, nprocs=1, extra=()):
     return (workdir / "log.lammps").read_text()
 
 
+def lmp_error(text, workdir, nprocs=1, timeout=120):
+    """The error an input stops with, run by lmp (under mpirun when nprocs > 1) with the
+    screen and the log in files, as on a batch queue. The first ERROR line must be in the
+    output and, when all ranks raise it ("ERROR: ..."), in log.lammps too; an error of one
+    rank ("ERROR on proc N: ...") reaches the output of every rank. A run that ends without
+    an error, or hangs, fails. (The Python API's messages stop at 100 characters in this
+    LAMMPS: the binary shows them whole.)"""
+    workdir = pathlib.Path(workdir)
+    (workdir / "in.bad").write_text(text)
+    cmd = f"{LMP} -nocite -in in.bad -log log.lammps"
+    if nprocs > 1:
+        cmd = " ".join(MPIRUN + ["-np", str(nprocs)]) + " " + cmd
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
+    res = subprocess.run(cmd + " > out.txt 2>&1", shell=True, cwd=workdir, stdin=subprocess.DEVNULL,
+                         env=env, timeout=timeout)
+    out = (workdir / "out.txt").read_text(errors="replace")
+    assert res.returncode != 0, f"the input ran without an error:\n{out[-2000:]}"
+    log_path = workdir / "log.lammps"
+    log = log_path.read_text(errors="replace") if log_path.exists() else ""
+    lines = [l for l in out.splitlines() if l.startswith("ERROR")]
+    assert lines, f"no ERROR line in the output:\n{out[-2000:]}"
+    if lines[0].startswith("ERROR:"):
+        assert lines[0] in log, f"the error is not in the log:\n{log[-2000:]}"
+    return lines[0]
+
+
 def read_dump(path):
     """Last frame of a 'dump custom ... id x y z ...' text dump, sorted by id."""
     lines = pathlib.Path(path).read_text().splitlines()

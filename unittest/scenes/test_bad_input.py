@@ -2,29 +2,10 @@
 with repeated vertices or edges, pair_style options that must not outlive their line,
 variables that turn non-finite during a run. Each case must stop with an error naming the
 command, the argument and the value, also with the output going to a file."""
-import os
-import pathlib
-import subprocess
-
 import pytest
 
-from conftest import LMP, error_of, run_lmp
+from conftest import error_of, lmp_error, run_lmp
 
-
-def lmp_error(text, workdir):
-    """The error an input stops with, run by lmp with the screen and the log in files (as
-    on a batch queue); the Python API's messages stop at 100 characters in this LAMMPS."""
-    workdir = pathlib.Path(workdir)
-    (workdir / "in.bad").write_text(text)
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-    res = subprocess.run(f"{LMP} -nocite -in in.bad -log log.lammps > out.txt 2>&1", shell=True,
-                         cwd=workdir, stdin=subprocess.DEVNULL, env=env, timeout=300)
-    assert res.returncode != 0, "the input ran without an error"
-    out = (workdir / "out.txt").read_text(errors="replace")
-    log = (workdir / "log.lammps").read_text(errors="replace")
-    lines = [l for l in out.splitlines() if l.startswith("ERROR")]
-    assert lines and lines[0] in log, f"the error is not in both the output and the log:\n{out[-2000:]}"
-    return lines[0]
 
 SPHERES = """
 units lj
@@ -137,22 +118,6 @@ def test_errors_visible_when_output_goes_to_a_file(tmp_path):
     msg = lmp_error(SPHERES + "pair_style exadem/sphere\npair_coeff 1 1 kn 1e999 kt 1 mu 0.5 damp 0.3\n",
                     tmp_path)
     assert "kn 1e999 is not a finite number" in msg, msg
-
-
-def test_an_error_on_one_rank_is_visible(tmp_path):
-    """Two spheres at the same place, on 2 ranks with the output in files: the error of
-    the rank that finds them reaches the output (and the log, when it is rank 0's)."""
-    text = SPHERES.replace("create_atoms 1 single 0 0 0.6", "create_atoms 1 single 1.5 0 2\n"
-                           "create_atoms 1 single 1.5 0 2") + f"pair_style exadem/sphere\npair_coeff 1 1 {LAW}\nrun 1\n"
-    (tmp_path / "in.bad").write_text(text)
-    env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-    from conftest import MPIRUN
-    cmd = " ".join(MPIRUN + ["-np", "2", str(LMP), "-nocite", "-in", "in.bad", "-log", "log.lammps"])
-    res = subprocess.run(cmd + " > out.txt 2>&1", shell=True, cwd=tmp_path, stdin=subprocess.DEVNULL,
-                         env=env, timeout=300)
-    assert res.returncode != 0
-    out = (tmp_path / "out.txt").read_text(errors="replace")
-    assert "atoms 1 and 2 at the same or a NaN position" in out, out[-3000:]
 
 
 POLY = """

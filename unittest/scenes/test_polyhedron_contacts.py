@@ -249,7 +249,7 @@ BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_
     ("exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 0 0 0\npair_style exadem/polyhedron\n"
      "pair_coeff * * kn 1e4 kt 1e3 mu 0.5 damp 0.1 rolling 1 0.1\ncomm_modify vel yes\nrun 0",
      "rolling resistance (types 1 1) is for spheres"),
-    ("pair_style exadem/polyhedron max_contacts 0", "max_contacts must be >= 1, got 0"),
+    ("pair_style exadem/polyhedron max_contacts 0", "max_contacts must be in [1, 256]"),
     ("pair_style exadem/polyhedron feature_margin -0.1", "feature_margin must be >= 0"),
     ("pair_style exadem/polyhedron 3", "unknown argument '3'"),
 ])

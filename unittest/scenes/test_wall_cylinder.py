@@ -155,7 +155,7 @@ LAW = "kn 1e4 kt 3e3 mu 0.5 damp 0.1"
     (f"axis z center 0 0 0 {LAW}", "missing keyword radius"),
     (f"axis z center 0 0 0 radius 3 {LAW} spin 2", "unknown keyword 'spin'"),
     (f"axis z center 0 0 0 radius 3 caps 1 -1 {LAW}", "caps LO HI must have LO < HI, got 1 -1"),
-    (f"axis z center 0 0 0 radius 3 caps 1 {LAW}", "instead of 'kn'"),
+    (f"axis z center 0 0 0 radius 3 caps 1 {LAW}", "caps HI expects a number, got 'kn'"),
     (f"axis z center 0 0 0 radius 3 outside caps -1 1 {LAW}", "caps require inside"),
     ("axis z center 0 0 0 radius 3 kn 1e4 kt 3e3 damp 0.1", "missing keyword mu"),
 ])

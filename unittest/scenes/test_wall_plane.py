@@ -192,7 +192,7 @@ LAW = "kn 1e4 kt 3e3 mu 0.5 damp 0.1"
     (f"point 0 0 0 normal 0 0 1 {LAW} sticky 1", "unknown keyword 'sticky'"),
     ("point 0 0 0 normal 0 0 1 kn 0 kt 3e3 mu 0.5 damp 0.1", "kn must be > 0, got 0"),
     ("point 0 0 0 normal 0 0 1 kn 1e4 kt 3e3 mu 0.5", "missing keyword damp, restitution or gamman"),
-    (f"point 0 0 normal 0 0 1 {LAW}", "instead of 'normal'"),
+    (f"point 0 0 normal 0 0 1 {LAW}", "point expects a number, got 'normal'"),
     (f"normal 0 0 1 {LAW} point 0 0", "expects 3 values"),
 ])
 def test_bad_wall_arguments_are_named(args, expected):

@@ -1,0 +1,89 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM: the history of one contact, by name, and the step around the
+   law that sphere pairs, wall contacts and feature contacts all take with it.
+
+   Every contact keeps the same record: the tangential spring force on i, the
+   normal velocity of the last drift (the next step extrapolates from it), and
+   the dashpot force of the last step, or the settlement of a contact that just
+   ended, which the setup of a continued run replays. Where it sits among each
+   style's values per contact:
+     sphere pair      record (5), then with rolling resistance the moment on i (3)
+     wall contact     record (5), contact flag, with rolling the moment (3)
+     feature contact  feature-pair key, record (5)
+   Seen from the other atom (history transfer) the spring force and the rolling
+   moment reverse; the velocity and the dashpot force do not.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EXADEM_CONTACT_RECORD_H
+#define LMP_EXADEM_CONTACT_RECORD_H
+
+#include "exadem_contact_law.h"
+
+namespace ExaDEM {
+
+struct ContactRecord {
+  Vec3 ft;           // tangential spring force on i
+  double vn_half;    // normal velocity of the last drift
+  double fdamp;      // dashpot force of the last step, or the settlement of an ending
+};
+constexpr int RECORD_VALUES = 5;
+
+EXADEM_INLINE ContactRecord load_record(const double *h)
+{
+  return {{h[0], h[1], h[2]}, h[3], h[4]};
+}
+
+EXADEM_INLINE void store_record(double *h, const ContactRecord &r)
+{
+  h[0] = r.ft.x;
+  h[1] = r.ft.y;
+  h[2] = r.ft.z;
+  h[3] = r.vn_half;
+  h[4] = r.fdamp;
+}
+
+// The record as the other atom of the pair sees it.
+EXADEM_INLINE void mirror_record(const double *source, double *target)
+{
+  for (int k = 0; k < 3; k++) target[k] = -source[k];
+  target[3] = source[3];
+  target[4] = source[4];
+}
+
+// A contact in overlap (dn > 0) at this step, along n, with relative velocity vrel
+// (half a step behind) and overlap dn_prev one step back (<= 0 at its first step).
+// had: it has a record from the last step (else it overlapped from the start and
+// has no last velocity). Stepping (update_history): the law with the
+// velocity-Verlet corrections of its onset, the record updated. At a setup: the
+// last step replayed from the record (the velocities are not half a step back).
+EXADEM_INLINE ContactForce contact_step(const ContactParams &p, Vec3 n, double dn, double dn_prev,
+                                        Vec3 vrel, double meff, double dt, bool update_history,
+                                        bool had, ContactRecord &rec)
+{
+  const double vn_half_last = had ? rec.vn_half : dot(vrel, n);
+  ContactForce c = contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, rec.ft);
+  if (update_history) {
+    rec = {c.ft, c.vn_half, c.fn - static_normal_force(p, dn)};
+  } else if (had) {
+    c.fn = static_normal_force(p, dn) + rec.fdamp;
+    c.ft = rec.ft;
+    c.force = c.fn * n + c.ft;
+  }
+  return c;
+}
+
+// A contact apart now (overlap dn <= 0) that had a record, stepping: the normal force
+// that settles the dashpot impulse owed when it ended during the last drift (overlap
+// dn_prev > 0 one step back; 0 otherwise), kept in the cleared record for a setup to
+// replay (at a setup the caller applies rec.fdamp instead).
+EXADEM_INLINE double separation_step(const ContactParams &p, double dn_prev, double dn,
+                                     double vn_half, double meff, double dt, ContactRecord &rec)
+{
+  const double f = dn_prev > 0.0 ? separation_force(p, dn_prev, dn, vn_half, meff, dt) : 0.0;
+  rec = {{0.0, 0.0, 0.0}, 0.0, f};
+  return f;
+}
+
+}    // namespace ExaDEM
+
+#endif
