@@ -330,7 +330,8 @@ void PairExaDEMPolyhedron::evaluate_pairs()
 
       // damping per_pair: each of the n contacts in overlap takes m_eff / n
       int in_overlap = 0;
-      for (const Found &fc : found) in_overlap += fc.c.dn > 0.0;
+      if (p.damping_per_pair)
+        for (const Found &fc : found) in_overlap += fc.c.dn > 0.0;
       const double meff_pair = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
                                                       mask[j] & freeze_group_bit);
       const double meff = ExaDEM::contact_mass(p, meff_pair, in_overlap);
@@ -393,16 +394,22 @@ void PairExaDEMPolyhedron::evaluate_pairs()
       // mass share of the last step's contacts) and is kept one step more, its overlap
       // 0, for a setup to replay; one settled at the last step is let go. (A contact
       // that changed kind, a vertex sliding off a face, goes on under another key.)
-      if (first >= 0) {
+      const size_t matched = kept.size();
+      size_t chained = 0;    // (most pairs: every slot matched, nothing ended)
+      for (int s = first; s >= 0; s = store->next_slot(s)) chained++;
+      if (chained > matched) {
         int in_overlap_last = 0;
-        for (int s = first; s >= 0; s = store->next_slot(s))
-          in_overlap_last += store->slot_values(s)[SLOT_OVERLAP] > 0.0;
+        if (p.damping_per_pair)
+          for (int s = first; s >= 0; s = store->next_slot(s))
+            in_overlap_last += store->slot_values(s)[SLOT_OVERLAP] > 0.0;
         const double meff_last = ExaDEM::contact_mass(p, meff_pair, in_overlap_last);
-        const size_t matched = kept.size();
         for (int s = first; s >= 0; s = store->next_slot(s)) {
           if (std::find(kept.begin(), kept.begin() + matched, s) != kept.begin() + matched) continue;
           double *h = store->slot_values(s);
           const Vec3 n = load_vec(h + SLOT_NORMAL);
+          // (the arms of the last step: the same whichever atom evaluates the pair;
+          // their ends part by the last drift, so the angular momentum is kept to
+          // O(dt^2) per contact end, not to round-off)
           const Vec3 arm_i = load_vec(h + SLOT_ARM_I), arm_j = load_vec(h + SLOT_ARM_J);
           ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
           double settle = rec.fdamp;    // (setup: what the last step applied)

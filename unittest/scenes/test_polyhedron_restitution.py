@@ -119,3 +119,52 @@ def test_the_restitution_converges_at_second_order():
     report(f"cube corner on the slab, restitution error at t_c/40, /80, /160: "
            + ", ".join(f"{e:.2e}" for e in errors))
     assert errors[0] / errors[1] > 3 and errors[1] / errors[2] > 3, errors
+
+
+def test_an_oblique_impact_keeps_the_angular_momentum():
+    """Two free cubes, turned at random, meet off-center with friction and damping: the
+    contact forces act at one point for both bodies, and the settlement at the end of a
+    contact with the lever arms of the last step (whose ends part by one drift), so the
+    total angular momentum (orbital and spin, about the origin) is kept to O(dt^2) per
+    contact end: measured 2.4e-6 relative here. Arms on the wrong bodies give 1e-2."""
+    import numpy as np
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -6 6 -6 6 -6 6
+create_box 1 box
+exadem/shape 1 cube {A} radius {R} density 1.0
+create_atoms 1 single -1.2 0.35 0.2
+create_atoms 1 single 1.2 -0.1 -0.25
+exadem/orient all random 11
+velocity all set 0 0 0
+set atom 1 vx 1.0 vy 0.1
+set atom 2 vx -1.0 vz 0.2
+pair_style exadem/polyhedron
+pair_coeff * * kn {KN} kt {KN * 2 / 7} mu 0.5 restitution 0.5
+neighbor 0.3 bin
+fix 1 all nve/polyhedron
+""")
+    mass = lmp.numpy.extract_atom("rmass")[0]
+    lmp.command(f"timestep {math.pi / math.sqrt(KN / mass) / 50!r}")
+
+    def angular_momentum():
+        x = lmp.numpy.extract_atom("x")[:2]
+        v = lmp.numpy.extract_atom("v")[:2]
+        m = lmp.numpy.extract_atom("rmass")[:2]
+        spin = lmp.numpy.extract_atom("angmom")[:2]
+        return (m[:, None] * np.cross(x, v)).sum(axis=0) + spin.sum(axis=0)
+
+    lmp.command("run 0")
+    before = angular_momentum()
+    lmp.command("run 4000")
+    after = angular_momentum()
+    spin = abs(lmp.numpy.extract_atom("omega")[:2]).max()
+    vx = lmp.numpy.extract_atom("v")[:2, 0].copy()
+    lmp.close()
+    assert spin > 1e-2 and vx[0] < 0.9    # they met, off-center, and turned
+    assert abs(after - before).max() < 1e-5 * max(1.0, abs(before).max()), (before, after)
