@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Shared runner for the side-by-side benchmarks: alternating runs of lmp inputs,
 timesteps/s parsed from LAMMPS's "Loop time" line, max RSS from the kernel."""
 import os

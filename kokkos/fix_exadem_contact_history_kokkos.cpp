@@ -1,8 +1,19 @@
 /* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: fix EXADEM/HISTORY/KK
 ------------------------------------------------------------------------- */
 
 #include "fix_exadem_contact_history_kokkos.h"
+
+#include "exadem_sphere_pair.h"
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
@@ -64,12 +75,10 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::init
 {
   FixExaDEMContactHistory::init();
 
-  // the pair style's transfer rule as one sign per value
-  std::vector<double> ones(dnum, 1.0), signs(dnum, -1.0);
-  if (pair->nondefault_history_transfer) pair->transfer_history(ones.data(), signs.data());
+  // the sphere history's transfer rule (the /kk styles are sphere styles), a sign per value
   d_transfer_sign = typename ArrayTypes<DeviceType>::t_float_1d("exadem/history:sign", dnum);
   auto h_sign = Kokkos::create_mirror_view(d_transfer_sign);
-  for (int k = 0; k < dnum; k++) h_sign(k) = signs[k];
+  for (int k = 0; k < dnum; k++) h_sign(k) = ExaDEM::sphere_history_mirror_sign(k);
   Kokkos::deep_copy(d_transfer_sign, h_sign);
 }
 

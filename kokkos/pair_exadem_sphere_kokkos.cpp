@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: pair_style exadem/sphere/kk
 ------------------------------------------------------------------------- */
 
@@ -25,7 +34,7 @@
 #include <vector>
 
 #ifdef EXADEM_KK_HOST_BATCHES
-#include "exadem_sphere_batch.h"
+#include "exadem_sphere_pipeline.h"
 #endif
 
 using namespace LAMMPS_NS;
@@ -36,8 +45,9 @@ using ExaDEM::Vec3;
    The force loop: on a GPU one atom's pairs per work item, the forces and
    torques added atomically with NEIGHFLAG HALFTHREAD (as LAMMPS's own Kokkos
    pair styles do). On the host a segment of the list's pairs, flat, per work
-   item (Batched): each item owns a range of atoms and writes theirs only, so
-   there are no per-thread copies to sum and zero, nor atomic adds. EVFLAG
+   item (Batched), through the pipeline of the plain style: each item owns a
+   range of atoms and writes theirs only, so there are no per-thread copies to
+   sum and zero, nor atomic adds. EVFLAG
    tallies energy and virial (global into the reduction, per atom into atomic
    views).
 ------------------------------------------------------------------------- */
@@ -121,126 +131,92 @@ struct ExaDEMSphereLoop {
   }
 #else
   // On the host: the pairs of the list, flat (d_pair_i, d_pair_j), a segment
-  // per work item, screened and their pairs in contact evaluated in batches
-  // (exadem_sphere_batch.h), as the plain style does.
+  // per work item, through the sphere pipeline of the plain style
+  // (exadem_sphere_pipeline.h).
   struct Batched {};
-  static constexpr int SCREEN = 128;    // pairs screened at once
-  static constexpr int NHIST = ROLLING ? ExaDEM::SPHERE_HISTORY_ROLLING : ExaDEM::SPHERE_HISTORY;
-  struct HostBatch {
-    ExaDEM::SphereContactBatch<NHIST> b;
-    double *hist[ExaDEM::SPHERE_BATCH];    // where the pair's history goes back
-    int *touch[ExaDEM::SPHERE_BATCH];
+
+  // A segment's pairs: their flags in d_touch, a history row per pair.
+  struct SegmentPairs {
+    const int *pair_i, *pair_j;
+    int *flag;
+    double *rows;
+    int nhist, p, end;
+    const ExaDEM::SphereAtoms &atoms;
+    double reach;
+    // (out of line: one copy of the screening loop, with the registers to itself)
+    EXADEM_NOINLINE int screen(ExaDEM::SphereCandidate *out)
+    {
+      int n = 0;
+      while (p < end && n < ExaDEM::SPHERE_CHUNK) {
+        const int count = p + ExaDEM::SPHERE_SCREEN < end ? ExaDEM::SPHERE_SCREEN : end - p;
+        const int *first_i = pair_i + p;
+        auto atom_i = [first_i](int k) { return first_i[k]; };
+        n = ExaDEM::append_sphere_candidates<COHESION>(count, p, atom_i, pair_j + p, flag + p,
+                                                       atoms, reach, *this, out, n);
+        p += count;
+      }
+      return n;
+    }
+    int touch(int q) const { return flag[q]; }
+    double *history(int q) { return rows + (size_t) nhist * q; }
+    double *open(int q)
+    {
+      flag[q] = 1;
+      return rows + (size_t) nhist * q;
+    }
+    void close(int q) { flag[q] = 0; }
+    void prefetch(int q) { EXADEM_PREFETCH_WRITE(rows + (size_t) nhist * q); }
+  };
+
+  // Where a work item's forces go: its own atoms' directly, the others' deferred.
+  struct SegmentSink {
+    const ExaDEMSphereLoop *loop;
+    typename ArrayTypes<DeviceType>::t_f_array f, torque;
+    EV_FLOAT &ev;
     int own_lo, own_hi;    // the atoms this work item writes
     std::vector<ExaDEMDeferredShare> *deferred;    // the shares of the others
+    void prefetch(int j)
+    {
+      EXADEM_PREFETCH_WRITE(&f(j, 0));
+      EXADEM_PREFETCH_WRITE(&torque(j, 0));
+    }
+    void to_i(int i, Vec3 force, Vec3 ti) { loop->apply_to_i(f, torque, i, force, ti); }
+    void to_j(int i, int j, Vec3 force, Vec3 tj, double evdwl, Vec3 del)
+    {
+      if (j >= own_lo && j < own_hi)
+        loop->apply_to_j(f, torque, j, force, tj);
+      else if (loop->d.newton_pair || j < loop->d.nlocal)
+        deferred->push_back({j, {force.x, force.y, force.z}, {tj.x, tj.y, tj.z}});
+      if (EVFLAG) loop->tally(ev, i, j, evdwl, force, del);
+    }
+    void bad_pair(int i, int j) { loop->note_bad_pair(i, j); }
   };
 
   void operator()(Batched, const int segment, EV_FLOAT &ev) const
   {
-    auto a_f = d.f;
-    auto a_torque = d.torque;
     static_assert(std::is_same<typename decltype(d.x)::array_layout, Kokkos::LayoutRight>::value,
                   "positions in rows");
-    HostBatch batch;
-    batch.b.n = 0;
-    batch.own_lo = d.segment_atom[segment];
-    batch.own_hi = segment + 1 < d.nsegments ? d.segment_atom[segment + 1] : INT_MAX;
-    batch.deferred = &d.deferred[segment];
-    batch.deferred->clear();
-    int found[SCREEN], found_i[SCREEN];
-    const int end = d.segment_first[segment + 1];
-    for (int p = d.segment_first[segment]; p < end; p += SCREEN) {
-      const int count = p + SCREEN < end ? SCREEN : end - p;
-      const int *pair_i = &d.d_pair_i(p), *jlist = &d.d_pair_j(p);
-      auto atom_i = [pair_i](int k) { return pair_i[k]; };
-      const int nfound = ExaDEM::screen_sphere_pairs<COHESION>(
-          count, atom_i, jlist, &d.d_touch(p), d.x.data(), d.radius.data(), d.reach, found, found_i);
-      // the candidates' data are scattered in memory: fetch them all before use
-      for (int k = 0; k < nfound; k++) {
-        const int j = jlist[found[k]];
-        __builtin_prefetch(&d.v(j, 0));
-        __builtin_prefetch(&d.omega(j, 0));
-        __builtin_prefetch(&d.f(j, 0), 1);
-        __builtin_prefetch(&d.torque(j, 0), 1);
-        __builtin_prefetch(&d.d_history(d.nhist * (p + found[k])), 1);
-      }
-      for (int k = 0; k < nfound; k++)
-        pair_at(found_i[k], jlist[found[k]], p + found[k], ev, a_f, a_torque, batch);
-    }
-    flush(batch, ev, a_f, a_torque);
+    const ExaDEM::SphereAtoms atoms = {d.x.data(),      d.v.data(),     d.omega.data(),
+                                       d.radius.data(), d.rmass.data(), d.mask.data(),
+                                       d.freeze_bit,    d.coeffs.data()};
+    SegmentPairs pairs = {d.d_pair_i.data(), d.d_pair_j.data(), d.d_touch.data(),
+                          d.d_history.data(), d.nhist, d.segment_first[segment],
+                          d.segment_first[segment + 1], atoms, d.reach};
+    SegmentSink sink = {this, d.f, d.torque, ev, d.segment_atom[segment],
+                        segment + 1 < d.nsegments ? d.segment_atom[segment + 1] : INT_MAX,
+                        &d.deferred[segment]};
+    sink.deferred->clear();
+    ExaDEM::SphereCandidate buffers[2 * ExaDEM::SPHERE_CHUNK_CAPACITY];
+    ExaDEM::SpherePipeline<COHESION, ROLLING, SegmentPairs, SegmentSink> pipeline(
+        pairs, sink, atoms, d.type.data(), d.stride, d.dt, d.update_history,
+        EVFLAG && d.eflag_either);
+    pipeline.run(buffers);
   }
 
   void operator()(Batched tag, const int segment) const
   {
     EV_FLOAT ev;
     (*this)(tag, segment, ev);
-  }
-
-  // A candidate pair of the flat list (q its place): in contact, it joins the
-  // batch (flushed when full); otherwise it is evaluated here.
-  template <class AF, class AT>
-  void pair_at(int i, int j, int q, EV_FLOAT &ev, AF &a_f, AT &a_torque, HostBatch &batch) const
-  {
-    const Vec3 del = Vec3{d.x(i, 0), d.x(i, 1), d.x(i, 2)} - Vec3{d.x(j, 0), d.x(j, 1), d.x(j, 2)};
-    const double radi = d.radius(i), rsq = dot(del, del), radsum = radi + d.radius(j);
-    const int coeff = d.type(i) * d.stride + d.type(j);
-    double *hist = &d.d_history(d.nhist * q);
-    int &touch = d.d_touch(q);
-    if (d.update_history && rsq < radsum * radsum && rsq > 0.0) {
-      const int b = batch.b.add(i, j, coeff, touch != 0, hist);
-      batch.hist[b] = hist;
-      batch.touch[b] = &touch;
-      if (batch.b.full()) flush(batch, ev, a_f, a_torque);
-      return;
-    }
-    const Vec3 dv = Vec3{d.v(i, 0), d.v(i, 1), d.v(i, 2)} - Vec3{d.v(j, 0), d.v(j, 1), d.v(j, 2)};
-    const Vec3 wi = {d.omega(i, 0), d.omega(i, 1), d.omega(i, 2)};
-    const Vec3 wj = {d.omega(j, 0), d.omega(j, 1), d.omega(j, 2)};
-    const double meff = ExaDEM::effective_mass(d.rmass(i), d.rmass(j), d.mask(i) & d.freeze_bit,
-                                               d.mask(j) & d.freeze_bit);
-    ExaDEM::SpherePairForce out;
-    const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
-        d.coeffs(coeff), del, radi, d.radius(j), dv, wi, wj, meff, d.dt, d.update_history,
-        EVFLAG && d.eflag_either, touch, hist, out);
-    if (outcome == ExaDEM::PAIR_APART) return;
-    if (outcome == ExaDEM::PAIR_BAD_DISTANCE) {
-      note_bad_pair(i, j);
-      return;
-    }
-    apply_to_i(a_f, a_torque, i, out.force, out.torque_i);
-    share_to_j(a_f, a_torque, batch, j, out.force, out.torque_j);
-    if (EVFLAG) tally(ev, i, j, out.evdwl, out.force, del);
-  }
-
-  template <class AF, class AT> void flush(HostBatch &batch, EV_FLOAT &ev, AF &a_f, AT &a_torque) const
-  {
-    ExaDEM::SphereContactBatch<NHIST> &b = batch.b;
-    const ExaDEM::SphereAtoms atoms = {d.x.data(),      d.v.data(),    d.omega.data(),
-                                       d.radius.data(), d.rmass.data(), d.mask.data(),
-                                       d.freeze_bit,    d.coeffs.data()};
-    if (EVFLAG && d.eflag_either)
-      b.template evaluate<ROLLING, true>(d.dt, atoms);
-    else
-      b.template evaluate<ROLLING, false>(d.dt, atoms);
-    for (int k = 0; k < b.n; k++) {
-      for (int m = 0; m < NHIST; m++) batch.hist[k][m] = b.hist[m][k];
-      *batch.touch[k] = 1;
-      const int i = b.atom_i[k], j = b.atom_j[k];
-      const Vec3 force = b.force_of(k);
-      apply_to_i(a_f, a_torque, i, force, b.torque_i_of(k));
-      share_to_j(a_f, a_torque, batch, j, force, b.torque_j_of(k));
-      if (EVFLAG) tally(ev, i, j, d.eflag_either ? b.evdwl[k] : 0.0, force, b.del_of(k));
-    }
-    b.n = 0;
-  }
-
-  // j's share of a pair: written if this work item owns j, else left for after the loop
-  template <class AF, class AT>
-  void share_to_j(AF &a_f, AT &a_torque, HostBatch &batch, int j, Vec3 force, Vec3 tj) const
-  {
-    if (j >= batch.own_lo && j < batch.own_hi)
-      apply_to_j(a_f, a_torque, j, force, tj);
-    else if (d.newton_pair || j < d.nlocal)
-      batch.deferred->push_back({j, {force.x, force.y, force.z}, {tj.x, tj.y, tj.z}});
   }
 #endif
 
@@ -315,11 +291,11 @@ struct ExaDEMSphereLoop {
       // the candidates' data are scattered in memory: fetch them all before use
       for (int k = 0; k < ncand; k++) {
         const int j = d.d_neighbors(i, cand[k]) & NEIGHMASK;
-        __builtin_prefetch(&d.v(j, 0));
-        __builtin_prefetch(&d.omega(j, 0));
-        __builtin_prefetch(&d.f(j, 0), 1);
-        __builtin_prefetch(&d.torque(j, 0), 1);
-        __builtin_prefetch(&d.d_history(d.nhist * (first + cand[k])), 1);
+        EXADEM_PREFETCH(&d.v(j, 0));
+        EXADEM_PREFETCH(&d.omega(j, 0));
+        EXADEM_PREFETCH_WRITE(&d.f(j, 0));
+        EXADEM_PREFETCH_WRITE(&d.torque(j, 0));
+        EXADEM_PREFETCH_WRITE(&d.d_history(d.nhist * (first + cand[k])));
       }
 #endif
       for (int k = 0; k < ncand; k++) {

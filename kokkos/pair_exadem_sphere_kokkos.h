@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: pair_style exadem/sphere/kk (/kk/device, /kk/host)
 
    pair_style exadem/sphere on Kokkos: the same coefficients, the same per-pair
@@ -28,7 +37,8 @@ PairStyle(exadem/sphere/kk/host,PairExaDEMSphereKokkos<LMPHostType>);
 #include <vector>
 
 // Without a GPU backend the loop runs on the host over the flat list of pairs,
-// the pairs in contact evaluated in vectorized batches (exadem_sphere_batch.h).
+// through the plain style's pipeline (exadem_sphere_pipeline.h: screening, vectorized
+// batches of the pairs in contact).
 #if !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP) && !defined(KOKKOS_ENABLE_SYCL)
 #define EXADEM_KK_HOST_BATCHES
 #endif

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
 // Bodies placed in space for the geometry tests: random orientations, the
 // space-frame arrays a BodyView needs, and a set of shapes of every kind.
 

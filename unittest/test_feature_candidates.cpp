@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
 // Candidate feature pairs (exadem_feature_candidates.h) and the cache that keeps
 // them between steps (exadem_candidate_cache.h): the contacts found among the
 // candidates are those of the full test (feature_contacts) while the bodies

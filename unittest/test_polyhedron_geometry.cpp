@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
 // Feature-pair contact detection (exadem_polyhedron_geometry.h) against libccd's
 // GJK+EPA penetration of the rounded bodies, on thousands of random poses; swap
 // symmetry and rigid-motion invariance. The insertion's overlap test
@@ -225,6 +234,92 @@ TEST(PolyhedronContacts, SwapSymmetryAndRigidMotion)
     }
   }
   EXPECT_EQ(compared, 1000);
+}
+
+// The geometry of a feature pair found again from its kind and features (for the
+// settlement of a contact that ended): the contact itself where the pair is in
+// contact, and, moved apart, the distance of the two features' cores by brute force
+// (a vertex beside a face: to the face's boundary).
+TEST(PolyhedronContacts, FeaturePairGeometryIsTheContactAndTheFeaturesDistance)
+{
+  const std::vector<Shape> shapes = test_shapes();
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int compared = 0, apart = 0, kinds[7] = {0};
+  double worst_edge = 0.0;
+  for (int trial = 0; compared < 2000 && trial < 200000; trial++) {
+    const Shape &a = shapes[trial % shapes.size()];
+    const Shape &b = shapes[(trial * 5 + 1) % shapes.size()];
+    Vec3 u = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
+    u = (1.0 / std::sqrt(dot(u, u))) * u;
+    const Quat qa = random_quat(rng), qb = random_quat(rng);
+    const Vec3 xb = ((a.bounding_radius + b.bounding_radius) * (0.4 + 0.6 * uni(rng))) * u;
+    const Placed pi(a, {0, 0, 0}, qa), pj(b, xb, qb);
+    struct Contact {
+      int kind, fi, fj;
+      FeatureContact c;
+    };
+    std::vector<Contact> found;
+    feature_contacts(pi.view(), pj.view(), [&](int kind, int fi, int fj, const FeatureContact &c) {
+      found.push_back({kind, fi, fj, c});
+    });
+    for (const Contact &f : found) {
+      compared++;
+      kinds[f.kind]++;
+      const FeatureContact g = feature_pair_geometry(pi.view(), pj.view(), f.kind, f.fi, f.fj);
+      ASSERT_TRUE(g.contact);
+      EXPECT_NEAR(g.dn, f.c.dn, 1e-12) << "kind " << f.kind;
+      const Vec3 dp = g.point - f.c.point, dn = g.n - f.c.n;
+      EXPECT_LT(std::sqrt(dot(dp, dp)), 1e-12) << "kind " << f.kind;
+      EXPECT_LT(std::sqrt(dot(dn, dn)), 1e-12) << "kind " << f.kind;
+      if (f.kind == EDGE_EDGE) worst_edge = std::max(worst_edge, std::sqrt(dot(dn, dn)));
+
+      // j moved away along u: the features' cores by brute force
+      const Placed far_j(b, xb + (a.radius + b.radius) * u, qb);
+      const FeatureContact h = feature_pair_geometry(pi.view(), far_j.view(), f.kind, f.fi, f.fj);
+      ASSERT_TRUE(h.contact);
+      const bool vertex_i = f.kind <= VERTEX_FACE || f.kind == VERTEX_VERTEX + 4;
+      const bool vertex_j = f.kind == VERTEX_VERTEX || f.kind >= VERTEX_VERTEX + 4;
+      double d;
+      auto edge_of = [](const Placed &p, int e, int end) { return p.vertex[p.shape->edges[2 * e + end]]; };
+      if (f.kind == VERTEX_FACE || f.kind == VERTEX_FACE + 4) {
+        // over the face: its plane's height; beside it: the closest boundary point
+        const Placed &face_body = f.kind == VERTEX_FACE ? far_j : pi;
+        const int face = f.kind == VERTEX_FACE ? f.fj : f.fi;
+        const Vec3 p = f.kind == VERTEX_FACE ? pi.vertex[f.fi] : far_j.vertex[f.fj];
+        const Vec3 n = rotate(face_body.q, face_body.shape->face_normals[face]);
+        const int *fv = face_body.shape->face(face);
+        d = point_face_distance(p, face_body, face) < 1e300
+            ? dot(p - face_body.vertex[fv[0]], n) : 1e300;
+        for (int k = 0; d == 1e300 && k < face_body.shape->face_size(face); k++) {
+          const int m = face_body.shape->face_size(face);
+          double edge_min = 1e300;
+          for (int e = 0; e < m; e++)
+            edge_min = std::min(edge_min, segment_distance(p, p, face_body.vertex[fv[e]],
+                                                           face_body.vertex[fv[(e + 1) % m]]));
+          d = edge_min;
+        }
+      } else if (vertex_i && vertex_j) {
+        const Vec3 e = pi.vertex[f.fi] - far_j.vertex[f.fj];
+        d = std::sqrt(dot(e, e));
+      } else if (vertex_i) {
+        d = segment_distance(pi.vertex[f.fi], pi.vertex[f.fi], edge_of(far_j, f.fj, 0), edge_of(far_j, f.fj, 1));
+      } else if (vertex_j) {
+        d = segment_distance(far_j.vertex[f.fj], far_j.vertex[f.fj], edge_of(pi, f.fi, 0), edge_of(pi, f.fi, 1));
+      } else {
+        d = segment_distance(edge_of(pi, f.fi, 0), edge_of(pi, f.fi, 1), edge_of(far_j, f.fj, 0),
+                             edge_of(far_j, f.fj, 1));
+      }
+      EXPECT_NEAR(h.dn, a.radius + b.radius - d, 1e-12) << "kind " << f.kind;
+      EXPECT_NEAR(std::sqrt(dot(h.n, h.n)), 1.0, 1e-12);
+      apart += h.dn < 0.0;
+    }
+  }
+  std::printf("[ measured ] %d contacts, %d apart once moved; edge pairs' normals within %.1e of "
+              "the contacts'\n", compared, apart, worst_edge);
+  EXPECT_GE(compared, 2000);
+  EXPECT_GT(apart, compared / 2);
+  for (int k : {0, 1, 2, 3, 5, 6}) EXPECT_GT(kinds[k], 0) << "kind " << k;
 }
 
 TEST(PolyhedronContacts, CubeFaceOnFaceGivesItsCornersAndCrossings)

@@ -1,3 +1,12 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
 // Unit tests of the shape library (exadem_shape.h, exadem_shape_io.h) against
 // closed forms, an independent numerical integration, and real .shp files.
 

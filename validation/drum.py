@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The rotating drum: dynamic angle of repose and flowing-layer depth, PKG-EXADEM and LIGGGHTS.
 
 A slice of a long drum (periodic along its axis z, gravity -y), about 2200 slightly

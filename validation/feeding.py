@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Filling scenes: LAMMPS's fix pour with PKG-EXADEM against LAMMPS's own granular style,
 and beds of cubes and octahedra fed by fix exadem/insert against published packings.
 

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Single-impact benchmarks after Chung & Ooi (2011), tests 1-5, in PKG-EXADEM and LIGGGHTS.
 
 Both codes run the linear spring-dashpot (Hooke) law with the same kn, kt, mu and normal

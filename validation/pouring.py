@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Poured packings: spheres settled under gravity on a flat floor, PKG-EXADEM and LIGGGHTS.
 
 Both codes run the linear spring-dashpot (Hooke) law with the same kn, kt, mu and normal

@@ -1,4 +1,7 @@
 #!/usr/bin/python3
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Validation of PKG-EXADEM against LIGGGHTS 3.8 and analytic solutions.
 
     /usr/bin/python3 validation/run.py [--case impacts|pouring] [--quick] [--keep DIR]

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Discharge of a flat-bottomed silo through a slot: mass flow rate, PKG-EXADEM and LIGGGHTS,
 and both against Beverloo's law.
 

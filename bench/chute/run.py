@@ -1,4 +1,7 @@
 #!/usr/bin/env python3
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """bench/chute: LAMMPS's 32,000-sphere chute (bench/in.chute) with exadem/sphere and with
 gran/hooke/history: same kn, damping, friction, timestep; same binary; alternating runs.
 

@@ -1,4 +1,7 @@
 #!/usr/bin/env python3
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """bench/cubes: LAMMPS's examples/body/in.cubes scene (432 rounded cubes by default) with
 body/rounded/polyhedron and with exadem/polyhedron: same shapes, masses, stiffness, damping,
 timestep, steps; same binary; alternating runs.

@@ -1,4 +1,7 @@
 #!/usr/bin/env python3
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """bench/drum: a rotating drum of 5184 spheres in the rolling regime with
 exadem/sphere + exadem/wall/cylinder and with gran/hooke/history + wall/gran/region on a
 rotating cylinder region: same kn, kt, gamman, friction, timestep, steps; same binary;

@@ -1,4 +1,7 @@
 #!/usr/bin/env python3
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """bench/spheres_only: is a sphere-only scene as fast with the polyhedron code built in?
 bench/drum's rotating drum (exadem/sphere + exadem/wall/cylinder) run alternately with
 build/lmp (the default build) and build-spheres/lmp (the same configuration with

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """PKG-EXADEM's Python side (plain numpy, no LAMMPS needed).
 
 exadem.shapes: Rockable/ExaDEM .shp files, generated shapes, mass properties of rounded bodies.

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Dynamic angle of repose of the free surface in a rotating drum, from LAMMPS text dumps.
 
     PYTHONPATH=python python3 -m exadem.drum RUN.dump [RUN2.dump ...] [--dt DT]

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Shape library of PKG-EXADEM: sphero-polyhedra in the Rockable/ExaDEM `.shp` format.
 
     PYTHONPATH=python python3 -m exadem.shapes info FILE.shp [--resolution N] [--qmc-points N]

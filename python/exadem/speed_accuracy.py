@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Speed against accuracy of pair_style exadem/sphere: what the timestep, the neighbor skin
 and a softer normal stiffness cost in accuracy, and what they save in run time.
 

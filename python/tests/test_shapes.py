@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Tests of exadem.shapes: the .shp format, the generators and the mass properties of rounded
 bodies, checked against closed forms and integrations that the module does not perform.
 

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Tests of exadem.speed_accuracy: the --quick sweep runs LAMMPS with PKG-EXADEM and the
 physics of the trade holds (about 40 s on one core).
 

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: the contact law, shared by every user of it.
 
    Small stateless functions: parameters in a plain struct, inputs by value.
@@ -15,26 +24,9 @@
 #ifndef LMP_EXADEM_CONTACT_LAW_H
 #define LMP_EXADEM_CONTACT_LAW_H
 
+#include "exadem_compiler.h"
+
 #include <cmath>
-
-// Host and device functions in a CUDA build, whichever headers came first.
-#if defined(__CUDACC__)
-#define EXADEM_INLINE __host__ __device__ inline
-#elif defined(KOKKOS_INLINE_FUNCTION)
-#define EXADEM_INLINE KOKKOS_INLINE_FUNCTION
-#else
-#define EXADEM_INLINE inline
-#endif
-
-// A hot host loop compiled also for AVX2 and for AVX-512 where the compiler can;
-// the widest the processor runs is picked when the library loads.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__CUDACC__) && \
-    !defined(__INTEL_COMPILER) && !defined(__INTEL_LLVM_COMPILER)
-#define EXADEM_VECTOR_CLONES \
-  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define EXADEM_VECTOR_CLONES
-#endif
 
 namespace ExaDEM {
 

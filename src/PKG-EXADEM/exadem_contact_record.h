@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: the history of one contact, by name, and the step around the
    law that sphere pairs, wall contacts and feature contacts all take with it.
 
@@ -42,12 +51,16 @@ EXADEM_INLINE void store_record(double *h, const ContactRecord &r)
   h[4] = r.fdamp;
 }
 
-// The record as the other atom of the pair sees it.
+// The record as the other atom of the pair sees it: value k times its mirror sign
+// (the spring force reverses; the velocity and the dashpot force do not).
+EXADEM_INLINE double record_mirror_sign(int k)
+{
+  return k < 3 ? -1.0 : 1.0;
+}
+
 EXADEM_INLINE void mirror_record(const double *source, double *target)
 {
-  for (int k = 0; k < 3; k++) target[k] = -source[k];
-  target[3] = source[3];
-  target[4] = source[4];
+  for (int k = 0; k < RECORD_VALUES; k++) target[k] = record_mirror_sign(k) * source[k];
 }
 
 // A contact in overlap (dn > 0) at this step, along n, with relative velocity vrel

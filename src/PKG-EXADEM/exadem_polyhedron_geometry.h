@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: contact detection between sphero-polyhedra by feature pairs.
 
    Two rounded bodies touch where a vertex ball, an edge cylinder or a face
@@ -220,6 +229,101 @@ EXADEM_INLINE FeatureContact edge_edge(const BodyView &i, int ei, const EdgeLine
   c = contact_between(ci, cj, i.radius, j.radius);
   if (c.contact && !(in_edge_wedge(j, ej, ci - cj, tol) && in_edge_wedge(i, ei, cj - ci, tol)))
     c.contact = false;
+  return c;
+}
+
+// Points pa on segment a and pb on segment b closest to each other (parallel
+// segments, which have no single pair: from a's middle).
+EXADEM_INLINE void closest_edge_points(const EdgeLine &a, const EdgeLine &b, Vec3 &pa, Vec3 &pb)
+{
+  auto clamp01 = [](double t) { return t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t); };
+  const Vec3 w = a.a - b.a;
+  const double uv = dot(a.u, b.u), uw = dot(a.u, w), vw = dot(b.u, w);
+  const double det = a.uu * b.uu - uv * uv;
+  const double s0 = det > 1e-12 * a.uu * b.uu ? clamp01((uv * vw - b.uu * uw) / det) : 0.5;
+  // then the closest point of b to it, and of a to that (within the segments)
+  const double t = b.uu > 0.0 ? clamp01((uv * s0 + vw) / b.uu) : 0.0;
+  const double s = a.uu > 0.0 ? clamp01((uv * t - uw) / a.uu) : 0.0;
+  pa = a.a + s * a.u;
+  pb = b.a + t * b.u;
+}
+
+// Feature pair (kind, fi, fj) of a contact that ended (apart now, or slid off
+// its feature), placed where the bodies are now: the closest points of the two
+// features' cores (within the edges and the face: a vertex over a face along its
+// normal, a vertex beside it against its closest boundary point), the normal from
+// j to i, the point mid-gap and the overlap (< 0: apart). Kinds as
+// feature_contacts() emits them; contact is false only for coincident core points.
+EXADEM_INLINE FeatureContact feature_pair_geometry(const BodyView &i, const BodyView &j, int kind,
+                                                   int fi, int fj)
+{
+  FeatureContact c;
+  auto clamp01 = [](double t) { return t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t); };
+  auto on_edge = [&](const BodyView &b, int e, Vec3 p) {
+    const EdgeLine l = edge_line(b, e);
+    return l.a + clamp01(l.uu > 0.0 ? dot(p - l.a, l.u) / l.uu : 0.0) * l.u;
+  };
+  Vec3 pi, pj;
+  if (kind == VERTEX_FACE || kind == VERTEX_FACE + 4) {
+    const bool of_i = kind == VERTEX_FACE;
+    const BodyView &a = of_i ? i : j, &b = of_i ? j : i;
+    const int v = of_i ? fi : fj, f = of_i ? fj : fi;
+    const Vec3 n = face_normal_of(b, f), p = a.vertex[v];
+    const int *fv = b.face_vertices + b.face_offsets[f];
+    const int m = b.face_offsets[f + 1] - b.face_offsets[f];
+    const double h = dot(p - b.vertex[fv[0]], n);
+    const Vec3 q = p - h * n;
+    bool inside = true;
+    for (int k = 0; k < m && inside; k++) {
+      const Vec3 e0 = b.vertex[fv[k]], e1 = b.vertex[fv[(k + 1) % m]];
+      inside = dot(cross(e1 - e0, q - e0), n) >= 0.0;
+    }
+    if (inside) {
+      // over the face: along its normal, whatever the side (a vertex that went
+      // through the face plane overlaps by more than the radii)
+      c.contact = true;
+      c.dn = i.radius + j.radius - h;
+      c.n = of_i ? n : -n;
+      c.point = p - (a.radius - 0.5 * c.dn) * (of_i ? c.n : -c.n);
+      return c;
+    }
+    // beside it: the face's closest boundary point
+    Vec3 best = b.vertex[fv[0]];
+    double best_sq = INFINITY;
+    for (int k = 0; k < m; k++) {
+      const Vec3 e0 = b.vertex[fv[k]], u = b.vertex[fv[(k + 1) % m]] - e0;
+      const double uu = dot(u, u), t = uu > 0.0 ? clamp01(dot(p - e0, u) / uu) : 0.0;
+      const Vec3 e = e0 + t * u, d = p - e;
+      if (dot(d, d) < best_sq) {
+        best_sq = dot(d, d);
+        best = e;
+      }
+    }
+    pi = of_i ? p : best;
+    pj = of_i ? best : p;
+  } else if (kind == VERTEX_VERTEX || kind == VERTEX_VERTEX + 4) {
+    pi = i.vertex[fi];
+    pj = j.vertex[fj];
+  } else if (kind == VERTEX_EDGE) {
+    pi = i.vertex[fi];
+    pj = on_edge(j, fj, pi);
+  } else if (kind == VERTEX_EDGE + 4) {
+    pj = j.vertex[fj];
+    pi = on_edge(i, fi, pj);
+  } else {    // EDGE_EDGE: the segments' closest points, from both sides, averaged
+    Vec3 qi, qj;
+    closest_edge_points(edge_line(i, fi), edge_line(j, fj), pi, pj);
+    closest_edge_points(edge_line(j, fj), edge_line(i, fi), qj, qi);
+    pi = 0.5 * (pi + qi);
+    pj = 0.5 * (pj + qj);
+  }
+  const Vec3 d = pi - pj;
+  const double dist = length(d);
+  if (!(dist > 0.0)) return c;
+  c.contact = true;
+  c.dn = i.radius + j.radius - dist;
+  c.n = (1.0 / dist) * d;
+  c.point = pj + (j.radius - 0.5 * c.dn) * c.n;
   return c;
 }
 

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: sphere contacts evaluated in batches (host loops).
 
    A contact's force is a long chain of dependent square roots and divisions;
@@ -107,7 +116,7 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
   // lanes, not copied into the batch first; not 'omp simd', whose per-lane copies
   // of the locals would be loads in memory the branches of the law cannot be
   // merged over)
-#pragma GCC ivdep
+EXADEM_INDEPENDENT_ITERATIONS
   for (int k = 0; k < n; k++) {
     const int i = b.atom_i[k], j = b.atom_j[k];
     const Vec3 del = {a.x[3 * i] - a.x[3 * j], a.x[3 * i + 1] - a.x[3 * j + 1],
@@ -119,7 +128,7 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
     const double meff = effective_mass(a.rmass[i], a.rmass[j], a.mask[i] & a.freeze_bit,
                                        a.mask[j] & a.freeze_bit);
     double h[NHIST];
-#pragma GCC unroll 8
+EXADEM_UNROLL_8
     for (int m = 0; m < NHIST; m++) h[m] = b.hist[m][k];
     // (field by field: the fields a scene without rolling never reads stay unread)
     const ContactParams &c = a.coeffs[b.param[k]];
@@ -138,7 +147,7 @@ EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, co
     SpherePairForce out;
     sphere_contact<ROLLING>(p, del, dot(del, del), a.radius[i], a.radius[j], dv, wi, wj, meff, dt,
                             true, ENERGY, b.touched[k] != 0, h, out);
-#pragma GCC unroll 8
+EXADEM_UNROLL_8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
     b.force[0][k] = out.force.x;
     b.force[1][k] = out.force.y;

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: one neighbor pair of spheres, with its contact history.
 
    The body of pair_style exadem/sphere's loop, shared by the plain style and
@@ -17,19 +26,18 @@
 
 #include "exadem_contact_record.h"
 
-// Inlined into each loop that calls it (it is most of the loop).
-#if defined(__CUDACC__)
-#define EXADEM_PAIR_INLINE __host__ __device__ __forceinline__
-#elif defined(KOKKOS_FORCEINLINE_FUNCTION)
-#define EXADEM_PAIR_INLINE KOKKOS_FORCEINLINE_FUNCTION
-#else
-#define EXADEM_PAIR_INLINE inline __attribute__((always_inline))
-#endif
 
 namespace ExaDEM {
 
 constexpr int SPHERE_HISTORY = RECORD_VALUES;              // values per contact
 constexpr int SPHERE_HISTORY_ROLLING = RECORD_VALUES + 3;  // with rolling resistance
+
+// A sphere pair's history seen from the other atom: value k times this sign (the
+// record's rule, and the rolling moment reverses).
+EXADEM_INLINE double sphere_history_mirror_sign(int k)
+{
+  return k < RECORD_VALUES ? record_mirror_sign(k) : -1.0;
+}
 
 // What one pair applies: force on i (j gets its opposite), torques on i and j.
 struct SpherePairForce {
@@ -40,7 +48,7 @@ struct SpherePairForce {
 enum SpherePairOutcome { PAIR_APART = 0, PAIR_FORCE = 1, PAIR_BAD_DISTANCE = -1 };
 
 // The history of a pair apart: the record that separation_step() left, no moment.
-template <bool ROLLING> EXADEM_PAIR_INLINE void clear_history(double *hist, const ContactRecord &rec)
+template <bool ROLLING> EXADEM_FORCE_INLINE void clear_history(double *hist, const ContactRecord &rec)
 {
   store_record(hist, rec);
   if (ROLLING)
@@ -52,7 +60,7 @@ template <bool ROLLING> EXADEM_PAIR_INLINE void clear_history(double *hist, cons
 // touch: whether the pair has history (hist) from the last step. The caller
 // raises the pair's flag when update_history is set.
 template <bool ROLLING>
-EXADEM_PAIR_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double rsq, double radi,
+EXADEM_FORCE_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double rsq, double radi,
                                        double radj, Vec3 dv, Vec3 wi, Vec3 wj, double meff,
                                        double dt, bool update_history, bool energy, bool touch,
                                        double *hist, SpherePairForce &out)
@@ -110,7 +118,7 @@ EXADEM_PAIR_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double 
 // replays the last step from the history. Returns PAIR_FORCE with out filled,
 // PAIR_APART (nothing to apply) or PAIR_BAD_DISTANCE (coincident or NaN positions).
 template <bool COHESION, bool ROLLING>
-EXADEM_PAIR_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi, double radj, Vec3 dv,
+EXADEM_FORCE_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi, double radj, Vec3 dv,
                               Vec3 wi, Vec3 wj, double meff, double dt, bool update_history,
                               bool energy, int &touch, double *hist, SpherePairForce &out)
 {

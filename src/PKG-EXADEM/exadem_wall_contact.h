@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: one ball against one surface of a wall, with its history.
 
    The body of the wall fixes' loop, shared by the plain fixes and their Kokkos
@@ -44,7 +53,7 @@ EXADEM_INLINE bool wall_in_play(const ContactParams &law, double dn, const doubl
 // xi with velocity vi, spin wi and mass m. body: the ball sits on a rigid body (a
 // polyhedron's vertex), not at its center.
 template <class Surface>
-EXADEM_PAIR_INLINE void wall_contact(const ContactParams &law, const Surface &wall, int s,
+EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &wall, int s,
                                      Vec3 ball, double r, double dn, Vec3 n, Vec3 xi, Vec3 vi,
                                      Vec3 wi, double m, double dt, bool update_history,
                                      bool rolling, bool body, double *h, WallContactForce &out)

@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: fix EXADEM/HISTORY
 ------------------------------------------------------------------------- */
 
@@ -14,10 +23,9 @@
 #include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair_exadem_sphere.h"
+#include "pair_exadem.h"
 #include "update.h"
 
-#include <climits>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -28,36 +36,13 @@ static constexpr int COMM_NPARTNER = 1, COMM_PERPARTNER = 2;
 FixExaDEMContactHistory::FixExaDEMContactHistory(LAMMPS *lmp, int narg, char **arg) :
     FixNeighHistory(lmp, narg, arg)
 {
-}
-
-int FixExaDEMContactHistory::open_slot()
-{
-  int slot;
-  if (!free_slots.empty()) {
-    slot = free_slots.back();
-    free_slots.pop_back();
-  } else {
-    slot = (int) chain.size();
-    // a quarter more room at a time, kept over builds: the pool follows the contact
-    // count up without doubling, and reallocating it at each build as the count crept
-    // up left the freed copies in the heap
-    if (chain.size() == chain.capacity()) {
-      const size_t room = chain.size() + chain.size() / 4 + 64;
-      chain.reserve(room);
-      pool.reserve(room * dnum);
-    }
-    pool.resize(pool.size() + dnum);
-    chain.push_back(-1);
-  }
-  std::memset(slot_values(slot), 0, dnumbytes);
-  chain[slot] = -1;
-  return slot;
+  pool.set_width(dnum);
 }
 
 const double *FixExaDEMContactHistory::contact_values(int i, int jj) const
 {
   const int flag = firstflag[i][jj];
-  return flag ? pool.data() + (size_t) (flag - 1) * dnum : nullptr;
+  return flag ? pool.values(flag - 1) : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -81,7 +66,7 @@ void FixExaDEMContactHistory::pre_exchange()
       const int *jlist = list->firstneigh[i];
       const int *flags = firstflag[i];
       for (int jj = 0; jj < list->numneigh[i]; jj++)
-        for (int slot = flags[jj] - 1; slot >= 0; slot = chain[slot])
+        for (int slot = flags[jj] - 1; slot >= 0; slot = pool.next(slot))
           visit(i, jlist[jj] & NEIGHMASK, slot);
     }
   };
@@ -151,8 +136,6 @@ void FixExaDEMContactHistory::post_neighbor()
   }
 
   pool.clear();
-  chain.clear();
-  free_slots.clear();
 
   const tagint *tag = atom->tag;
   NeighList *list = pair->list;
@@ -161,28 +144,12 @@ void FixExaDEMContactHistory::post_neighbor()
   // (room to spare, so that the arrays follow the pair count without doubling)
   if (pair_flags.capacity() < npairs) pair_flags.reserve(npairs + npairs / 8);
   pair_flags.resize(npairs);
-  if (flat_pairs && pair_step.capacity() < npairs) pair_step.reserve(npairs + npairs / 8);
-  pair_step.resize(flat_pairs ? npairs : 0);
-  pair_runs.clear();
   size_t offset = 0;
-  const int *run_next = nullptr;    // where the current run's next neighbors would be
-  int ii_last = 0;                  // the atom of the run's last pair
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     int *flags = firstflag[i] = pair_flags.data() + offset;
-    if (flat_pairs && jnum > 0) {
-      if (jlist != run_next || ii - ii_last > UCHAR_MAX) {
-        pair_runs.push_back({(int) offset, (int) offset, ii, jlist});
-        pair_step[offset] = 0;
-      } else
-        pair_step[offset] = (unsigned char) (ii - ii_last);
-      for (int jj = 1; jj < jnum; jj++) pair_step[offset + jj] = 0;
-      pair_runs.back().end = (int) offset + jnum;
-      run_next = jlist + jnum;
-      ii_last = ii;
-    }
     offset += jnum;
     firstvalue[i] = nullptr;    // (values are in the pool)
     const tagint *partners = partner[i];
@@ -208,7 +175,7 @@ void FixExaDEMContactHistory::post_neighbor()
           if (last < 0)
             flags[jj] = slot + 1;
           else
-            chain[last] = slot;
+            pool.link(last) = slot;
           last = slot;
         }
     }
@@ -223,10 +190,8 @@ double FixExaDEMContactHistory::memory_usage()
   double bytes = (double) atom->nmax * (sizeof(int) + sizeof(tagint *) + sizeof(double *));
   bytes += (double) maxatom * (sizeof(int *) + sizeof(double *));
   bytes += ipage_atom[0].size() + dpage_atom[0].size();
-  bytes += (double) pair_flags.capacity() * sizeof(int) + pair_step.capacity();
-  bytes += (double) pair_runs.capacity() * sizeof(PairRun);
-  bytes += (double) pool.capacity() * sizeof(double);
-  bytes += (double) (chain.capacity() + free_slots.capacity()) * sizeof(int);
+  bytes += (double) pair_flags.capacity() * sizeof(int);
+  bytes += pool.memory_usage();
   return bytes;
 }
 
@@ -248,8 +213,8 @@ void FixExaDEMContactHistory::write_restart(FILE *fp)
 }
 
 // An atom's partners and their contacts, as FixNeighHistory reads them, unless the
-// file holds contacts of an older layout of the pair style (fewer values per
-// contact), which the style widens to the present one.
+// file holds contacts of an older layout of the pair style (another number of
+// values per contact), which the style converts to the present one.
 void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
@@ -262,7 +227,7 @@ void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
     FixNeighHistory::unpack_restart(nlocal, nth);
     return;
   }
-  const auto *style = dynamic_cast<const PairExaDEMSphere *>(force->pair);
+  const auto *style = dynamic_cast<const PairExaDEM *>(force->pair);
   if (n < 0 || !style || width != style->older_history_size() || size != 2 + n * (1 + width))
     ExaDEM::error_one(lmp, FLERR, "fix EXADEM/HISTORY: restart: the contact history of atom {} "
                       "({} values for {} contacts) does not match the {} values per contact of "
@@ -275,6 +240,6 @@ void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < n; k++) {
     const double *contact = buf + 2 + k * (1 + width);
     partner[nlocal][k] = static_cast<tagint>(contact[0]);
-    style->widen_history(contact + 1, &valuepartner[nlocal][dnum * k]);
+    style->convert_history(contact + 1, &valuepartner[nlocal][dnum * k]);
   }
 }

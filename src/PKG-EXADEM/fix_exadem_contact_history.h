@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: fix EXADEM/HISTORY (internal, created by the exadem pair styles)
 
    LAMMPS's neighbor history (fix NEIGH_HISTORY) with the values stored per
@@ -29,6 +38,7 @@ FixStyle(EXADEM/HISTORY,FixExaDEMContactHistory);
 #ifndef LMP_FIX_EXADEM_CONTACT_HISTORY_H
 #define LMP_FIX_EXADEM_CONTACT_HISTORY_H
 
+#include "exadem_slot_pool.h"
 #include "fix_neigh_history.h"
 
 #include <vector>
@@ -51,31 +61,21 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   // The pool: slot s holds dnum values at slot_values(s), and the next slot of
   // its pair (-1: the last). open_slot() returns a zeroed, unchained slot and
   // may move the pool (take slot_values again after it).
-  double *slot_values(int slot) { return pool.data() + (size_t) slot * dnum; }
-  int &next_slot(int slot) { return chain[slot]; }
-  int open_slot();
-  void close_slot(int slot) { free_slots.push_back(slot); }
+  double *slot_values(int slot) { return pool.values(slot); }
+  int &next_slot(int slot) { return pool.link(slot); }
+  int open_slot() { return pool.open_unlinked(); }
+  void close_slot(int slot) { pool.free_unlinked(slot); }
 
   // The flags of all listed pairs are one array in list order, pair_flags
-  // (firstflag[i] points into it). With flat_pairs set by the pair style, the
-  // pairs are also laid out for one loop over pairs, without a per-atom loop:
-  // runs of consecutive pairs whose neighbors are consecutive in the list's pages
-  // (PairRun: pairs first..end-1, their atoms j at jlist[0..], bits stripped; the
-  // first pair's atom i is ilist[ii]), and per pair the step in ilist from the
-  // previous pair's atom i (pair_step: 0 within an atom's neighbors).
-  struct PairRun {
-    int first, end, ii;
-    const int *jlist;
-  };
+  // (firstflag[i] points into it), so that a loop over the pairs of the list
+  // laid out flat (ExaDEM::FlatPairLayout) reads pair q's flag at pair_flags[q].
+  // flat_pairs, set by the pair style, asks the /kk fix for the flat arrays of
+  // its host loop.
   bool flat_pairs = false;
   std::vector<int> pair_flags;
-  std::vector<PairRun> pair_runs;
-  std::vector<unsigned char> pair_step;
 
  protected:
-  std::vector<double> pool;
-  std::vector<int> chain;
-  std::vector<int> free_slots;
+  ExaDEM::SlotPool pool;    // (chains linked here: the keys are among the values)
 
   // The largest exchange data of an atom, for maxpartner partners: never shrinking,
   // with room to spare. LAMMPS's Kokkos communication (comm_kokkos.cpp of this

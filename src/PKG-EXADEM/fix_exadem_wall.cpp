@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: common part of the exadem wall fixes
 ------------------------------------------------------------------------- */
 
@@ -323,7 +332,7 @@ void FixExaDEMWall::list_near_atoms(const Surface &wall, double in_reach, double
 // of line, so the loop over the atoms (most of them apart from the wall) stays
 // small. A contact whose flag (h[5]) is down after the step keeps no history.
 template <class Surface>
-__attribute__((noinline)) void FixExaDEMWall::contact_at(const Surface &wall, int i, int key,
+EXADEM_NOINLINE void FixExaDEMWall::contact_at(const Surface &wall, int i, int key,
                                                          const Vec3 &ball, double r, double dn,
                                                          const Vec3 &n, bool update_history,
                                                          const Vec3 &ref, double mass)

@@ -1,4 +1,13 @@
 /* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: pair_style exadem/polyhedron
 ------------------------------------------------------------------------- */
 
@@ -30,28 +39,15 @@ using ExaDEM::ContactParams;
 using ExaDEM::FeatureContact;
 using ExaDEM::Vec3;
 
-// A history slot per feature contact (the history fix chains a pair's slots):
-// its key, the contact record of exadem_contact_record.h, and the contact at the
-// last step, for the settlement of its end: its overlap (0 once it ended), normal
-// (on i) and the lever arms from both centers (relative, so that they hold in any
-// periodic image).
-static constexpr int SLOT_OVERLAP = 1 + ExaDEM::RECORD_VALUES, SLOT_NORMAL = SLOT_OVERLAP + 1,
-                     SLOT_ARM_I = SLOT_NORMAL + 3, SLOT_ARM_J = SLOT_ARM_I + 3,
-                     SLOT = SLOT_ARM_J + 3;
-// The slot of the layout before the geometry (a restart file's): key and record.
-static constexpr int OLD_SLOT = 1 + ExaDEM::RECORD_VALUES;
-
-static inline void store_vec(double *h, Vec3 v)
-{
-  h[0] = v.x;
-  h[1] = v.y;
-  h[2] = v.z;
-}
-
-static inline Vec3 load_vec(const double *h)
-{
-  return {h[0], h[1], h[2]};
-}
+// A history slot per feature contact (the history fix chains a pair's slots): its
+// key, then the contact record of exadem_contact_record.h. The key is negative for
+// a contact that ended at the last step and was settled then (kept one step, for a
+// setup to replay the settlement). The geometry of an ending contact is found
+// again from its key (feature_pair_geometry()), not kept in every slot.
+static constexpr int SLOT = 1 + ExaDEM::RECORD_VALUES;
+// The slot of the layout that kept the contact geometry (restart files of December
+// 2026): key, record, overlap (0: ended and settled), normal, two lever arms.
+static constexpr int GEOMETRY_SLOT = SLOT + 10, GEOMETRY_SLOT_OVERLAP = SLOT;
 
 // key of a feature pair: kind (0..6, see feature_contacts()) and the features of
 // i and j, exact in a double; 0 means none
@@ -60,14 +56,25 @@ static inline double slot_key(int kind, int fi, int fj)
   return 1.0 + (double) kind * 1099511627776.0 + (double) fi * 1048576.0 + (double) fj;
 }
 
+// the feature pair of a key (either sign)
+static inline void key_features(double key, int &kind, int &fi, int &fj)
+{
+  const long long k = (long long) (std::fabs(key) - 1.0);
+  kind = (int) (k >> 40);
+  fi = (int) ((k >> 20) & 0xFFFFF);
+  fj = (int) (k & 0xFFFFF);
+}
+
 // the same feature pair seen from j: features swapped, the one-sided kinds mirrored
+// (the sign kept)
 static inline double swapped_key(double key)
 {
   if (key == 0.0) return 0.0;
-  const long long k = (long long) (key - 1.0);
-  const int kind = (int) (k >> 40), fi = (int) ((k >> 20) & 0xFFFFF), fj = (int) (k & 0xFFFFF);
+  int kind, fi, fj;
+  key_features(key, kind, fi, fj);
   static const int mirror[7] = {0, 5, 6, 3, 4, 1, 2};
-  return slot_key(mirror[kind], fj, fi);
+  const double swapped = slot_key(mirror[kind], fj, fi);
+  return key < 0.0 ? -swapped : swapped;
 }
 
 static inline int count_class(int kind)
@@ -77,7 +84,7 @@ static inline int count_class(int kind)
 }
 
 PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
-    PairExaDEMSphere(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), any_listed(false),
+    PairExaDEM(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), any_listed(false),
     cache_build(-1),
     shapes(nullptr), avec(nullptr), counted_step(-1),
     deep_contacts(0), deep_warned(false)
@@ -137,7 +144,7 @@ void PairExaDEMPolyhedron::init_style()
       if (params(i, j).kr > 0.0)
         error->all(FLERR, "pair exadem/polyhedron: rolling resistance (types {} {}) is for spheres; "
                    "polyhedra resist rolling by their shape", i, j);
-  PairExaDEMSphere::init_style();
+  PairExaDEM::init_style();
   avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
   shapes = FixExaDEMShapes::of(lmp, true);
   int minimal = 0;
@@ -355,14 +362,14 @@ void PairExaDEMPolyhedron::evaluate_pairs()
           if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, {0.0, 0.0, 0.0});
           continue;
         }
-        // this feature pair's slot, if it has one; in overlap at the last step if the
-        // slot's overlap is (else it ended and is settled: this is a new onset)
+        // this feature pair's slot, if it has one; in overlap at the last step if its
+        // key is positive (else it ended and was settled: this is a new onset)
         const double key = slot_key(fc.kind, fc.fi, fc.fj);
         int slot = first;
-        while (slot >= 0 && store->slot_values(slot)[0] != key) slot = store->next_slot(slot);
+        while (slot >= 0 && std::fabs(store->slot_values(slot)[0]) != key) slot = store->next_slot(slot);
         double fresh[SLOT] = {};
         double *h = slot >= 0 ? store->slot_values(slot) : fresh;
-        const bool had = h[SLOT_OVERLAP] > 0.0;
+        const bool had = h[0] > 0.0;
 
         const Vec3 arm_i = c.point - xi, arm_j = c.point - xj;
         const Vec3 vrel = ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j);
@@ -378,10 +385,6 @@ void PairExaDEMPolyhedron::evaluate_pairs()
           }
           h[0] = key;
           ExaDEM::store_record(h + 1, rec);
-          h[SLOT_OVERLAP] = c.dn;
-          store_vec(h + SLOT_NORMAL, c.n);
-          store_vec(h + SLOT_ARM_I, arm_i);
-          store_vec(h + SLOT_ARM_J, arm_j);
         }
         if (slot >= 0) kept.push_back(slot);
         apply(arm_i, arm_j, cf.force);
@@ -391,9 +394,11 @@ void PairExaDEMPolyhedron::evaluate_pairs()
 
       // The pair's contacts of the last step not in overlap now. One that ended during
       // the last drift owes the settlement of its dashpot (separation_step, with the
-      // mass share of the last step's contacts) and is kept one step more, its overlap
-      // 0, for a setup to replay; one settled at the last step is let go. (A contact
-      // that changed kind, a vertex sliding off a face, goes on under another key.)
+      // mass share of the last step's contacts), applied where its feature pair is now
+      // (so that the pair's angular momentum is kept), and is kept one step more,
+      // its key negative, for a setup to replay; one settled at the last step is let
+      // go. (A contact that changed kind, a vertex sliding off a face, goes on under
+      // another key.)
       const size_t matched = kept.size();
       size_t chained = 0;    // (most pairs: every slot matched, nothing ended)
       for (int s = first; s >= 0; s = store->next_slot(s)) chained++;
@@ -401,34 +406,33 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         int in_overlap_last = 0;
         if (p.damping_per_pair)
           for (int s = first; s >= 0; s = store->next_slot(s))
-            in_overlap_last += store->slot_values(s)[SLOT_OVERLAP] > 0.0;
+            in_overlap_last += store->slot_values(s)[0] > 0.0;
         const double meff_last = ExaDEM::contact_mass(p, meff_pair, in_overlap_last);
+        const ExaDEM::BodyView bj = view(j);
         for (int s = first; s >= 0; s = store->next_slot(s)) {
           if (std::find(kept.begin(), kept.begin() + matched, s) != kept.begin() + matched) continue;
           double *h = store->slot_values(s);
-          const Vec3 n = load_vec(h + SLOT_NORMAL);
-          // (the arms of the last step: the same whichever atom evaluates the pair;
-          // their ends part by the last drift, so the angular momentum is kept to
-          // O(dt^2) per contact end, not to round-off)
-          const Vec3 arm_i = load_vec(h + SLOT_ARM_I), arm_j = load_vec(h + SLOT_ARM_J);
+          // (stepping: only contacts in overlap at the last step; at a setup only those
+          // settled at the last step)
+          if ((h[0] > 0.0) != update_history) continue;
+          int kind, fi, fj;
+          key_features(h[0], kind, fi, fj);
+          const FeatureContact g = ExaDEM::feature_pair_geometry(bi, bj, kind, fi, fj);
+          if (!g.contact) continue;
+          const Vec3 arm_i = g.point - xi, arm_j = g.point - xj;
           ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
           double settle = rec.fdamp;    // (setup: what the last step applied)
           if (update_history) {
-            const double dn_last = h[SLOT_OVERLAP];
-            if (!(dn_last > 0.0)) continue;
-            const double vn_half =
-                dot(ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j), n);
-            const double dn = dn_last - vn_half * dt;    // moved on by this drift
-            if (!(dn < 0.0)) continue;
-            settle = ExaDEM::separation_step(p, dn_last, dn, vn_half, meff_last, dt, rec);
+            const double vn_half = dot(ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j), g.n);
+            const double dn_last = g.dn + vn_half * dt;    // before this drift
+            if (!(g.dn < 0.0)) continue;
+            settle = ExaDEM::separation_step(p, dn_last, g.dn, vn_half, meff_last, dt, rec);
             if (settle == 0.0) continue;
             ExaDEM::store_record(h + 1, rec);
-            h[SLOT_OVERLAP] = 0.0;
+            h[0] = -h[0];
             kept.push_back(s);
-          } else if (h[SLOT_OVERLAP] > 0.0) {
-            continue;
           }
-          apply(arm_i, arm_j, settle * n);
+          apply(arm_i, arm_j, settle * g.n);
         }
       }
 
@@ -500,27 +504,20 @@ void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
 {
   target[0] = swapped_key(source[0]);
   ExaDEM::mirror_record(source + 1, target + 1);
-  target[SLOT_OVERLAP] = source[SLOT_OVERLAP];
-  for (int k = 0; k < 3; k++) {
-    target[SLOT_NORMAL + k] = -source[SLOT_NORMAL + k];
-    target[SLOT_ARM_I + k] = source[SLOT_ARM_J + k];
-    target[SLOT_ARM_J + k] = source[SLOT_ARM_I + k];
-  }
 }
 
-// A feature contact of a restart file written before the slots kept the contact's
-// geometry (key and record): marked as in overlap at the last step (a positive
-// overlap), with no normal, so that it goes on as a contact and, should it end at the
-// first step, settles nothing.
+// A feature contact of a restart file written when the slots kept the contact's
+// geometry: its key (negative if its overlap was 0: it ended and was settled) and
+// its record.
 int PairExaDEMPolyhedron::older_history_size() const
 {
-  return OLD_SLOT;
+  return GEOMETRY_SLOT;
 }
 
-void PairExaDEMPolyhedron::widen_history(const double *old, double *values) const
+void PairExaDEMPolyhedron::convert_history(const double *old, double *values) const
 {
-  for (int k = 0; k < SLOT; k++) values[k] = k < OLD_SLOT ? old[k] : 0.0;
-  values[SLOT_OVERLAP] = 1.0;
+  values[0] = old[GEOMETRY_SLOT_OVERLAP] > 0.0 ? old[0] : -old[0];
+  for (int k = 1; k < SLOT; k++) values[k] = old[k];
 }
 
 // restart: a layout tag and max_contacts, then the coefficients (feature_margin,
@@ -531,7 +528,7 @@ void PairExaDEMPolyhedron::write_restart(FILE *fp)
 {
   const int head[2] = {POLYHEDRON_SETTINGS_TAG, max_contacts};
   fwrite(head, sizeof(int), 2, fp);
-  PairExaDEMSphere::write_restart(fp);
+  PairExaDEM::write_restart(fp);
 }
 
 void PairExaDEMPolyhedron::read_restart(FILE *fp)
@@ -545,12 +542,12 @@ void PairExaDEMPolyhedron::read_restart(FILE *fp)
   if (max_contacts < 1 || max_contacts > MOST_CONTACTS)
     error->all(FLERR, "pair_style exadem/polyhedron: the restart file's max_contacts {} is not in "
                "[1, {}]: the file is damaged", max_contacts, MOST_CONTACTS);
-  PairExaDEMSphere::read_restart(fp);
+  PairExaDEM::read_restart(fp);
 }
 
 double PairExaDEMPolyhedron::memory_usage()
 {
-  return PairExaDEMSphere::memory_usage() +
+  return PairExaDEM::memory_usage() +
       (double) space_vertex.capacity() * sizeof(Vec3) + (double) rotation.capacity() * sizeof(double) +
       cache.memory_usage();
 }

@@ -1,4 +1,13 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
    PKG-EXADEM: pair_style exadem/polyhedron
 
    Sphero-polyhedra (atom_style polyhedron; spheres are one-vertex shapes)
@@ -21,13 +30,13 @@ PairStyle(exadem/polyhedron,PairExaDEMPolyhedron);
 
 #include "exadem_candidate_cache.h"
 #include "exadem_polyhedron_geometry.h"
-#include "pair_exadem_sphere.h"
+#include "pair_exadem.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairExaDEMPolyhedron : public PairExaDEMSphere {
+class PairExaDEMPolyhedron : public PairExaDEM {
  public:
   PairExaDEMPolyhedron(class LAMMPS *);
   void compute(int, int) override;
@@ -35,7 +44,7 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
   void init_style() override;
   void transfer_history(double *, double *) override;
   int older_history_size() const override;
-  void widen_history(const double *, double *) const override;
+  void convert_history(const double *, double *) const override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   double memory_usage() override;
@@ -48,7 +57,6 @@ class PairExaDEMPolyhedron : public PairExaDEMSphere {
  protected:
   void check_atom_style() override;
   int history_size() const override;
-  bool loops_over_flat_pairs() const override { return false; }
 
  private:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Bad and extreme input: non-finite or overflowing numbers, keywords given twice, shapes
 with repeated vertices or edges, pair_style options that must not outlive their line,
 variables that turn non-finite during a run. Each case must stop with an error naming the

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """A corpus of bad inputs, one per line of a table, by category: each runs through the lmp
 binary with the screen and the log in files (as on a batch queue) and must stop with an
 error that names the command and the argument or value at fault, in the output and in the

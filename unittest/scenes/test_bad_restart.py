@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Restart files whose package sections are damaged: the pair styles' coefficient tables,
 the shape registry, the plane wall's and the insertion fix's records, the per-atom wall
 contacts. Each section carries a layout tag and sizes; a damaged value stops read_restart

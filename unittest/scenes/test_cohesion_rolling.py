@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Cohesion and rolling resistance of pair exadem/sphere against closed forms:
 equilibrium overlap and pull-off force of a cohesive pair, energy of an undamped
 cohesive collision, the rolling spring's period and its cap."""

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """python/exadem/drum.py (angle of repose of a rotating drum) against synthetic beds of
 known surface slope, and its LAMMPS dump reader on handwritten text. No LAMMPS needed."""
 import math

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """dump exadem/vtk: the files parse as VTK XML, each particle is drawn with the
 polygon count of its rounded shape, the moved faces sit where the quaternion puts
 them; the same snapshot on 1 and 2 MPI ranks; the .pvd series."""

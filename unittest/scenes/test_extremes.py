@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The numerical extremes: stiffness from 1e2 to 1e12 (timestep from the t_c rule), a
 mass ratio of 1e4 between neighbors, damping near 0 and near critical, mu = 0 and 10, a
 drum above Froude 1, deep overlaps, near-zero relative velocity. Each run must stay

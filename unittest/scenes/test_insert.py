@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """fix exadem/insert: a box filled to a volume fraction (reached, no overlap at insertion:
 spheres from their distances, polyhedra by an independent convex-hull distance),
 orientations uniform and sizes as asked (Kolmogorov-Smirnov), the same particles on

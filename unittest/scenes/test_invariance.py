@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Invariances of pair exadem/sphere: 1 vs 2 MPI ranks, newton on/off, restart vs
 continuous run (contact history included), against a run that loses the history;
 with the plain law and with cohesion and rolling resistance."""

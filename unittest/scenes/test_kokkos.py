@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """pair exadem/sphere/kk against the plain style: the same trajectories (to round-off)
 on 1 and 2 OpenMP threads, newton on and off, 1 and 2 MPI ranks, with the plain law and
 with cohesion and rolling resistance; restart files read across the two; energy and

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """fix exadem/wall/plane/kk and exadem/wall/cylinder/kk against the plain fixes: the same
 trajectories, wall energy, load (force and torque on the wall) and virial, on 1 and 2
 OpenMP threads and on 2 MPI ranks; restart files read across plain and /kk runs, the

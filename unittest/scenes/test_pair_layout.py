@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """pair exadem/sphere's loop over the listed pairs, flat: the history fix lays the pairs
 out in runs of the neighbor list's pages, with a byte per pair to the next atom i (a
 run breaks where that step would pass 255). Where the pairs are read must not change

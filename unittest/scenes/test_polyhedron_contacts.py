@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """pair exadem/polyhedron against closed forms: a cube at rest on a face (overlap
 m g / (4 kn) at its 4 corners, no rotation), sticking and sliding on an incline,
 elastic impacts on an edge and a corner conserving energy, damped ones losing it;

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """atom_style polyhedron and fix nve/polyhedron: torque-free rigid bodies against
 closed forms (symmetric-top precession, conservation, the intermediate-axis flip,
 second-order convergence); orientations through MPI ranks, restart and data files."""

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The restitution of a sphero-polyhedron's impact against the linear spring-dashpot's closed
 form, as a face, an edge or a corner comes down (n = 4, 2, 1 contacts for a cube; 3, 2, 1
 for an octahedron) onto a plane wall or onto a frozen slab, without friction, so that the
@@ -123,10 +126,11 @@ def test_the_restitution_converges_at_second_order():
 
 def test_an_oblique_impact_keeps_the_angular_momentum():
     """Two free cubes, turned at random, meet off-center with friction and damping: the
-    contact forces act at one point for both bodies, and the settlement at the end of a
-    contact with the lever arms of the last step (whose ends part by one drift), so the
-    total angular momentum (orbital and spin, about the origin) is kept to O(dt^2) per
-    contact end: measured 2.4e-6 relative here. Arms on the wrong bodies give 1e-2."""
+    contact forces act at one point for both bodies, and so does the settlement at the end
+    of a contact (at its feature pair's point now), so the total angular momentum (orbital
+    and spin, about the origin) is kept to round-off: measured 7.9e-14 relative here (2.4e-6
+    when the settlement used the lever arms of the last step, whose ends part by one
+    drift; arms on the wrong bodies give 1e-2)."""
     import numpy as np
     lmp = new_lammps()
     commands(lmp, f"""
@@ -167,4 +171,4 @@ fix 1 all nve/polyhedron
     vx = lmp.numpy.extract_atom("v")[:2, 0].copy()
     lmp.close()
     assert spin > 1e-2 and vx[0] < 0.9    # they met, off-center, and turned
-    assert abs(after - before).max() < 1e-5 * max(1.0, abs(before).max()), (before, after)
+    assert abs(after - before).max() < 1e-11 * max(1.0, abs(before).max()), (before, after)

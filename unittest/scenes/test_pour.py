@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """fix deposit with pair exadem/sphere and exadem/sphere/kk: the neighbor cutoff covers the
 deposited spheres (a small sphere placed before must not set it) and they land without
 overlapping. fix pour (which refuses the KOKKOS package in this LAMMPS version) against

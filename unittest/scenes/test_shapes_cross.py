@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The C++ shape library (exadem/shape in LAMMPS) against the Python one
 (python/exadem/shapes.py), written independently: volumes and principal moments of
 the rounded bodies of the real .shp files and of generated shapes."""

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """The timestep against the contacts: the accuracy stated at init, and the stability
 limit, refused unless 'stability warn' insists; the limit checked against the
 integration itself (a sphere oscillating on a wall is stable just below it and blows up

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Filling scenes, reduced set of validation/feeding.py: fix pour with exadem/sphere against
 LAMMPS's gran/hooke/history (two seeds each: the packing fraction of the bed, the deepest
 overlap under 1% of a diameter, the neighbor cutoff from the largest poured sphere, not

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Single impacts (Chung & Ooi 2011, tests 1-5) in PKG-EXADEM and LIGGGHTS, reduced set.
 
 Runs validation/impacts.py (the case behind validation/run.py) with its quick sets: a few

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Poured packings in PKG-EXADEM and LIGGGHTS, reduced set (validation/pouring.py).
 
 Runs the case behind validation/run.py with one seed (2048 spheres settled on a floor,

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Silo discharge through a slot in PKG-EXADEM and LIGGGHTS, reduced set (validation/silo.py).
 
 Runs the case behind validation/run.py with the widest slot only (about 4000 spheres

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """fix exadem/wall/cylinder: friction with a spinning drum against the impulse balance,
 normal impact on the inner wall, 1 vs 2 ranks and restart in a drum under gravity, bad input."""
 import math

@@ -1,3 +1,6 @@
+# PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+# Copyright (2026) the PKG-EXADEM developers.
+# Distributed under the GNU General Public License, version 2 (see LICENSE).
 """What the validation tests share: the cases of validation/ (run reduced, once per module)
 and their comparisons, failing with the case's own message when it cannot run."""
 import pathlib
