@@ -231,8 +231,9 @@ def test_shape_registry_before_its_header_reads(cube_restart, tmp_path):
 
 
 # Restart files written by the layouts before the tags and the polyhedra's contact
-# geometry (the package at commit 0d0b36e, from the inputs data/in.*_before_tags), with
-# what that version computed from them: the setup forces of the cubes, the state of the
+# geometry (the package at commit 0d0b36e, from the inputs data/in.*_before_tags), and by
+# the layout that kept that geometry (commit adc11c2, data/in.cubes_geometry_slots), with
+# what those versions computed from them: the setup forces of the cubes, the state of the
 # spheres after 500 more steps. The present code must read them and agree.
 DATA = pathlib.Path(__file__).parent / "data"
 
@@ -261,8 +262,8 @@ run 500
 
 
 def test_a_polyhedron_restart_before_the_contact_geometry_reads(tmp_path):
-    """The feature contacts of 6 values are widened: the setup replays the same forces,
-    and the run goes on."""
+    """The feature contacts of 6 values (key and record, the present layout): the setup
+    replays the same forces, and the run goes on."""
     (tmp_path / "cubes_before_tags.restart").write_bytes((DATA / "cubes_before_tags.restart").read_bytes())
     log = run_lmp("""
 read_restart cubes_before_tags.restart
@@ -277,6 +278,30 @@ run 2000
 """, tmp_path)
     ours = dump_rows((tmp_path / "forces.dump").read_text())[0]
     reference = dump_rows((DATA / "cubes_setup_forces.dump").read_text())[0]
+    assert len(ours) == len(reference) == 18 * 7
+    assert max(abs(float(a) - float(b)) for a, b in zip(ours, reference)) < 1e-12
+    assert "Loop time" in log and "nan" not in log.split("Loop time")[-2].lower()
+
+
+def test_a_polyhedron_restart_with_the_contact_geometry_reads(tmp_path):
+    """Feature contacts of 16 values (key, record and the contact's geometry: the package
+    at commit adc11c2, from data/in.cubes_geometry_slots) are converted to key and record:
+    the setup replays the forces that version replayed, and the run goes on."""
+    (tmp_path / "cubes_geometry_slots.restart").write_bytes(
+        (DATA / "cubes_geometry_slots.restart").read_bytes())
+    log = run_lmp("""
+read_restart cubes_geometry_slots.restart
+fix 1 all nve/polyhedron
+fix g all gravity 1.0 vector 0 0 -1
+fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 kn 1e4 kt 2.8e3 mu 0.5 restitution 0.5
+dump d all custom 1 forces.dump id fx fy fz tqx tqy tqz
+dump_modify d format float %.17g sort id
+run 0
+undump d
+run 2000
+""", tmp_path)
+    ours = dump_rows((tmp_path / "forces.dump").read_text())[0]
+    reference = dump_rows((DATA / "cubes_geometry_slots_setup_forces.dump").read_text())[0]
     assert len(ours) == len(reference) == 18 * 7
     assert max(abs(float(a) - float(b)) for a, b in zip(ours, reference)) < 1e-12
     assert "Loop time" in log and "nan" not in log.split("Loop time")[-2].lower()
