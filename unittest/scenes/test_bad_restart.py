@@ -261,12 +261,12 @@ run 500
         dump_rows((DATA / "spheres_continued.dump").read_text())
 
 
-def test_a_polyhedron_restart_before_the_contact_geometry_reads(tmp_path):
-    """The feature contacts of 6 values (key and record, the present layout): the setup
-    replays the same forces, and the run goes on."""
-    (tmp_path / "cubes_before_tags.restart").write_bytes((DATA / "cubes_before_tags.restart").read_bytes())
-    log = run_lmp("""
-read_restart cubes_before_tags.restart
+def continue_cubes(restart, tmp_path):
+    """The cubes read from a restart file of data/: their setup forces and torques (rows of
+    a dump), and the log of 2000 more steps."""
+    (tmp_path / restart).write_bytes((DATA / restart).read_bytes())
+    log = run_lmp(f"""
+read_restart {restart}
 fix 1 all nve/polyhedron
 fix g all gravity 1.0 vector 0 0 -1
 fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 kn 1e4 kt 2.8e3 mu 0.5 restitution 0.5
@@ -276,7 +276,13 @@ run 0
 undump d
 run 2000
 """, tmp_path)
-    ours = dump_rows((tmp_path / "forces.dump").read_text())[0]
+    return dump_rows((tmp_path / "forces.dump").read_text())[0], log
+
+
+def test_a_polyhedron_restart_before_the_contact_geometry_reads(tmp_path):
+    """The feature contacts of 6 values (key and record, the present layout): the setup
+    replays the same forces, and the run goes on."""
+    ours, log = continue_cubes("cubes_before_tags.restart", tmp_path)
     reference = dump_rows((DATA / "cubes_setup_forces.dump").read_text())[0]
     assert len(ours) == len(reference) == 18 * 7
     assert max(abs(float(a) - float(b)) for a, b in zip(ours, reference)) < 1e-12
@@ -287,20 +293,7 @@ def test_a_polyhedron_restart_with_the_contact_geometry_reads(tmp_path):
     """Feature contacts of 16 values (key, record and the contact's geometry: the package
     at commit adc11c2, from data/in.cubes_geometry_slots) are converted to key and record:
     the setup replays the forces that version replayed, and the run goes on."""
-    (tmp_path / "cubes_geometry_slots.restart").write_bytes(
-        (DATA / "cubes_geometry_slots.restart").read_bytes())
-    log = run_lmp("""
-read_restart cubes_geometry_slots.restart
-fix 1 all nve/polyhedron
-fix g all gravity 1.0 vector 0 0 -1
-fix w all exadem/wall/plane point 0 0 0 normal 0 0 1 kn 1e4 kt 2.8e3 mu 0.5 restitution 0.5
-dump d all custom 1 forces.dump id fx fy fz tqx tqy tqz
-dump_modify d format float %.17g sort id
-run 0
-undump d
-run 2000
-""", tmp_path)
-    ours = dump_rows((tmp_path / "forces.dump").read_text())[0]
+    ours, log = continue_cubes("cubes_geometry_slots.restart", tmp_path)
     reference = dump_rows((DATA / "cubes_geometry_slots_setup_forces.dump").read_text())[0]
     assert len(ours) == len(reference) == 18 * 7
     assert max(abs(float(a) - float(b)) for a, b in zip(ours, reference)) < 1e-12
