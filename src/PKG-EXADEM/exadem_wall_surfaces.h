@@ -97,6 +97,39 @@ struct CylinderSurface {
   }
 };
 
+// The feature of a mesh wall that one contact is with, placed in space: the plane
+// of a face (point on it, unit normal dir towards the ball), an edge (a point of
+// it, unit direction dir) or a corner (point), thickened by the mesh's radius. The
+// mesh moves rigidly (velocity, spin about center); one step back the feature
+// stood where its point moved from. Any surface index names the feature.
+struct MeshFeatureSurface {
+  int kind;    // MeshFeature (exadem_triangle_mesh.h): 0 face, 1 edge, 2 corner
+  Vec3 point, dir;
+  double radius;
+  Vec3 velocity, spin, center;
+  double dt;
+
+  EXADEM_INLINE double overlap(Vec3 x, double r, int, bool previous, Vec3 &n) const
+  {
+    const Vec3 at = previous ? point - dt * velocity_at(point) : point;
+    const Vec3 d = x - at;
+    if (kind == 0) {
+      n = dir;
+      return r + radius - dot(d, dir);
+    }
+    const Vec3 perp = kind == 1 ? d - dot(d, dir) * dir : d;
+    const double dist = std::sqrt(dot(perp, perp));
+    if (!(dist > 0.0)) {    // on the edge or the corner: no defined normal
+      n = {0.0, 0.0, 0.0};
+      return INFINITY;
+    }
+    n = (1.0 / dist) * perp;
+    return r + radius - dist;
+  }
+  EXADEM_INLINE Vec3 velocity_at(Vec3 q) const { return velocity + cross(spin, q - center); }
+  EXADEM_INLINE Vec3 omega() const { return spin; }
+};
+
 // A ball without history whose overlap with surface s is certainly at most dmin
 // is not in play: a quick test (no square root; false when in doubt).
 EXADEM_INLINE bool surface_beyond(const PlaneSurface &wall, Vec3 x, double r, int s, double dmin)

@@ -61,7 +61,8 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
 // After the subclass has read its arguments (an error before leaves nothing registered).
 void FixExaDEMWall::allocate_history()
 {
-  nhist = law.kr > 0.0 ? ExaDEM::WALL_HISTORY_ROLLING : ExaDEM::WALL_HISTORY;
+  nhist = (law.kr > 0.0 ? ExaDEM::WALL_HISTORY_ROLLING : ExaDEM::WALL_HISTORY) + extra_history();
+  if (nhist > MOST_HISTORY) error->all(FLERR, "{}: {} history values per contact", where, nhist);
   pool.set_width(nhist);
   nkeys = nsurfaces();
   maxexchange = 1 + nkeys * (1 + nhist);
@@ -332,10 +333,9 @@ void FixExaDEMWall::list_near_atoms(const Surface &wall, double in_reach, double
 // of line, so the loop over the atoms (most of them apart from the wall) stays
 // small. A contact whose flag (h[5]) is down after the step keeps no history.
 template <class Surface>
-EXADEM_NOINLINE void FixExaDEMWall::contact_at(const Surface &wall, int i, int key,
-                                                         const Vec3 &ball, double r, double dn,
-                                                         const Vec3 &n, bool update_history,
-                                                         const Vec3 &ref, double mass)
+EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int key, const Vec3 &ball,
+                                               double r, double dn, const Vec3 &n,
+                                               bool update_history, const Vec3 &ref, double mass)
 {
   int slot = pool.find(first_contact[i], key);
   double *h = slot < 0 ? fresh : pool.values(slot);
@@ -345,7 +345,7 @@ EXADEM_NOINLINE void FixExaDEMWall::contact_at(const Surface &wall, int i, int k
   ExaDEM::WallContactForce out;
   if (mass == 0.0) mass = atom->rmass[i];
   ExaDEM::wall_contact(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
-                       update->dt, update_history, nhist == ExaDEM::WALL_HISTORY_ROLLING,
+                       update->dt, update_history, law.kr > 0.0,
                        avec != nullptr, h, out);
   if (slot < 0 && h[ExaDEM::WALL_FLAG] != 0.0) {    // a contact began
     slot = pool.open(first_contact[i], key);
@@ -365,12 +365,15 @@ EXADEM_NOINLINE void FixExaDEMWall::contact_at(const Surface &wall, int i, int k
   double vir[6];
   ExaDEM::wall_load_and_virial(out, xi, ref, wall_load, vir);
   if (evflag) v_tally(i, vir);
+  return out.force;
 }
 
 template void FixExaDEMWall::contact_loop(const ExaDEM::PlaneSurface &, bool);
 template void FixExaDEMWall::contact_loop(const ExaDEM::CylinderSurface &, bool);
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::PlaneSurface &) const;
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::CylinderSurface &) const;
+template Vec3 FixExaDEMWall::contact_at(const ExaDEM::MeshFeatureSurface &, int, int, const Vec3 &,
+                                        double, double, const Vec3 &, bool, const Vec3 &, double);
 
 // The radius of the sphere about polyhedron i's center that holds its rounded body.
 double FixExaDEMWall::polyhedron_bound(int i) const
@@ -480,6 +483,24 @@ double *FixExaDEMWall::new_contact(int i, int key)
 void FixExaDEMWall::clear_contacts(int i)
 {
   first_contact[i] = -1;
+}
+
+double *FixExaDEMWall::contact_values(int i, int key)
+{
+  const int s = pool.find(first_contact[i], key);
+  return s < 0 ? nullptr : pool.values(s);
+}
+
+void FixExaDEMWall::contact_keys(int i, std::vector<int> &keys) const
+{
+  keys.clear();
+  for (int s = first_contact[i]; s >= 0; s = pool.next(s)) keys.push_back(pool.key(s));
+}
+
+void FixExaDEMWall::drop_contact(int i, int key)
+{
+  const int s = pool.find(first_contact[i], key);
+  if (s >= 0) pool.close(first_contact[i], s);
 }
 
 int FixExaDEMWall::pack_exchange(int i, double *buf)

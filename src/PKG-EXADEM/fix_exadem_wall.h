@@ -90,10 +90,11 @@ class FixExaDEMWall : public Fix {
     return false;
   }
   template <class Surface> void list_near_atoms(const Surface &wall, double in_reach, double margin);
+  // (returns the force on the particle)
   template <class Surface>
-  void contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
-                  double dn, const ExaDEM::Vec3 &n, bool update_history, const ExaDEM::Vec3 &ref,
-                  double mass = 0.0);    // (0: the atom's mass)
+  ExaDEM::Vec3 contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
+                          double dn, const ExaDEM::Vec3 &n, bool update_history,
+                          const ExaDEM::Vec3 &ref, double mass = 0.0);    // (0: the atom's mass)
   template <class Surface>
   void polyhedron_shared_contacts(const Surface &wall, int i, const std::vector<ExaDEM::Vec3> &balls,
                                   double r, bool update_history, const ExaDEM::Vec3 &ref);
@@ -112,12 +113,19 @@ class FixExaDEMWall : public Fix {
   // stored_contact() is the history of (i, key), null for none; new_contact() a
   // zeroed one for it; clear_contacts() drops those of an atom that came anew.
   int nhist;    // values per contact
+  // Values a subclass keeps per contact after the law's (at the end of each history).
+  virtual int extra_history() const { return 0; }
   int nkeys;    // keys per atom: surfaces times the most vertices
   static constexpr int MOST_VERTEX_SLOTS = 1 << 20;    // bound on the vertices a key can name
   virtual const double *stored_contact(int i, int key) const;
   virtual double *new_contact(int i, int key);
   virtual void clear_contacts(int i);
   virtual void set_keys(int n);    // more keys (polyhedra with more vertices)
+  // The pool's contacts of atom i for a subclass's own loop (plain storage only):
+  // the values of key (null for none), the keys it has, one dropped.
+  double *contact_values(int i, int key);
+  void contact_keys(int i, std::vector<int> &keys) const;
+  void drop_contact(int i, int key);
 
   double energy, wall_load[6];
   int reduced;
@@ -130,7 +138,8 @@ class FixExaDEMWall : public Fix {
   int *first_contact;      // per atom: its first slot in the pool, -1 for none
   int nfirst = 0;          // atoms first_contact holds
   ExaDEM::SlotPool pool;
-  double fresh[ExaDEM::WALL_HISTORY_ROLLING] = {};    // a contact's history before it has a slot
+  static constexpr int MOST_HISTORY = 16;
+  double fresh[MOST_HISTORY] = {};    // a contact's history before it has a slot
   std::vector<int> near;    // the atoms that may touch (list_near_atoms)
   std::vector<unsigned char> away;    // (list_near_atoms) whether atom i is away from all surfaces
   std::vector<double> bounds;         // (list_near_atoms) bounding radii plus the margin
@@ -143,6 +152,9 @@ class FixExaDEMWall : public Fix {
   void check_start_side();
   void allocate_history();
   void report_collision_time();
+
+ protected:
+  // the balls atom i touches walls with (returns their radius), its bounding radius
   double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
   double polyhedron_bound(int i) const;
 };

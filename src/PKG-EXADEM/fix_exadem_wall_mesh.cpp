@@ -1,0 +1,508 @@
+/* ----------------------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: fix exadem/wall/mesh
+------------------------------------------------------------------------- */
+
+#include "fix_exadem_wall_mesh.h"
+
+#include "exadem_checks.h"
+#include "exadem_stl.h"
+#include "exadem_wall_contact.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "input.h"
+#include "neighbor.h"
+#include "update.h"
+#include "variable.h"
+
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using ExaDEM::Vec3;
+
+namespace {
+constexpr int K = FixExaDEMWallMesh::CONTACTS_PER_BALL;
+const double NO_HISTORY[16] = {};    // a contact not kept
+}    // namespace
+
+FixExaDEMWallMesh::FixExaDEMWallMesh(LAMMPS *lmp, int narg, char **arg) :
+    FixExaDEMWall(lmp, narg, arg), mesh_radius(0.0), smooth_degrees(10.0), checksum(0.0), turning(false),
+    spin(0.0), next_spin(0.0), started(false), spin_ivar(-1), reach_from_pivot(0.0)
+{
+  double scale = 1.0;
+  Vec3 move = {0.0, 0.0, 0.0};
+  velocity = next_velocity = listed_shift = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; k++) velocity_ivar[k] = -1;
+  double v[3] = {0.0, 0.0, 0.0};
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string word = arg[iarg];
+    if (word == "file") {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'file' expects a file name", where);
+      file = arg[iarg + 1];
+      iarg += 2;
+    } else if (word == "scale") {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'scale' expects a value", where);
+      scale = ExaDEM::finite_number(lmp, where, "scale", arg[iarg + 1]);
+      if (!(scale > 0.0)) error->all(FLERR, "{}: scale must be > 0, got {}", where, arg[iarg + 1]);
+      iarg += 2;
+    } else if (word == "move") {
+      move = parse_vec3(narg, arg, iarg);
+      iarg += 4;
+    } else if (word == "smooth") {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'smooth' expects an angle", where);
+      smooth_degrees = ExaDEM::finite_number(lmp, where, "smooth", arg[iarg + 1]);
+      if (!(smooth_degrees >= 0.0 && smooth_degrees < 90.0))
+        error->all(FLERR, "{}: smooth must be an angle in degrees from 0 to less than 90, got {}",
+                   where, arg[iarg + 1]);
+      iarg += 2;
+    } else if (word == "radius") {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'radius' expects a value", where);
+      mesh_radius = ExaDEM::finite_number(lmp, where, "radius", arg[iarg + 1]);
+      if (!(mesh_radius >= 0.0))
+        error->all(FLERR, "{}: radius must be >= 0, got {}", where, arg[iarg + 1]);
+      iarg += 2;
+    } else if (word == "velocity") {
+      if (iarg + 3 >= narg) error->all(FLERR, "{}: keyword 'velocity' expects 3 values", where);
+      for (int k = 0; k < 3; k++) parse_motion_value("velocity", arg[iarg + 1 + k], v[k], velocity_var[k]);
+      iarg += 4;
+    } else if (word == "rotate") {
+      // rotate axis AX AY AZ point PX PY PZ omega W
+      if (iarg + 10 >= narg || strcmp(arg[iarg + 1], "axis") != 0 ||
+          strcmp(arg[iarg + 5], "point") != 0 || strcmp(arg[iarg + 9], "omega") != 0)
+        error->all(FLERR, "{}: keyword 'rotate' expects: axis AX AY AZ point PX PY PZ omega W", where);
+      place.axis = ExaDEM::unit_direction(lmp, where, "rotate axis", parse_vec3(narg, arg, iarg + 1));
+      place.pivot = parse_vec3(narg, arg, iarg + 5);
+      parse_motion_value("rotate omega", arg[iarg + 10], spin, spin_var);
+      turning = true;
+      iarg += 11;
+    } else {
+      const int used = parse_law_keyword(narg, arg, iarg);
+      if (used == 0)
+        error->all(FLERR, "{}: unknown keyword '{}'; expected file, scale, move, radius, smooth, "
+                   "velocity, rotate or a contact-law keyword", where, arg[iarg]);
+      iarg += used;
+    }
+  }
+  if (file.empty()) error->all(FLERR, "{}: missing keyword file", where);
+  velocity = next_velocity = {v[0], v[1], v[2]};
+  next_spin = spin;
+  placed_step = update->ntimestep;
+  read_mesh(scale, move);
+
+  restart_global = 1;
+  array_flag = 1;
+  size_array_rows = mesh.ntri();
+  size_array_cols = 3;
+  extarray = 1;
+  finish_law();
+}
+
+// word: a number, or v_name for an equal-style variable evaluated each step
+void FixExaDEMWallMesh::parse_motion_value(const char *keyword, const char *word, double &value,
+                                           std::string &var)
+{
+  value = 0.0;
+  if (strncmp(word, "v_", 2) == 0)
+    var = word + 2;
+  else
+    value = ExaDEM::finite_number(lmp, where, keyword, word);
+}
+
+/* ----------------------------------------------------------------------
+   the mesh: read on rank 0, sent to all; scaled, then moved
+------------------------------------------------------------------------- */
+
+void FixExaDEMWallMesh::read_mesh(double scale, Vec3 move)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> xyz;
+  std::string message;
+  if (comm->me == 0) {
+    try {
+      xyz = ExaDEM::read_stl(file);
+    } catch (const ExaDEM::StlError &e) {
+      message = e.what();
+    }
+    if (message.empty() && xyz.size() > (size_t) INT_MAX)
+      message = fmt::format("STL file {}: {} triangles, more than one mesh can hold", file, xyz.size() / 9);
+  }
+  int length = (int) message.size();
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  message.resize(length);
+  MPI_Bcast(&message[0], length, MPI_CHAR, 0, world);
+  if (length) error->all(FLERR, "{}: {}", where, message);
+  int count = (int) xyz.size();
+  MPI_Bcast(&count, 1, MPI_INT, 0, world);
+  xyz.resize(count);
+  MPI_Bcast(xyz.data(), count, MPI_DOUBLE, 0, world);
+
+  const double shift[3] = {move.x, move.y, move.z};
+  for (int m = 0; m < count; m++) xyz[m] = scale * xyz[m] + shift[m % 3];
+  mesh.build(xyz, smooth_degrees * M_PI / 180.0);
+  if (mesh.ntri() == 0)
+    error->all(FLERR, "{}: STL file {}: none of its {} triangles has a nonzero area", where, file,
+               count / 9);
+  if (mesh.degenerate() && comm->me == 0)
+    error->warning(FLERR, "{}: STL file {}: {} of its {} triangles have zero area and are left out",
+                   where, file, mesh.degenerate(), count / 9);
+  checksum = 0.0;
+  for (int t = 0; t < mesh.ntri(); t++)
+    for (int k = 0; k < 3; k++) {
+      const Vec3 c = mesh.corner(t, k);
+      checksum += (c.x + 2.0 * c.y + 3.0 * c.z) * (1 + (t + k) % 97);
+    }
+  const Vec3 lo = mesh.lower(), hi = mesh.upper();
+  for (double x : {lo.x, hi.x})
+    for (double y : {lo.y, hi.y})
+      for (double z : {lo.z, hi.z}) {
+        const Vec3 d = Vec3{x, y, z} - place.pivot;
+        reach_from_pivot = std::max(reach_from_pivot, std::sqrt(dot(d, d)));
+      }
+  mesh.bin(0.0);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: {} triangles ({} vertices, {} edges, {} of them smooth) from {} in "
+                   "{:.3g} s\n", where, mesh.ntri(), mesh.nvertices(), mesh.nedges(),
+                   mesh.smooth_edges(), file, seconds);
+}
+
+void FixExaDEMWallMesh::init()
+{
+  FixExaDEMWall::init();
+  for (int k = 0; k < 4; k++) {
+    const std::string &name = k < 3 ? velocity_var[k] : spin_var;
+    int &ivar = k < 3 ? velocity_ivar[k] : spin_ivar;
+    if (name.empty()) continue;
+    ivar = input->variable->find(name.c_str());
+    if (ivar < 0) error->all(FLERR, "{}: variable {} does not exist", where, name);
+    if (!input->variable->equalstyle(ivar))
+      error->all(FLERR, "{}: variable {} is not equal-style", where, name);
+  }
+  // bins about as wide as the reach of the largest particle, for its queries
+  double widest = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) widest = std::max(widest, avec ? polyhedron_bound(i) : atom->radius[i]);
+  mesh.bin(2.0 * (widest + mesh_radius + 1.5 * neighbor->skin));
+  listed_build = -1;
+}
+
+/* ----------------------------------------------------------------------
+   motion: a drift moves and turns the mesh with the mean of its velocities at
+   the drift's start and end (exact for velocities linear in time)
+------------------------------------------------------------------------- */
+
+Vec3 FixExaDEMWallMesh::velocity_now()
+{
+  double c[3] = {velocity.x, velocity.y, velocity.z};
+  for (int k = 0; k < 3; k++)
+    if (velocity_ivar[k] >= 0)
+      c[k] = ExaDEM::finite_variable(lmp, where, velocity_ivar[k], velocity_var[k]);
+  return {c[0], c[1], c[2]};
+}
+
+double FixExaDEMWallMesh::spin_now()
+{
+  return spin_ivar >= 0 ? ExaDEM::finite_variable(lmp, where, spin_ivar, spin_var) : spin;
+}
+
+void FixExaDEMWallMesh::move_to(bigint step)
+{
+  if (!started) {
+    velocity = next_velocity = velocity_now();
+    spin = next_spin = spin_now();
+    started = true;
+  }
+  if (step == placed_step) return;
+  const Vec3 v_end = velocity_now();
+  const double w_end = spin_now();
+  velocity = 0.5 * (next_velocity + v_end);
+  spin = 0.5 * (next_spin + w_end);
+  const double span = (double) (step - placed_step) * update->dt;
+  place.shift = place.shift + span * velocity;
+  if (turning && spin != 0.0) place.turn_to(place.angle + span * spin);
+  placed_step = step;
+  next_velocity = v_end;
+  next_spin = w_end;
+}
+
+Vec3 FixExaDEMWallMesh::reference_point() const
+{
+  if (turning) return place.pivot + place.shift;
+  return place.to_space(0.5 * (mesh.lower() + mesh.upper()));
+}
+
+// the feature of contact c placed in space, moving with the mesh
+ExaDEM::MeshFeatureSurface FixExaDEMWallMesh::feature_in_space(const ExaDEM::MeshContact &c) const
+{
+  ExaDEM::MeshFeatureSurface s;
+  s.kind = c.kind;
+  if (c.kind == ExaDEM::MESH_FACE) {
+    s.point = place.to_space(mesh.corner(c.tri, 0));
+    s.dir = place.direction_to_space(c.normal);
+  } else {
+    s.point = place.to_space(c.q);
+    s.dir = c.kind == ExaDEM::MESH_EDGE ? place.direction_to_space(mesh.edge_direction(c.feature))
+                                        : Vec3{0.0, 0.0, 0.0};
+  }
+  s.radius = mesh_radius;
+  s.velocity = velocity;
+  s.spin = turning ? spin * place.axis : Vec3{0.0, 0.0, 0.0};
+  s.center = place.pivot + place.shift;
+  s.dt = update->dt;
+  return s;
+}
+
+/* ----------------------------------------------------------------------
+   the atoms near the mesh, each with the triangles within its bounding
+   sphere's reach grown by 1.5 skins: listed at each neighbor build, when the
+   mesh has moved by half a skin since, and at a run's setup (as the other
+   walls list theirs)
+------------------------------------------------------------------------- */
+
+void FixExaDEMWallMesh::list_near(double in_reach)
+{
+  const double skin = neighbor->skin;
+  near.clear();
+  near_start.assign(1, 0);
+  near_tri.clear();
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double bound = avec ? polyhedron_bound(i) : atom->radius[i];
+    const size_t before = near_tri.size();
+    mesh.triangles_near(place.to_mesh({x[i][0], x[i][1], x[i][2]}),
+                        bound + mesh_radius - std::min(in_reach, 0.0) + 1.5 * skin, near_tri);
+    contact_keys(i, stored_keys);
+    if (near_tri.size() == before && stored_keys.empty()) continue;
+    near.push_back(i);
+    near_start.push_back((int) near_tri.size());
+  }
+  listed_build = neighbor->ncalls;
+  listed_atoms = atom->nlocal;
+  listed_shift = place.shift;
+  listed_angle = place.angle;
+}
+
+void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
+{
+  for (int t : loaded)
+    for (int k = 0; k < 3; k++) triangle_load[3 * t + k] = 0.0;
+  loaded.clear();
+  triangle_load.resize(3 * (size_t) mesh.ntri(), 0.0);
+  load_summed = false;
+
+  const double in_reach = ExaDEM::interaction_overlap(law);
+  const Vec3 moved = place.shift - listed_shift;
+  const double drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
+  if (update->setupflag || neighbor->ncalls != listed_build || atom->nlocal != listed_atoms ||
+      drift > 0.5 * neighbor->skin)
+    list_near(in_reach);
+
+  const int *mask = atom->mask;
+  const Vec3 ref = reference_point();
+  for (int k = 0; k < (int) near.size(); k++) {
+    const int i = near[k];
+    if (!(mask[i] & groupbit)) continue;    // (a dynamic group changes between builds)
+    const double r = atom_contacts(k, in_reach);
+
+    // the law for each contact in play
+    double mass = 0.0;
+    if (avec && law.damping_per_pair) {
+      // damping per_pair: a body's contacts with the mesh share its mass (m / n for the
+      // n in overlap now or at the last step)
+      int in_overlap = 0, flagged = 0;
+      for (const BallContact &c : contacts) {
+        Vec3 n;
+        in_overlap += feature_in_space(c.at).overlap(balls[c.ball], r, 0, false, n) > 0.0;
+        const double *h = contact_values(i, c.key);
+        flagged += h && h[ExaDEM::WALL_FLAG] != 0.0;
+      }
+      mass = ExaDEM::contact_mass(law, atom->rmass[i], MAX(in_overlap, flagged));
+    }
+    for (const BallContact &c : contacts) {
+      const ExaDEM::MeshFeatureSurface feature = feature_in_space(c.at);
+      Vec3 n;
+      const double dn = feature.overlap(balls[c.ball], r, 0, false, n);
+      const double *h = contact_values(i, c.key);
+      if (!ExaDEM::wall_in_play(law, dn, h ? h : NO_HISTORY)) continue;
+      const Vec3 f = contact_at(feature, i, c.key, balls[c.ball], r, dn, n, update_history, ref, mass);
+      double *kept = contact_values(i, c.key);
+      if (kept) {
+        kept[nhist - 3] = c.at.normal.x;
+        kept[nhist - 2] = c.at.normal.y;
+        kept[nhist - 1] = c.at.normal.z;
+      }
+      double *load = &triangle_load[3 * (size_t) c.at.tri];
+      if (load[0] == 0.0 && load[1] == 0.0 && load[2] == 0.0) loaded.push_back(c.at.tri);
+      load[0] -= f.x;
+      load[1] -= f.y;
+      load[2] -= f.z;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the contacts of near atom k now (into contacts), each matched with the one
+   of the same ball kept from the last step whose normal is closest (within
+   45 degrees: a contact turns by far less in a step), or given a new key;
+   kept contacts that found none are dropped (their local minimum is gone);
+   returns the balls' radius (balls holds them)
+------------------------------------------------------------------------- */
+
+double FixExaDEMWallMesh::atom_contacts(int k, double in_reach)
+{
+  const int i = near[k];
+  const double r = contact_balls(i, balls);
+  const int *tris = near_tri.data() + near_start[k];
+  const int ntris = near_start[k + 1] - near_start[k];
+  const double reach = r + mesh_radius - std::min(in_reach, 0.0) + 0.5 * neighbor->skin;
+  contact_keys(i, stored_keys);
+  contacts.clear();
+  unsigned taken = 0;    // bits of the keys given this step (keys are b * K + j)
+  keys_taken.clear();
+  for (int b = 0; b < (int) balls.size(); b++) {
+    ExaDEM::MeshContact found[K];
+    const int n = mesh.ball_contacts(place.to_mesh(balls[b]), reach, tris, ntris, found, K);
+    taken = 0;
+    for (int c = 0; c < n; c++) {
+      int best = -1;
+      double closest = std::sqrt(0.5);
+      for (int key : stored_keys) {
+        if (key / K != b || (taken >> (key % K) & 1u)) continue;
+        const double *h = contact_values(i, key);
+        const double cosine = h[nhist - 3] * found[c].normal.x + h[nhist - 2] * found[c].normal.y +
+            h[nhist - 1] * found[c].normal.z;
+        if (cosine > closest) {
+          closest = cosine;
+          best = key;
+        }
+      }
+      if (best < 0) {    // a new contact: a key this ball has neither kept nor given
+        for (int j = 0; j < K && best < 0; j++) {
+          if (taken >> j & 1u) continue;
+          bool kept = false;
+          for (int key : stored_keys) kept |= key == b * K + j;
+          if (!kept) best = b * K + j;
+        }
+        if (best < 0) continue;    // (K contacts kept and matched already)
+      }
+      taken |= 1u << (best % K);
+      keys_taken.push_back(best);
+      contacts.push_back({b, best, found[c]});
+    }
+  }
+  for (int key : stored_keys) {
+    bool matched = false;
+    for (int t : keys_taken) matched |= t == key;
+    if (!matched) drop_contact(i, key);
+  }
+  return r;
+}
+
+/* ---------------------------------------------------------------------- */
+
+tagint FixExaDEMWallMesh::atom_behind() const
+{
+  // a ball whose center is within the mesh's radius of a triangle is inside the wall
+  tagint who = 0;
+  std::vector<Vec3> mine;
+  std::vector<int> tris;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    contact_balls(i, mine);
+    for (const Vec3 &b : mine) {
+      tris.clear();
+      mesh.triangles_near(place.to_mesh(b), mesh_radius, tris);
+      if (!tris.empty()) who = MAX(who, atom->tag[i]);
+    }
+  }
+  return who;
+}
+
+bool FixExaDEMWallMesh::overlaps(const std::vector<Vec3> &at, double r) const
+{
+  std::vector<int> tris;
+  for (const Vec3 &b : at) {
+    mesh.triangles_near(place.to_mesh(b), r + mesh_radius, tris);
+    if (!tris.empty()) return true;
+  }
+  return false;
+}
+
+double FixExaDEMWallMesh::compute_array(int row, int col)
+{
+  if (!load_summed) {
+    triangle_load.resize(3 * (size_t) mesh.ntri(), 0.0);
+    triangle_load_all.resize(triangle_load.size());
+    MPI_Allreduce(triangle_load.data(), triangle_load_all.data(), (int) triangle_load.size(),
+                  MPI_DOUBLE, MPI_SUM, world);
+    load_summed = true;
+  }
+  return triangle_load_all[3 * (size_t) row + col];
+}
+
+double FixExaDEMWallMesh::memory_usage()
+{
+  return FixExaDEMWall::memory_usage() + mesh.memory_usage() +
+      (double) (near.capacity() + near_start.capacity() + near_tri.capacity()) * sizeof(int) +
+      (double) (triangle_load.capacity() + triangle_load_all.capacity()) * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   restart: where the mesh stands and how it moves (the fix is given again
+   after read_restart, with the same file, and continues from there)
+------------------------------------------------------------------------- */
+
+static constexpr double MESH_RESTART_TAG = 20261222.5;
+static constexpr int MESH_RESTART_VALUES = 15;
+
+void FixExaDEMWallMesh::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double list[MESH_RESTART_VALUES] = {
+      MESH_RESTART_TAG, (double) mesh.ntri(), checksum, (double) placed_step,
+      place.shift.x, place.shift.y, place.shift.z, place.angle,
+      velocity.x, velocity.y, velocity.z, next_velocity.x, next_velocity.y, next_velocity.z, spin};
+  const int size = (MESH_RESTART_VALUES + 1) * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), MESH_RESTART_VALUES, fp);
+  fwrite(&next_spin, sizeof(double), 1, fp);
+}
+
+void FixExaDEMWallMesh::restart(char *buf)
+{
+  const double *list = (const double *) buf;
+  if (list[0] != MESH_RESTART_TAG)
+    error->all(FLERR, "{}: the restart file's record of this fix is not that of a mesh wall", where);
+  for (int k = 1; k <= MESH_RESTART_VALUES; k++)
+    if (!std::isfinite(list[k]))
+      error->all(FLERR, "{}: the restart file's record of this wall is damaged (value {} is {})",
+                 where, k + 1, list[k]);
+  if ((int) list[1] != mesh.ntri() ||
+      std::fabs(list[2] - checksum) > 1e-12 * (std::fabs(checksum) + 1.0))
+    error->all(FLERR, "{}: the restart file's mesh had {} triangles (checksum {}), {} gives {} "
+               "(checksum {}): give the same file, scale and move", where, (int) list[1], list[2],
+               file, mesh.ntri(), checksum);
+  placed_step = (bigint) list[3];
+  place.shift = {list[4], list[5], list[6]};
+  if (list[7] != 0.0) place.turn_to(list[7]);
+  velocity = {list[8], list[9], list[10]};
+  next_velocity = {list[11], list[12], list[13]};
+  spin = list[14];
+  next_spin = list[15];
+  started = true;
+}

@@ -1,0 +1,111 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
+   Copyright (2026) the PKG-EXADEM developers.
+
+   This software is distributed under the GNU General Public License,
+   version 2, the licence of LAMMPS. See the LICENSE file in the top-level
+   PKG-EXADEM directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   PKG-EXADEM: fix exadem/wall/mesh
+
+   A wall of the triangles of an STL file (exadem_triangle_mesh.h), two-sided,
+   of Minkowski radius R, fixed, translating or turning (numbers or
+   equal-style variables), in contact with spheres and with the vertex balls
+   of polyhedra through the package's contact law (fix_exadem_wall.h). A ball
+   has one contact per local minimum of its distance to the mesh; a contact
+   keeps its history while it slides from one triangle onto the next, found
+   again each step by its normal (kept in the mesh's frame with the history).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(exadem/wall/mesh,FixExaDEMWallMesh);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_EXADEM_WALL_MESH_H
+#define LMP_FIX_EXADEM_WALL_MESH_H
+
+#include "exadem_triangle_mesh.h"
+#include "exadem_wall_surfaces.h"
+#include "fix_exadem_wall.h"
+
+namespace LAMMPS_NS {
+
+class FixExaDEMWallMesh : public FixExaDEMWall {
+ public:
+  FixExaDEMWallMesh(class LAMMPS *, int, char **);
+  void init() override;
+  double compute_array(int, int) override;
+  double memory_usage() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  bool overlaps(const std::vector<ExaDEM::Vec3> &balls, double r) const override;
+
+  // contacts one ball can have with the mesh at once (the nearest are kept)
+  static constexpr int CONTACTS_PER_BALL = 4;
+
+ protected:
+  int nsurfaces() const override { return CONTACTS_PER_BALL; }
+  int extra_history() const override { return 3; }    // the contact's normal, mesh frame
+  ExaDEM::Vec3 reference_point() const override;
+  void move_to(bigint) override;
+  void evaluate_contacts(bool update_history) override;
+  tagint atom_behind() const override;
+
+ private:
+  std::string file;
+  ExaDEM::TriangleMesh mesh;
+  ExaDEM::MeshPlacement place;
+  double mesh_radius;    // Minkowski radius of the triangles
+  double smooth_degrees;    // edges that bend by less are smooth (exadem_triangle_mesh.h)
+  double checksum;       // of the triangles, to know the mesh again in a restart file
+
+  // motion: velocity and spin during the drift that ends at placed_step, and those
+  // given at that step (each a number or an equal-style variable)
+  bool turning;
+  ExaDEM::Vec3 velocity, next_velocity;
+  double spin, next_spin;
+  bigint placed_step;
+  bool started;
+  std::string velocity_var[3], spin_var;
+  int velocity_ivar[3], spin_ivar;
+  double reach_from_pivot;    // the farthest a mesh point is from the pivot
+
+  // the atoms near the mesh and their triangles, listed as the other walls list
+  // theirs (list_near())
+  std::vector<int> near, near_start, near_tri;
+  bigint listed_build = -1;
+  int listed_atoms = -1;
+  ExaDEM::Vec3 listed_shift;
+  double listed_angle = 0.0;
+
+  // per-triangle load (force on the wall), on this rank and summed
+  std::vector<double> triangle_load, triangle_load_all;
+  std::vector<int> loaded;
+  bool load_summed = false;
+
+  // scratch of the contact loop
+  struct BallContact {
+    int ball, key;
+    ExaDEM::MeshContact at;
+  };
+  std::vector<BallContact> contacts;
+  std::vector<int> stored_keys, keys_taken;
+  std::vector<ExaDEM::Vec3> balls;
+
+  void read_mesh(double scale, ExaDEM::Vec3 move);
+  void parse_motion_value(const char *keyword, const char *word, double &value, std::string &var);
+  ExaDEM::Vec3 velocity_now();
+  double spin_now();
+  void list_near(double in_reach);
+  double atom_contacts(int k, double in_reach);
+  ExaDEM::MeshFeatureSurface feature_in_space(const ExaDEM::MeshContact &c) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
