@@ -117,10 +117,15 @@ void TriangleMesh::build(const std::vector<double> &xyz, double smooth_angle)
   // (their normals compared as if the two were wound alike: a file's winding may
   // differ from one triangle to the next)
   smooth_across.assign(3 * nt, -1);
+  flat_edge.assign(nedges(), 0);
+  flat_vertex.assign(nvertices(), 1);
   nsmooth = 0;
   const double least_cosine = std::cos(smooth_angle);
   for (int e = 0; e < nedges(); e++) {
-    if (edge_start[e + 1] - edge_start[e] != 2) continue;
+    if (edge_start[e + 1] - edge_start[e] != 2) {
+      flat_vertex[edge_ends[2 * e]] = flat_vertex[edge_ends[2 * e + 1]] = 0;
+      continue;
+    }
     const int t = edge_tri[edge_start[e]], u = edge_tri[edge_start[e] + 1];
     int kt = 0, ku = 0;
     while (side_edge[3 * t + kt] != e) kt++;
@@ -128,6 +133,8 @@ void TriangleMesh::build(const std::vector<double> &xyz, double smooth_angle)
     // wound alike, the two run along their shared edge in opposite directions
     const bool alike = corners[3 * t + kt] != corners[3 * u + ku];
     const double cosine = (alike ? 1.0 : -1.0) * dot(normal[t], normal[u]);
+    flat_edge[e] = cosine >= 1.0 - 1e-12;
+    if (!flat_edge[e]) flat_vertex[edge_ends[2 * e]] = flat_vertex[edge_ends[2 * e + 1]] = 0;
     if (!(cosine >= least_cosine)) continue;
     smooth_across[3 * t + kt] = u;
     smooth_across[3 * u + ku] = t;

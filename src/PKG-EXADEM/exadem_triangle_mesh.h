@@ -109,6 +109,24 @@ class TriangleMesh {
     const Vec3 d = vertex[edge_ends[2 * e + 1]] - vertex[edge_ends[2 * e]];
     return (1.0 / std::sqrt(dot(d, d))) * d;
   }
+  Vec3 vertex_at(int v) const { return vertex[v]; }
+  int edge_end(int e, int k) const { return edge_ends[2 * e + k]; }
+  int side_edge_of(int t, int k) const { return side_edge[3 * t + k]; }
+  // the triangles around edge e, around vertex v
+  const int *edge_triangles(int e, int &n) const
+  {
+    n = edge_start[e + 1] - edge_start[e];
+    return &edge_tri[edge_start[e]];
+  }
+  const int *vertex_triangles(int v, int &n) const
+  {
+    n = vertex_start[v + 1] - vertex_start[v];
+    return &vertex_tri[vertex_start[v]];
+  }
+  // an edge between two triangles of one plane, a vertex all of whose edges are such
+  // (no feature of a body can touch them but through the faces around them)
+  bool edge_is_flat(int e) const { return flat_edge[e]; }
+  bool vertex_is_flat(int v) const { return flat_vertex[v]; }
   Vec3 lower() const { return lo; }
   Vec3 upper() const { return hi; }
   double longest_edge() const { return longest; }
@@ -144,6 +162,7 @@ class TriangleMesh {
   std::vector<int> file_index;
   std::vector<int> side_edge;           // 3 per triangle: the edge of side k (corner k to k+1)
   std::vector<int> smooth_across;       // 3 per triangle: the triangle across a smooth side, or -1
+  std::vector<unsigned char> flat_edge, flat_vertex;
   int nsmooth = 0;
   std::vector<int> edge_ends;                   // 2 per edge, its vertices
   std::vector<int> edge_start, edge_tri;        // per edge, the triangles that share it

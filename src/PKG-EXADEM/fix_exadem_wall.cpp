@@ -100,7 +100,7 @@ void FixExaDEMWall::init()
   avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
   shapes = avec ? FixExaDEMShapes::of(lmp, true) : nullptr;
   if (shapes)
-    for (const ExaDEM::Shape &sh : shapes->all()) most = MAX(most, sh.nvertices());
+    for (const ExaDEM::Shape &sh : shapes->all()) most = MAX(most, keyed_features(sh));
 #endif
   if (shapes && law.kr > 0.0)
     error->all(FLERR, "{}: rolling resistance is for spheres; polyhedra resist rolling by their shape",
@@ -374,6 +374,24 @@ template tagint FixExaDEMWall::atom_behind(const ExaDEM::PlaneSurface &) const;
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::CylinderSurface &) const;
 template Vec3 FixExaDEMWall::contact_at(const ExaDEM::MeshFeatureSurface &, int, int, const Vec3 &,
                                         double, double, const Vec3 &, bool, const Vec3 &, double);
+
+int FixExaDEMWall::keyed_features(const ExaDEM::Shape &sh) const
+{
+#ifdef EXADEM_SPHERES_ONLY
+  return 1;
+#else
+  return sh.nvertices();
+#endif
+}
+
+const ExaDEM::Shape *FixExaDEMWall::shape_of(int i) const
+{
+#ifdef EXADEM_SPHERES_ONLY
+  return nullptr;
+#else
+  return shapes ? shapes->shape_of_type(atom->type[i]) : nullptr;
+#endif
+}
 
 // The radius of the sphere about polyhedron i's center that holds its rounded body.
 double FixExaDEMWall::polyhedron_bound(int i) const

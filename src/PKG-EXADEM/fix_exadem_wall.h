@@ -30,6 +30,10 @@
 #include <string>
 #include <vector>
 
+namespace ExaDEM {
+struct Shape;
+}
+
 namespace LAMMPS_NS {
 
 class FixExaDEMWall : public Fix {
@@ -154,9 +158,13 @@ class FixExaDEMWall : public Fix {
   void report_collision_time();
 
  protected:
-  // the balls atom i touches walls with (returns their radius), its bounding radius
+  // the balls atom i touches walls with (returns their radius), its bounding radius,
+  // its shape (polyhedra; null for spheres)
   double contact_balls(int i, std::vector<ExaDEM::Vec3> &balls) const;
   double polyhedron_bound(int i) const;
+  const ExaDEM::Shape *shape_of(int i) const;
+  // the features of a shape that key contacts (keys per feature: nsurfaces())
+  virtual int keyed_features(const ExaDEM::Shape &sh) const;
 };
 
 }    // namespace LAMMPS_NS

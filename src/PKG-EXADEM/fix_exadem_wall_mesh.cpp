@@ -16,15 +16,22 @@
 #include "exadem_checks.h"
 #include "exadem_stl.h"
 #include "exadem_wall_contact.h"
+#ifndef EXADEM_SPHERES_ONLY
+#include "atom_vec_polyhedron.h"
+#include "exadem_polyhedron_geometry.h"
+#include "exadem_shape.h"
+#endif
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "input.h"
+#include "math_extra.h"
 #include "neighbor.h"
 #include "update.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -327,7 +334,7 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
       int in_overlap = 0, flagged = 0;
       for (const BallContact &c : contacts) {
         Vec3 n;
-        in_overlap += feature_in_space(c.at).overlap(balls[c.ball], r, 0, false, n) > 0.0;
+        in_overlap += feature_in_space(c.at).overlap(c.center, r, 0, false, n) > 0.0;
         const double *h = contact_values(i, c.key);
         flagged += h && h[ExaDEM::WALL_FLAG] != 0.0;
       }
@@ -336,10 +343,10 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
     for (const BallContact &c : contacts) {
       const ExaDEM::MeshFeatureSurface feature = feature_in_space(c.at);
       Vec3 n;
-      const double dn = feature.overlap(balls[c.ball], r, 0, false, n);
+      const double dn = feature.overlap(c.center, r, 0, false, n);
       const double *h = contact_values(i, c.key);
       if (!ExaDEM::wall_in_play(law, dn, h ? h : NO_HISTORY)) continue;
-      const Vec3 f = contact_at(feature, i, c.key, balls[c.ball], r, dn, n, update_history, ref, mass);
+      const Vec3 f = contact_at(feature, i, c.key, c.center, r, dn, n, update_history, ref, mass);
       double *kept = contact_values(i, c.key);
       if (kept) {
         kept[nhist - 3] = c.at.normal.x;
@@ -356,11 +363,13 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
 }
 
 /* ----------------------------------------------------------------------
-   the contacts of near atom k now (into contacts), each matched with the one
-   of the same ball kept from the last step whose normal is closest (within
-   45 degrees: a contact turns by far less in a step), or given a new key;
-   kept contacts that found none are dropped (their local minimum is gone);
-   returns the balls' radius (balls holds them)
+   the contacts of near atom k now (into contacts): those of its balls (a
+   sphere, a polyhedron's vertex balls) and, for a polyhedron, those of its
+   edges with the mesh's edges and of the mesh's corners with its faces. Each
+   is matched with the contact of the same feature kept from the last step
+   whose normal is closest (within 45 degrees: a contact turns by far less in
+   a step), or given a new key; kept contacts that found none are dropped
+   (their local minimum is gone). Returns the balls' radius (balls holds them).
 ------------------------------------------------------------------------- */
 
 double FixExaDEMWallMesh::atom_contacts(int k, double in_reach)
@@ -372,39 +381,18 @@ double FixExaDEMWallMesh::atom_contacts(int k, double in_reach)
   const double reach = r + mesh_radius - std::min(in_reach, 0.0) + 0.5 * neighbor->skin;
   contact_keys(i, stored_keys);
   contacts.clear();
-  unsigned taken = 0;    // bits of the keys given this step (keys are b * K + j)
   keys_taken.clear();
   for (int b = 0; b < (int) balls.size(); b++) {
     ExaDEM::MeshContact found[K];
     const int n = mesh.ball_contacts(place.to_mesh(balls[b]), reach, tris, ntris, found, K);
-    taken = 0;
     for (int c = 0; c < n; c++) {
-      int best = -1;
-      double closest = std::sqrt(0.5);
-      for (int key : stored_keys) {
-        if (key / K != b || (taken >> (key % K) & 1u)) continue;
-        const double *h = contact_values(i, key);
-        const double cosine = h[nhist - 3] * found[c].normal.x + h[nhist - 2] * found[c].normal.y +
-            h[nhist - 1] * found[c].normal.z;
-        if (cosine > closest) {
-          closest = cosine;
-          best = key;
-        }
-      }
-      if (best < 0) {    // a new contact: a key this ball has neither kept nor given
-        for (int j = 0; j < K && best < 0; j++) {
-          if (taken >> j & 1u) continue;
-          bool kept = false;
-          for (int key : stored_keys) kept |= key == b * K + j;
-          if (!kept) best = b * K + j;
-        }
-        if (best < 0) continue;    // (K contacts kept and matched already)
-      }
-      taken |= 1u << (best % K);
-      keys_taken.push_back(best);
-      contacts.push_back({b, best, found[c]});
+      const int key = assign_key(i, b, found[c].normal);
+      if (key >= 0) contacts.push_back({b, key, found[c], balls[b]});
     }
   }
+#ifndef EXADEM_SPHERES_ONLY
+  if (avec) body_feature_contacts(i, tris, ntris, r, reach);
+#endif
   for (int key : stored_keys) {
     bool matched = false;
     for (int t : keys_taken) matched |= t == key;
@@ -412,6 +400,175 @@ double FixExaDEMWallMesh::atom_contacts(int k, double in_reach)
   }
   return r;
 }
+
+// The key of a contact of atom i's feature b (keys b K to b K + K - 1) with the given
+// normal (mesh frame): the kept one it continues, else one neither kept nor given this
+// step (-1: K contacts of b kept and matched already).
+int FixExaDEMWallMesh::assign_key(int i, int b, Vec3 normal)
+{
+  auto given = [&](int key) {
+    for (int t : keys_taken)
+      if (t == key) return true;
+    return false;
+  };
+  int best = -1;
+  double closest = std::sqrt(0.5);
+  for (int key : stored_keys) {
+    if (key / K != b || given(key)) continue;
+    const double *h = contact_values(i, key);
+    const double cosine = h[nhist - 3] * normal.x + h[nhist - 2] * normal.y + h[nhist - 1] * normal.z;
+    if (cosine > closest) {
+      closest = cosine;
+      best = key;
+    }
+  }
+  for (int j = 0; j < K && best < 0; j++) {
+    bool kept = false;
+    for (int key : stored_keys) kept |= key == b * K + j;
+    if (!kept && !given(b * K + j)) best = b * K + j;
+  }
+  if (best >= 0) keys_taken.push_back(best);
+  return best;
+}
+
+#ifndef EXADEM_SPHERES_ONLY
+/* ----------------------------------------------------------------------
+   polyhedron i's edges against the mesh's edges and the mesh's corners
+   against its faces, as between two bodies (exadem_polyhedron_geometry.h): the
+   closest points within both edges, or a corner over a face, the direction
+   between them in the normal cones of both features (no face of either leads
+   towards the other). Flat edges and corners (inside one plane of the mesh)
+   have no such direction. Feature keys: after the vertices, the edges, then
+   the faces.
+------------------------------------------------------------------------- */
+
+void FixExaDEMWallMesh::body_feature_contacts(int i, const int *tris, int ntris, double r, double reach)
+{
+  const ExaDEM::Shape &sh = *shape_of(i);
+  double m[3][3], rot[9];
+  MathExtra::quat_to_mat(avec->quat[i], m);
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) rot[3 * a + b] = m[a][b];
+  const ExaDEM::BodyView body = {balls.data(), nullptr, sh.face_normals.data(), rot,
+                                 sh.edge_inward.data(), sh.edges.data(), sh.edge_faces.data(),
+                                 sh.face_offsets.empty() ? nullptr : sh.face_offsets.data(),
+                                 sh.face_vertices.data(), sh.vertex_edge_offsets.data(),
+                                 sh.vertex_edges.data(), sh.nvertices(), sh.nedges(), sh.nfaces(),
+                                 r, {atom->x[i][0], atom->x[i][1], atom->x[i][2]},
+                                 polyhedron_bound(i)};
+  // the mesh's edges and corners that are not flat, of the triangles near
+  near_edges.clear();
+  near_corners.clear();
+  for (int m2 = 0; m2 < ntris; m2++)
+    for (int k = 0; k < 3; k++) {
+      const int e = mesh.side_edge_of(tris[m2], k), v = mesh.corner_vertex(tris[m2], k);
+      if (!mesh.edge_is_flat(e)) near_edges.push_back(e);
+      if (!mesh.vertex_is_flat(v)) near_corners.push_back(v);
+    }
+  for (std::vector<int> *list : {&near_edges, &near_corners}) {
+    std::sort(list->begin(), list->end());
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
+  const double tol = 1e-9;
+  const int nv = body.nv, ne = body.ne;
+
+  for (int e : near_edges) {
+    const Vec3 a = place.to_space(mesh.vertex_at(mesh.edge_end(e, 0)));
+    const Vec3 b = place.to_space(mesh.vertex_at(mesh.edge_end(e, 1)));
+    const ExaDEM::EdgeLine mesh_line = {a, b - a, dot(b - a, b - a)};
+    // into each triangle beside the edge, across it
+    int nbeside;
+    const int *beside = mesh.edge_triangles(e, nbeside);
+    for (int pe = 0; pe < ne; pe++) {
+      const ExaDEM::EdgeLine body_line = ExaDEM::edge_line(body, pe);
+      Vec3 on_body, on_mesh;
+      if (!interior_closest_points(body_line, mesh_line, on_body, on_mesh)) continue;
+      const Vec3 d = on_body - on_mesh;
+      const double dist = std::sqrt(dot(d, d));
+      if (!(dist > 0.0 && dist < reach)) continue;
+      if (!ExaDEM::in_edge_wedge(body, pe, on_mesh - on_body, tol)) continue;
+      bool in_wedge = true;
+      for (int s = 0; s < nbeside && in_wedge; s++) {
+        const int t = beside[s];
+        int c = 0;
+        while (mesh.corner_vertex(t, c) == mesh.edge_end(e, 0) || mesh.corner_vertex(t, c) == mesh.edge_end(e, 1)) c++;
+        const Vec3 w = place.to_space(mesh.corner(t, c)) - a;
+        const Vec3 into = w - (dot(w, mesh_line.u) / mesh_line.uu) * mesh_line.u;
+        in_wedge = dot(d, into) < -tol * dist * std::sqrt(dot(into, into));
+      }
+      if (!in_wedge) continue;
+      ExaDEM::MeshContact c;
+      c.q = place.to_mesh(on_mesh);
+      c.normal = place.direction_to_mesh((1.0 / dist) * d);
+      c.distance = dist;
+      c.tri = beside[0];
+      c.kind = ExaDEM::MESH_EDGE;
+      c.feature = e;
+      const int key = assign_key(i, nv + pe, c.normal);
+      if (key >= 0) contacts.push_back({nv + pe, key, c, on_body});
+    }
+  }
+
+  for (int v : near_corners) {
+    const Vec3 corner = place.to_space(mesh.vertex_at(v));
+    int naround;
+    const int *around = mesh.vertex_triangles(v, naround);
+    for (int f = 0; f < body.nf; f++) {
+      const Vec3 n = ExaDEM::face_normal_of(body, f);
+      const int *fv = body.face_vertices + body.face_offsets[f];
+      const int nfv = body.face_offsets[f + 1] - body.face_offsets[f];
+      const double h = dot(corner - body.vertex[fv[0]], n);
+      if (!(h > 0.0 && h < reach)) continue;
+      const Vec3 foot = corner - h * n;
+      bool inside = true;
+      for (int q = 0; q < nfv && inside; q++) {
+        const Vec3 p0 = body.vertex[fv[q]], p1 = body.vertex[fv[(q + 1) % nfv]];
+        inside = dot(cross(p1 - p0, foot - p0), n) >= 0.0;
+      }
+      if (!inside) continue;
+      // towards the body (-n) no edge of the mesh at the corner leads
+      bool in_cone = true;
+      for (int s = 0; s < naround && in_cone; s++)
+        for (int c = 0; c < 3 && in_cone; c++) {
+          if (mesh.corner_vertex(around[s], c) == v) continue;
+          const Vec3 u = place.to_space(mesh.corner(around[s], c)) - corner;
+          in_cone = dot(n, u) > tol * std::sqrt(dot(u, u));
+        }
+      if (!in_cone) continue;
+      ExaDEM::MeshContact c;
+      c.q = place.to_mesh(corner);
+      c.normal = place.direction_to_mesh(-n);
+      c.distance = h;
+      c.tri = around[0];
+      c.kind = ExaDEM::MESH_CORNER;
+      c.feature = v;
+      const int key = assign_key(i, nv + ne + f, c.normal);
+      if (key >= 0) contacts.push_back({nv + ne + f, key, c, foot});
+    }
+  }
+}
+
+// The points of segments a and b closest to each other when both are inside the
+// segments (not at an end; parallel segments have no single pair).
+bool FixExaDEMWallMesh::interior_closest_points(const ExaDEM::EdgeLine &a, const ExaDEM::EdgeLine &b,
+                                                Vec3 &pa, Vec3 &pb)
+{
+  const Vec3 w = a.a - b.a;
+  const double uv = dot(a.u, b.u), uw = dot(a.u, w), vw = dot(b.u, w);
+  const double det = a.uu * b.uu - uv * uv;
+  if (!(det > 1e-12 * a.uu * b.uu)) return false;
+  const double s = (uv * vw - b.uu * uw) / det, t = (a.uu * vw - uv * uw) / det;
+  if (!(s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)) return false;
+  pa = a.a + s * a.u;
+  pb = b.a + t * b.u;
+  return true;
+}
+
+int FixExaDEMWallMesh::keyed_features(const ExaDEM::Shape &sh) const
+{
+  return sh.nvertices() + sh.nedges() + sh.nfaces();
+}
+#endif
 
 /* ---------------------------------------------------------------------- */
 

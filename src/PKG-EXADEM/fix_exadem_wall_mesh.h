@@ -31,6 +31,9 @@ FixStyle(exadem/wall/mesh,FixExaDEMWallMesh);
 #include "exadem_triangle_mesh.h"
 #include "exadem_wall_surfaces.h"
 #include "fix_exadem_wall.h"
+#ifndef EXADEM_SPHERES_ONLY
+#include "exadem_polyhedron_geometry.h"
+#endif
 
 namespace LAMMPS_NS {
 
@@ -89,12 +92,14 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
 
   // scratch of the contact loop
   struct BallContact {
-    int ball, key;
+    int ball, key;             // the feature of the atom (its ball, for a sphere), the key
     ExaDEM::MeshContact at;
+    ExaDEM::Vec3 center;       // the ball's center, on the atom's feature (space frame)
   };
   std::vector<BallContact> contacts;
   std::vector<int> stored_keys, keys_taken;
   std::vector<ExaDEM::Vec3> balls;
+  std::vector<int> near_edges, near_corners;
 
   void read_mesh(double scale, ExaDEM::Vec3 move);
   void parse_motion_value(const char *keyword, const char *word, double &value, std::string &var);
@@ -102,6 +107,13 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   double spin_now();
   void list_near(double in_reach);
   double atom_contacts(int k, double in_reach);
+  int assign_key(int i, int b, ExaDEM::Vec3 normal);
+#ifndef EXADEM_SPHERES_ONLY
+  void body_feature_contacts(int i, const int *tris, int ntris, double r, double reach);
+  static bool interior_closest_points(const ExaDEM::EdgeLine &a, const ExaDEM::EdgeLine &b,
+                                      ExaDEM::Vec3 &pa, ExaDEM::Vec3 &pb);
+  int keyed_features(const ExaDEM::Shape &sh) const override;
+#endif
   ExaDEM::MeshFeatureSurface feature_in_space(const ExaDEM::MeshContact &c) const;
 };
 

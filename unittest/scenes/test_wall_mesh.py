@@ -292,6 +292,57 @@ def test_cube_on_a_meshed_plane_is_the_plane_wall(tmp_path, floor, quat, v):
     assert runs[0][-1][0][2] < 0.5    # it came down onto the floor
 
 
+def cube_force_at_rest(tmp_path, triangles, z, quat, a=0.8, rc=0.05, kn=2e4):
+    path = tmp_path / "shape.stl"
+    stl.write(path, triangles)
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary f f f
+region box block -4 4 -4 4 -4 4
+create_box 1 box
+exadem/shape 1 cube {a} radius {rc} density 1.0
+create_atoms 1 single 0 0 {z!r}
+exadem/orient all quat {quat[0]!r} {quat[1]!r} {quat[2]!r} {quat[3]!r}
+fix wall all exadem/wall/mesh file {path} kn {kn} kt 5e3 mu 0.4 damp 0.3
+run 0
+""")
+    f = lmp.numpy.extract_atom("f")[0].copy()
+    t = lmp.numpy.extract_atom("torque")[0].copy()
+    lmp.close()
+    return f, t
+
+
+def test_cube_edge_across_a_ridge_and_a_cone_tip_under_a_face(tmp_path):
+    """A cube edge-down across a convex ridge touches it at one point, edge against edge;
+    a cube face-down over the tip of a pyramid touches it corner against face: each one
+    contact, the closed-form force, no torque (the contact is under the center)."""
+    a, rc, kn, gap = 0.8, 0.05, 2e4, 0.03
+    h = 3.0
+    ridge = [((0, -3, 0), (0, 3, 0), (h, 3, -h)), ((0, -3, 0), (h, 3, -h), (h, -3, -h)),
+             ((0, -3, 0), (-h, -3, -h), (-h, 3, -h)), ((0, -3, 0), (-h, 3, -h), (0, 3, 0))]
+    c, s = math.cos(math.pi / 8), math.sin(math.pi / 8)    # 45 degrees about x: an edge along x down
+    f, t = cube_force_at_rest(tmp_path, ridge, a / math.sqrt(2) + gap, (c, s, 0, 0))
+    assert np.allclose(f, [0, 0, kn * (rc - gap)], rtol=1e-9, atol=1e-9), f
+    assert np.allclose(t, 0, atol=1e-9), t
+    pyramid = [((0, 0, 0), (1, -1, -1), (1, 1, -1)), ((0, 0, 0), (1, 1, -1), (-1, 1, -1)),
+               ((0, 0, 0), (-1, 1, -1), (-1, -1, -1)), ((0, 0, 0), (-1, -1, -1), (1, -1, -1))]
+    f, t = cube_force_at_rest(tmp_path, pyramid, a / 2 + gap, (1, 0, 0, 0))
+    assert np.allclose(f, [0, 0, kn * (rc - gap)], rtol=1e-9, atol=1e-9), f
+    assert np.allclose(t, 0, atol=1e-9), t
+    # off the tip's axis the face still rests on the tip: the force stays vertical, with
+    # the torque of its arm
+    path = tmp_path / "pyramid.stl"
+    stl.write(path, pyramid)
+    f, t = cube_force_at_rest(tmp_path, [np.array(tr) + [0.1, 0.05, 0] for tr in pyramid],
+                              a / 2 + gap, (1, 0, 0, 0))
+    assert np.allclose(f, [0, 0, kn * (rc - gap)], rtol=1e-9, atol=1e-9), f
+    arm = np.array([0.1, 0.05, -(a / 2 + gap) + rc - 0.5 * (rc - gap)])
+    assert np.allclose(t, np.cross(arm, f), rtol=1e-9, atol=1e-9), t
+
+
 def test_moving_mesh_is_the_moving_plane(tmp_path):
     """A floor translating with a variable velocity, and one turning about its normal
     (no effect on a plane but on the contact's velocity) against exadem/wall/plane."""
@@ -320,7 +371,7 @@ def test_moving_mesh_is_the_moving_plane(tmp_path):
 
 DRUM_SCENE = """
 units           lj
-atom_style      sphere
+atom_style      {style}
 atom_modify     map array
 boundary        f f f
 newton          {newton}
@@ -329,16 +380,22 @@ region          box block -4.5 4.5 -2 2 -4.5 4.5
 create_box      1 box
 lattice         sc 1.0
 region          fill cylinder y 0 0 2.6 -1 1 units box
-create_atoms    1 region fill
-set             type 1 diameter 0.5 density 1.0
+{particles}
 velocity        all create 3.0 5821 loop geom
-pair_style      exadem/sphere
-pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
 neighbor        0.15 bin
 neigh_modify    every 1 delay 0
 """
+PARTICLES = {
+    "spheres": dict(style="sphere", particles="create_atoms 1 region fill\n"
+                    "set type 1 diameter 0.5 density 1.0\npair_style exadem/sphere\n"
+                    "pair_coeff 1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5", integrator="nve/sphere"),
+    "octahedra": dict(style="polyhedron", particles="exadem/shape 1 octahedron 0.5 radius 0.04 density 1.0\n"
+                      "create_atoms 1 region fill\nexadem/orient all random 20261222\n"
+                      "pair_style exadem/polyhedron\npair_coeff * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5",
+                      integrator="nve/polyhedron"),
+}
 DRUM_RUN = """
-fix             1 all nve/sphere
+fix             1 all {integrator}
 fix             g all gravity 10.0 vector 0 0 -1
 fix             drum all exadem/wall/mesh file {stl} rotate axis 0 1 0 point 0 0 0 omega 1.0 kn 2e4 kt 6e3 mu 0.6 damp 0.3
 timestep        2e-4
@@ -347,31 +404,35 @@ DUMP = "dump d all custom {n} final.dump id xu yu zu vx vy vz omegax omegay omeg
        "dump_modify d sort id format float %.16e\n"
 
 
-def mesh_drum_state(tmp_path, name, nprocs, newton="off", split=False):
+def mesh_drum_state(tmp_path, particles, name, nprocs, newton="off", split=False):
     work = tmp_path / name
     work.mkdir()
     path = tmp_path / "drum.stl"
     if not path.exists():
         stl.write(path, stl.drum(3.0, 3.0, facets=72, axis="y"))
-    scene = DRUM_SCENE.format(newton=newton)
-    run = DRUM_RUN.format(stl=path)
+    scene = DRUM_SCENE.format(newton=newton, **PARTICLES[particles])
+    run = DRUM_RUN.format(stl=path, **PARTICLES[particles])
     if not split:
         run_lmp(scene + run + DUMP.format(n=1500) + "run 1500\n", work, nprocs)
     else:
         run_lmp(scene + run + "run 700\nwrite_restart half.restart\n", work, nprocs)
-        run_lmp("read_restart half.restart\ncomm_modify vel yes\nneighbor 0.15 bin\n"
+        shapes = PARTICLES[particles]["particles"].splitlines()[0] if particles == "octahedra" else ""
+        run_lmp("read_restart half.restart\n" + shapes.replace(" density 1.0", "") +
+                "\ncomm_modify vel yes\nneighbor 0.15 bin\n"
                 "neigh_modify every 1 delay 0\n" + run + DUMP.format(n=100) + "run 800\n", work, nprocs)
     return read_dump(work / "final.dump"), (work / "log.lammps").read_text()
 
 
-def test_mesh_drum_ranks_and_restart(tmp_path):
-    one, log = mesh_drum_state(tmp_path, "one", 1)
+@pytest.mark.parametrize("particles", PARTICLES)
+def test_mesh_drum_ranks_and_restart(tmp_path, particles):
+    one, log = mesh_drum_state(tmp_path, particles, "one", 1)
     assert "triangles" in log
-    assert np.max(np.hypot(one["xu"], one["zu"])) > 3.0 * math.cos(math.pi / 72) - 0.25 - 0.01
-    assert one["yu"].min() < -1.5 + 0.25 + 0.01 and one["yu"].max() > 1.5 - 0.25 - 0.01
-    assert max_diff(one, mesh_drum_state(tmp_path, "two", 2)[0]) < 1e-8
-    assert max_diff(one, mesh_drum_state(tmp_path, "newton", 2, newton="on")[0]) < 1e-8
-    assert max_diff(one, mesh_drum_state(tmp_path, "split", 2, split=True)[0]) < 1e-8
+    size = 0.25 if particles == "spheres" else 0.5 / math.sqrt(2) + 0.04
+    assert np.max(np.hypot(one["xu"], one["zu"])) > 3.0 * math.cos(math.pi / 72) - size - 0.01
+    assert one["yu"].min() < -1.5 + size + 0.01 and one["yu"].max() > 1.5 - size - 0.01
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "two", 2)[0]) < 1e-8
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "newton", 2, newton="on")[0]) < 1e-8
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "split", 2, split=True)[0]) < 1e-8
 
 
 def test_per_triangle_load_sums_to_the_wall_load(tmp_path):
