@@ -21,9 +21,15 @@ def lammps_root():
     return pathlib.Path(re.search(r"^LAMMPS_ROOT:PATH=(.*)$", cache, re.M).group(1))
 
 
+def _first_args(lmp):
+    """The binary and its quiet options (LIGGGHTS, from LAMMPS of 2013, has no -nocite)."""
+    exe = str(lmp or LMP)
+    return [exe] + ([] if pathlib.Path(exe).name.startswith("liggghts") else ["-nocite"])
+
+
 def run_once(args, cwd, env=None, mpi=1, lmp=None):
-    """Runs lmp (default LMP) once; returns (timesteps per second, output text)."""
-    cmd = [str(lmp or LMP), "-nocite", "-log", "none", "-echo", "none", *args]
+    """Runs lmp (default LMP; or LIGGGHTS) once; returns (timesteps per second, output text)."""
+    cmd = _first_args(lmp) + ["-log", "none", "-echo", "none", *args]
     if mpi > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(mpi)] + cmd
     proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -40,7 +46,7 @@ def run_once(args, cwd, env=None, mpi=1, lmp=None):
 
 def max_rss_mb(args, cwd, env=None, lmp=None):
     """Max resident set size of one serial lmp (default LMP) run, in MB."""
-    cmd = [str(lmp or LMP), "-nocite", "-log", "none", "-echo", "none", "-screen", "none", *args]
+    cmd = _first_args(lmp) + ["-log", "none", "-echo", "none", "-screen", "none", *args]
     proc = subprocess.Popen(cmd, cwd=cwd, env={**os.environ, **(env or {})})
     _, status, usage = os.wait4(proc.pid, 0)
     if status != 0:

@@ -13,9 +13,10 @@ the drum at rest, the drum turns at three speeds in the rolling regime (Froude n
 depth on the surface's normal through the middle of its chord (the flowing layer ends
 where it turns), and the co-rotation of the layer at the wall far below the surface
 (the check that the wall carries the bed in both codes, DESIGN.md's caveat on LIGGGHTS
-mesh drums). A flowing bed is chaotic: the codes are compared through time means, the
-tolerance being the standard error of the difference times a factor plus a systematic
-allowance.
+mesh drums). PKG-EXADEM runs each speed also with the drum an STL mesh of 360 facets
+(fix exadem/wall/mesh), which must give the analytic drum's angle, layer and co-rotation.
+A flowing bed is chaotic: the codes are compared through time means, the tolerance being
+the standard error of the difference times a factor plus a systematic allowance.
 """
 import dataclasses
 import math
@@ -31,10 +32,13 @@ import common
 
 sys.path.insert(0, str(common.REPO / "python"))
 from exadem import drum as drumlib  # noqa: E402
+from exadem import stl  # noqa: E402
 
 TEMPLATES = common.HERE / "drum"
 CODES = ("exadem", "liggghts")
-LABEL = {"exadem": "PKG-EXADEM", "liggghts": "LIGGGHTS"}
+MESH = "exadem_mesh"       # PKG-EXADEM with the drum an STL mesh
+FACETS = 360
+LABEL = {"exadem": "PKG-EXADEM", "liggghts": "LIGGGHTS", MESH: f"PKG-EXADEM, {FACETS}-facet STL drum"}
 FRAME = drumlib.DrumFrame(axis="z", gravity="-y")
 
 
@@ -182,8 +186,9 @@ COROTATION_ALLOWANCE = 0.05  # between the codes: their walls' rules differ in s
 
 
 def run(quick=False, workdir=None, figures=None):
-    """Both codes at each speed, and PKG-EXADEM at the middle speed with the restitution
-    shifted by the codes' largest difference (the allowance's check); a CaseResult."""
+    """Both codes at each speed, PKG-EXADEM also with the STL drum, and PKG-EXADEM at the
+    middle speed with the restitution shifted by the codes' largest difference (the
+    allowance's check); a CaseResult."""
     p, sc = P, scene(quick)
     t0 = time.time()
     tmp = None
@@ -194,14 +199,19 @@ def run(quick=False, workdir=None, figures=None):
     try:
         data, n = data_file(p, sc)
         mid = sc.omegas[len(sc.omegas) // 2]
-        runs = [(omega, code, None) for omega in sc.omegas for code in CODES]
+        runs = [(omega, code, None) for omega in sc.omegas for code in CODES + (MESH,)]
         runs.append((mid, "exadem", p.gamman_for(p.e + p.e_shift)))
         jobs = []
         for omega, code, gamman in runs:
             wd = workdir / f"drum-w{omega:g}" / (code if gamman is None else code + "-e-shifted")
             wd.mkdir(parents=True, exist_ok=True)
             (wd / "drum.data").write_text(data)
-            jobs.append((code, input_script(code, p, sc, omega, gamman), wd, 7200))
+            if code == MESH:    # over the periodic length and 2 d beyond it at each end
+                stl.write(wd / "drum.stl", stl.drum(p.radius, p.length + 4 * p.d, FACETS, "z",
+                                                    center=(0.0, 0.0, 0.5 * p.length), caps=False),
+                          binary=True)
+            binary = "exadem" if code == MESH else code
+            jobs.append((binary, input_script(code, p, sc, omega, gamman), wd, 7200))
         common.run_many(jobs)
         results = {(omega, code if g is None else "shifted"): measure_run(p, omega, job[2])
                    for (omega, code, g), job in zip(runs, jobs)}
@@ -216,7 +226,7 @@ def run(quick=False, workdir=None, figures=None):
         stats[omega, code] = (a_mean, a_se, dep, dep_se, c_mean, c_se)
         rows.append((f"{omega:g} ({p.froude(omega):.3f})", LABEL.get(code, f"PKG-EXADEM, e + {p.e_shift:.3f}"),
                      a_mean, a_se, float(np.std(res["angle"], ddof=1)), dep, dep_se, c_mean, c_se))
-        if code in CODES:
+        if code in CODES + (MESH,):
             checks.append(common.Check("co-rotation", "wall-layer co-rotation", c_mean, COROTATION_MIN,
                                        0.0, LABEL[code], f"omega {omega:g}", at_least=True))
 
@@ -232,6 +242,12 @@ def run(quick=False, workdir=None, figures=None):
                                    ("wall-layer co-rotation", 4, COROTATION_ALLOWANCE)):
             compare("codes", what, k, allowance, "PKG-EXADEM vs LIGGGHTS",
                     (omega, "exadem"), (omega, "liggghts"))
+        # the STL drum is the analytic one to the facets' sagitta (R (1 - cos(pi/360)),
+        # 0.7 um here): the same law, so within the statistics (the depth to one bin)
+        for what, k, allowance in (("angle of repose (deg)", 0, 0.0),
+                                   ("flowing-layer depth (d)", 2, DEPTH_ALLOWANCE),
+                                   ("wall-layer co-rotation", 4, 0.0)):
+            compare("mesh", what, k, allowance, "STL drum vs cylinder", (omega, MESH), (omega, "exadem"))
     # the allowances cover the change of restitution the codes' dashpots differ by
     shifted = f"PKG-EXADEM e + {p.e_shift:.3f} vs e"
     compare("allowance", "angle of repose (deg)", 0, ANGLE_ALLOWANCE, shifted, (mid, "shifted"),
@@ -335,6 +351,11 @@ def _markdown(p, sc, n, rows, checks, elapsed):
         f"{K_SIGMA:g} standard errors plus {COROTATION_ALLOWANCE:g}.",
         "* The angle rises with the drum speed in each code (Froude 0.01 to 0.06, the rolling "
         "regime): at least 0.",
+        f"* The STL drum (`fix exadem/wall/mesh` of a {FACETS}-facet drum, the corners of its "
+        "facets on the circle, turned by its `rotate` keyword) against the analytic one "
+        f"(`exadem/wall/cylinder`), PKG-EXADEM both: {K_SIGMA:g} standard errors of the difference "
+        "for the angle and the co-rotation, plus one depth bin for the layer depth; the "
+        f"facets' sagitta, R (1 - cos(pi/{FACETS})), is {P.radius * (1 - math.cos(math.pi / FACETS)) * 1e6:.1f} um.",
         "",
         "### Results",
         "",

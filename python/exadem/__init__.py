@@ -5,5 +5,6 @@
 
 exadem.shapes: Rockable/ExaDEM .shp files, generated shapes, mass properties of rounded bodies.
 exadem.drum: LAMMPS text dumps, and the dynamic angle of repose of a rotating drum.
+exadem.stl: STL files of equipment (plane, drum with caps, hopper, funnel) for fix exadem/wall/mesh.
 exadem.speed_accuracy: error against cost over timestep, skin and stiffness (runs LAMMPS).
 """

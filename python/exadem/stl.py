@@ -122,13 +122,14 @@ def _disk(center, ring, facing_along):
     return [t if facing_along else (t[0], t[2], t[1]) for t in tris]
 
 
-def drum(radius, length, facets=360, axis="y", center=(0.0, 0.0, 0.0), caps=True):
+def drum(radius, length, facets=360, axis="y", center=(0.0, 0.0, 0.0), caps=True, segments=1):
     """A cylinder of facets flat facets per turn (its corners on the circle of radius),
-    from -length/2 to +length/2 along axis about center, closed by two flat caps."""
+    from -length/2 to +length/2 along axis about center, each facet cut into segments
+    along the axis, closed by two flat caps."""
     a = _frame(axis)[0]
-    lo = _ring(center, radius, -0.5 * length, facets, axis)
-    hi = _ring(center, radius, 0.5 * length, facets, axis)
-    tris = _band(lo, hi)
+    rings = [_ring(center, radius, (k / segments - 0.5) * length, facets, axis) for k in range(segments + 1)]
+    lo, hi = rings[0], rings[-1]
+    tris = [t for k in range(segments) for t in _band(rings[k], rings[k + 1])]
     if caps:
         c = np.asarray(center, dtype=float)
         tris += _disk(c - 0.5 * length * a, lo, False) + _disk(c + 0.5 * length * a, hi, True)

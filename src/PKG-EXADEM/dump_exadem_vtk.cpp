@@ -27,8 +27,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 using namespace LAMMPS_NS;
 using ExaDEM::Vec3;
@@ -40,10 +38,9 @@ DumpExaDEMVTK::DumpExaDEMVTK(LAMMPS *lmp, int narg, char **arg) :
     Dump(lmp, narg, arg), resolution(2), avec(nullptr), shapes(nullptr)
 {
   if (narg < 5) error->all(FLERR, "dump exadem/vtk: expected N and FILE.pvd");
-  series = arg[4];
+  const std::string series = arg[4];
   if (series.size() < 5 || series.substr(series.size() - 4) != ".pvd")
     error->all(FLERR, "dump {} exadem/vtk: the file must end in .pvd, got '{}'", id, series);
-  stem = series.substr(0, series.size() - 4);
   for (int iarg = 5; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "resolution") != 0 || iarg + 1 >= narg)
       error->all(FLERR, "dump {} exadem/vtk: unknown keyword '{}'; expected resolution R", id, arg[iarg]);
@@ -54,7 +51,7 @@ DumpExaDEMVTK::DumpExaDEMVTK(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "dump {} exadem/vtk: resolution must be in 1..32 (segments per quarter turn "
                  "of the rounded edges and corners), got {}", id, arg[iarg + 1]);
   }
-  if (comm->me == 0) read_series();
+  if (comm->me == 0) files = std::make_unique<ExaDEM::VtkSeries>(series);
 }
 
 void DumpExaDEMVTK::init_style()
@@ -64,25 +61,6 @@ void DumpExaDEMVTK::init_style()
   shapes = FixExaDEMShapes::of(lmp, true);
   meshes.clear();
   for (const ExaDEM::Shape &s : shapes->all()) meshes.push_back(ExaDEM::surface_mesh(s, resolution));
-}
-
-/* ----------------------------------------------------------------------
-   a series already there (a run continued from a restart file): keep its
-   snapshots, those of later steps are overwritten
-------------------------------------------------------------------------- */
-
-void DumpExaDEMVTK::read_series()
-{
-  std::ifstream in(series);
-  for (std::string line; std::getline(in, line);) {
-    const size_t at = line.find("<DataSet");
-    if (at == std::string::npos) continue;
-    const size_t file = line.find("file=\"");
-    const size_t us = line.rfind('_');
-    if (file == std::string::npos || us == std::string::npos) continue;
-    entries.push_back(line.substr(at));
-    entry_steps.push_back(std::atoll(line.c_str() + us + 1));
-  }
 }
 
 void DumpExaDEMVTK::write()
@@ -112,28 +90,10 @@ void DumpExaDEMVTK::write()
               0, world);
   if (comm->me != 0) return;
 
-  const std::string name = fmt::format("{}_{}.vtp", stem, step);
+  const std::string name = files->snapshot_path(step);
   write_snapshot(name, all, (int) all.size() / RECORD);
-
-  // the series: earlier snapshots kept, this one added
-  while (!entry_steps.empty() && entry_steps.back() >= step) {
-    entries.pop_back();
-    entry_steps.pop_back();
-  }
-  const size_t slash = name.rfind('/');
-  entries.push_back(fmt::format("<DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>",
-                                update->atime + (step - update->atimestep) * update->dt,
-                                slash == std::string::npos ? name : name.substr(slash + 1)));
-  entry_steps.push_back(step);
-  const std::string tmp = series + ".tmp";
-  FILE *fp = fopen(tmp.c_str(), "w");
-  if (!fp) ExaDEM::error_one(lmp, FLERR, "dump {} exadem/vtk: cannot write {}", id, tmp);
-  fprintf(fp, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
-  for (const std::string &e : entries) fprintf(fp, "  %s\n", e.c_str());
-  fprintf(fp, "</Collection>\n</VTKFile>\n");
-  fclose(fp);
-  if (rename(tmp.c_str(), series.c_str()) != 0)
-    ExaDEM::error_one(lmp, FLERR, "dump {} exadem/vtk: cannot replace {}", id, series);
+  if (!files->add(step, update->atime + (step - update->atimestep) * update->dt, name))
+    ExaDEM::error_one(lmp, FLERR, "dump {} exadem/vtk: cannot write the series {}", id, filename);
 }
 
 /* ----------------------------------------------------------------------

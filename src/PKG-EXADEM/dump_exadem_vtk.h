@@ -30,7 +30,9 @@ DumpStyle(exadem/vtk,DumpExaDEMVTK);
 
 #include "dump.h"
 #include "exadem_shape_mesh.h"
+#include "exadem_vtk_series.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,14 +52,11 @@ class DumpExaDEMVTK : public Dump {
 
  private:
   int resolution;
-  std::string series, stem;                    // FILE.pvd, and FILE without .pvd
-  std::vector<std::string> entries;            // <DataSet .../> lines of the series
-  std::vector<bigint> entry_steps;
+  std::unique_ptr<ExaDEM::VtkSeries> files;    // FILE.pvd and its snapshots (rank 0)
   std::vector<ExaDEM::SurfaceMesh> meshes;     // per shape, body frame
   class AtomVecPolyhedron *avec;
   class FixExaDEMShapes *shapes;
 
-  void read_series();
   void write_snapshot(const std::string &path, const std::vector<double> &all, int n);
 };
 

@@ -153,18 +153,23 @@ void TriangleMesh::build(const std::vector<double> &xyz, double smooth_angle)
 
 /* ----------------------------------------------------------------------
    bins: a regular grid over the mesh's bounding box, each triangle listed in
-   the bins its bounding box meets. Cells at least as wide as asked and as the
-   typical triangle, and no more cells than a few per triangle.
+   the bins it meets (whose circumscribed sphere it meets). Cells as wide as
+   asked (a query's reach), wider where that would make too many.
 ------------------------------------------------------------------------- */
 
 void TriangleMesh::bin(double width)
 {
   const int nt = ntri();
-  std::vector<double> sizes(extent);
-  std::nth_element(sizes.begin(), sizes.begin() + nt / 2, sizes.end());
-  cell = std::max(width, sizes[nt / 2]);
+  if (!(width > 0.0)) {    // (no width asked: the typical triangle's)
+    std::vector<double> sizes(extent);
+    std::nth_element(sizes.begin(), sizes.begin() + nt / 2, sizes.end());
+    width = sizes[nt / 2];
+  }
+  cell = width;
+  // wider cells while there would be too many of them, or too many triangles listed
+  // (counting each in every bin of its bounding box, a bound)
   const Vec3 span = hi - lo;
-  const double most_cells = 4.0 * nt + 4096.0;
+  const double most_cells = 8.0 * nt + 65536.0, most_entries = 64.0 * nt + 1e6;
   while (true) {
     double cells = 1.0;
     const double s[3] = {span.x, span.y, span.z};
@@ -172,7 +177,14 @@ void TriangleMesh::bin(double width)
       dims[k] = std::max(1, (int) std::ceil(s[k] / cell));
       cells *= dims[k];
     }
-    if (cells <= most_cells) break;
+    double entries = 0.0;
+    for (int t = 0; t < nt && entries <= most_entries; t++) {
+      const Vec3 a = corner(t, 0), b = corner(t, 1), c = corner(t, 2);
+      entries += (std::ceil((std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x})) / cell) + 1) *
+          (std::ceil((std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y})) / cell) + 1) *
+          (std::ceil((std::max({a.z, b.z, c.z}) - std::min({a.z, b.z, c.z})) / cell) + 1);
+    }
+    if (cells <= most_cells && entries <= most_entries) break;
     cell *= 1.25;
   }
   std::vector<std::pair<int, int>> pairs;
@@ -182,10 +194,16 @@ void TriangleMesh::bin(double width)
     bin_range({std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})},
               {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})},
               range);
+    // the bins of the box that the triangle meets (a long slanted triangle's box is
+    // mostly empty space, where the queries of many atoms would find it)
     for (int i = range[0]; i <= range[1]; i++)
       for (int j = range[2]; j <= range[3]; j++)
-        for (int k = range[4]; k <= range[5]; k++)
-          pairs.emplace_back((i * dims[1] + j) * dims[2] + k, t);
+        for (int k = range[4]; k <= range[5]; k++) {
+          const Vec3 middle = lo + Vec3{(i + 0.5) * cell, (j + 0.5) * cell, (k + 0.5) * cell};
+          const Vec3 d = middle - closest(middle, t).q;
+          if (dot(d, d) <= 0.75 * cell * cell * (1.0 + 1e-12))
+            pairs.emplace_back((i * dims[1] + j) * dims[2] + k, t);
+        }
   }
   to_lists(dims[0] * dims[1] * dims[2], pairs, bin_start, bin_tri);
 }
@@ -203,7 +221,8 @@ void TriangleMesh::bin_range(Vec3 a, Vec3 b, int range[6]) const
   }
 }
 
-void TriangleMesh::triangles_near(Vec3 p, double reach, std::vector<int> &out) const
+void TriangleMesh::triangles_near(Vec3 p, double reach, std::vector<int> &out,
+                                  std::vector<double> *distances) const
 {
   // a point farther than reach from the bounding box has no triangle near
   const Vec3 a = p - Vec3{reach, reach, reach}, b = p + Vec3{reach, reach, reach};
@@ -222,8 +241,12 @@ void TriangleMesh::triangles_near(Vec3 p, double reach, std::vector<int> &out) c
           const int t = bin_tri[m];
           if (seen[t] == mark) continue;
           seen[t] = mark;
+          // (most triangles of a bin near a point have their planes beyond its reach)
+          if (std::fabs(dot(p - corner(t, 0), normal[t])) > reach) continue;
           const Vec3 d = p - closest(p, t).q;
-          if (dot(d, d) <= reach * reach) out.push_back(t);
+          if (!(dot(d, d) <= reach * reach)) continue;
+          out.push_back(t);
+          if (distances) distances->push_back(std::sqrt(dot(d, d)));
         }
       }
 }
@@ -274,24 +297,33 @@ int TriangleMesh::ball_contacts(Vec3 p, double reach, const int *tris, int n, Me
   double size = 0.0;
   for (int m = 0; m < n; m++) {
     const int t = tris[m];
-    const TrianglePoint cp = closest(p, t);
     MeshContact &c = found[m];
     c.tri = t;
+    slot_of[t] = m;
+    // a triangle whose plane is beyond the reach can neither touch the ball nor be
+    // closer than a contact (most of the candidates of a ball on a fine mesh)
+    const double height = dot(p - corner(t, 0), normal[t]);
+    if (!(std::fabs(height) < reach)) {
+      c.distance = INFINITY;
+      c.kind = MESH_FACE;
+      continue;
+    }
+    const TrianglePoint cp = closest(p, t);
     c.kind = cp.kind;
     c.q = cp.q;
     if (cp.kind == MESH_FACE) {
       // the height over the plane, as a plane wall has it
-      const double h = dot(p - corner(t, 0), normal[t]);
-      c.normal = h >= 0.0 ? normal[t] : -normal[t];
-      c.distance = std::fabs(h);
+      c.normal = height >= 0.0 ? normal[t] : -normal[t];
+      c.distance = std::fabs(height);
       c.feature = t;
     } else {
       const Vec3 d = p - cp.q;
-      c.distance = length(d);
-      c.normal = c.distance > 0.0 ? (1.0 / c.distance) * d : Vec3{0.0, 0.0, 0.0};
+      const double dd = dot(d, d);
+      // (beyond the reach the distance only needs to be known as such)
+      c.distance = dd < reach * reach ? std::sqrt(dd) : INFINITY;
+      c.normal = c.distance > 0.0 && dd < reach * reach ? (1.0 / c.distance) * d : Vec3{0.0, 0.0, 0.0};
       c.feature = cp.kind == MESH_EDGE ? side_edge[3 * t + cp.index] : corners[3 * t + cp.index];
     }
-    slot_of[t] = m;
     size = std::max(size, extent[t]);
   }
   const double tol = 1e-13 * (size + reach);
@@ -315,10 +347,13 @@ int TriangleMesh::ball_contacts(Vec3 p, double reach, const int *tris, int n, Me
       if (a != b) patch[std::max(a, b)] = std::min(a, b);
     }
   }
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
+  // (a handful: by insertion)
+  const auto before = [&](int a, int b) {
     return found[a].distance < found[b].distance ||
         (found[a].distance == found[b].distance && found[a].tri < found[b].tri);
-  });
+  };
+  for (size_t m = 1; m < order.size(); m++)
+    for (size_t q = m; q > 0 && before(order[q], order[q - 1]); q--) std::swap(order[q], order[q - 1]);
   // nearest first: one contact per patch, and none where one was taken already
   for (int m : order) {
     const MeshContact &c = found[m];

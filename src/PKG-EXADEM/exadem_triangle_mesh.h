@@ -143,8 +143,10 @@ class TriangleMesh {
   // Bins of width at least cell for the queries below.
   void bin(double cell);
   bool binned() const { return !bin_start.empty(); }
-  // The triangles within distance reach of point p (binned() first), appended to out.
-  void triangles_near(Vec3 p, double reach, std::vector<int> &out) const;
+  // The triangles within distance reach of point p (binned() first), appended to out,
+  // and their distances to p to distances if given.
+  void triangles_near(Vec3 p, double reach, std::vector<int> &out,
+                      std::vector<double> *distances = nullptr) const;
 
   // The contacts of a ball centered at p with the triangles tris[0..n), those at
   // distance below reach (the local minima of the distance, see above), nearest

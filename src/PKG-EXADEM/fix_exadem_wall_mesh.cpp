@@ -287,16 +287,35 @@ void FixExaDEMWallMesh::list_near(double in_reach)
   near.clear();
   near_start.assign(1, 0);
   near_tri.clear();
+  near_distance.clear();
+  near_x.clear();
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
     const double bound = avec ? polyhedron_bound(i) : atom->radius[i];
     const size_t before = near_tri.size();
-    mesh.triangles_near(place.to_mesh({x[i][0], x[i][1], x[i][2]}),
-                        bound + mesh_radius - std::min(in_reach, 0.0) + 1.5 * skin, near_tri);
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    mesh.triangles_near(place.to_mesh(xi), bound + mesh_radius - std::min(in_reach, 0.0) + 1.5 * skin,
+                        near_tri, &near_distance);
     contact_keys(i, stored_keys);
     if (near_tri.size() == before && stored_keys.empty()) continue;
+    // nearest first, so that each step takes the triangles it can reach as a prefix
+    order.resize(near_tri.size() - before);
+    for (size_t m = 0; m < order.size(); m++) order[m] = (int) m;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return near_distance[before + a] < near_distance[before + b] ||
+          (near_distance[before + a] == near_distance[before + b] && near_tri[before + a] < near_tri[before + b]);
+    });
+    sorted_tri.resize(order.size());
+    sorted_distance.resize(order.size());
+    for (size_t m = 0; m < order.size(); m++) {
+      sorted_tri[m] = near_tri[before + order[m]];
+      sorted_distance[m] = near_distance[before + order[m]];
+    }
+    std::copy(sorted_tri.begin(), sorted_tri.end(), near_tri.begin() + before);
+    std::copy(sorted_distance.begin(), sorted_distance.end(), near_distance.begin() + before);
     near.push_back(i);
     near_start.push_back((int) near_tri.size());
+    near_x.push_back(xi);
   }
   listed_build = neighbor->ncalls;
   listed_atoms = atom->nlocal;
@@ -314,17 +333,19 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
 
   const double in_reach = ExaDEM::interaction_overlap(law);
   const Vec3 moved = place.shift - listed_shift;
-  const double drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
+  double drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
   if (update->setupflag || neighbor->ncalls != listed_build || atom->nlocal != listed_atoms ||
-      drift > 0.5 * neighbor->skin)
+      drift > 0.5 * neighbor->skin) {
     list_near(in_reach);
+    drift = 0.0;
+  }
 
   const int *mask = atom->mask;
   const Vec3 ref = reference_point();
   for (int k = 0; k < (int) near.size(); k++) {
     const int i = near[k];
     if (!(mask[i] & groupbit)) continue;    // (a dynamic group changes between builds)
-    const double r = atom_contacts(k, in_reach);
+    const double r = atom_contacts(k, in_reach, drift);
 
     // the law for each contact in play
     double mass = 0.0;
@@ -370,15 +391,22 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
    whose normal is closest (within 45 degrees: a contact turns by far less in
    a step), or given a new key; kept contacts that found none are dropped
    (their local minimum is gone). Returns the balls' radius (balls holds them).
+   drift: how far a point of the mesh has moved at most since the listing.
 ------------------------------------------------------------------------- */
 
-double FixExaDEMWallMesh::atom_contacts(int k, double in_reach)
+double FixExaDEMWallMesh::atom_contacts(int k, double in_reach, double drift)
 {
   const int i = near[k];
   const double r = contact_balls(i, balls);
-  const int *tris = near_tri.data() + near_start[k];
-  const int ntris = near_start[k + 1] - near_start[k];
   const double reach = r + mesh_radius - std::min(in_reach, 0.0) + 0.5 * neighbor->skin;
+  // the triangles within the atom's reach: those that were within it grown by how far
+  // the atom and the mesh have moved since the listing (nearest first)
+  const Vec3 moved = Vec3{atom->x[i][0], atom->x[i][1], atom->x[i][2]} - near_x[k];
+  const double bound = (avec ? polyhedron_bound(i) : r) - r + reach + std::sqrt(dot(moved, moved)) + drift;
+  const int *tris = near_tri.data() + near_start[k];
+  const double *distances = near_distance.data() + near_start[k];
+  int ntris = 0;
+  while (ntris < near_start[k + 1] - near_start[k] && distances[ntris] < bound) ntris++;
   contact_keys(i, stored_keys);
   contacts.clear();
   keys_taken.clear();
@@ -600,7 +628,7 @@ bool FixExaDEMWallMesh::overlaps(const std::vector<Vec3> &at, double r) const
   return false;
 }
 
-double FixExaDEMWallMesh::compute_array(int row, int col)
+const std::vector<double> &FixExaDEMWallMesh::triangle_loads()
 {
   if (!load_summed) {
     triangle_load.resize(3 * (size_t) mesh.ntri(), 0.0);
@@ -609,7 +637,24 @@ double FixExaDEMWallMesh::compute_array(int row, int col)
                   MPI_DOUBLE, MPI_SUM, world);
     load_summed = true;
   }
-  return triangle_load_all[3 * (size_t) row + col];
+  return triangle_load_all;
+}
+
+double FixExaDEMWallMesh::compute_array(int row, int col)
+{
+  return triangle_loads()[3 * (size_t) row + col];
+}
+
+void FixExaDEMWallMesh::placed_triangles(std::vector<double> &xyz) const
+{
+  xyz.resize(9 * (size_t) mesh.ntri());
+  for (int t = 0; t < mesh.ntri(); t++)
+    for (int k = 0; k < 3; k++) {
+      const Vec3 c = place.to_space(mesh.corner(t, k));
+      xyz[9 * t + 3 * k] = c.x;
+      xyz[9 * t + 3 * k + 1] = c.y;
+      xyz[9 * t + 3 * k + 2] = c.z;
+    }
 }
 
 double FixExaDEMWallMesh::memory_usage()

@@ -47,6 +47,11 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   void restart(char *) override;
   bool overlaps(const std::vector<ExaDEM::Vec3> &balls, double r) const override;
 
+  // For the mesh dump: the triangles where the mesh stands (9 coordinates each), and
+  // the load on each (3 per triangle, summed over the ranks: call on all ranks).
+  void placed_triangles(std::vector<double> &xyz) const;
+  const std::vector<double> &triangle_loads();
+
   // contacts one ball can have with the mesh at once (the nearest are kept)
   static constexpr int CONTACTS_PER_BALL = 4;
 
@@ -79,7 +84,11 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
 
   // the atoms near the mesh and their triangles, listed as the other walls list
   // theirs (list_near())
-  std::vector<int> near, near_start, near_tri;
+  std::vector<int> near, near_start, near_tri;    // (near_tri: nearest first, per atom)
+  std::vector<double> near_distance;              // of each near_tri at the listing
+  std::vector<ExaDEM::Vec3> near_x;               // where each near atom was then
+  std::vector<int> order, sorted_tri;
+  std::vector<double> sorted_distance;
   bigint listed_build = -1;
   int listed_atoms = -1;
   ExaDEM::Vec3 listed_shift;
@@ -106,7 +115,7 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   ExaDEM::Vec3 velocity_now();
   double spin_now();
   void list_near(double in_reach);
-  double atom_contacts(int k, double in_reach);
+  double atom_contacts(int k, double in_reach, double drift);
   int assign_key(int i, int b, ExaDEM::Vec3 normal);
 #ifndef EXADEM_SPHERES_ONLY
   void body_feature_contacts(int i, const int *tris, int ntris, double r, double reach);

@@ -435,6 +435,20 @@ def test_mesh_drum_ranks_and_restart(tmp_path, particles):
     assert max_diff(one, mesh_drum_state(tmp_path, particles, "split", 2, split=True)[0]) < 1e-8
 
 
+def test_mesh_drum_among_kokkos_styles_is_the_plain_run(tmp_path):
+    """Under -sf kk (exadem/sphere/kk, nve/sphere/kk, gravity/kk) the mesh wall, which has
+    no Kokkos variant, runs on the host copy of the atoms: the same trajectories."""
+    from test_kokkos import kokkos_args
+    plain = mesh_drum_state(tmp_path, "spheres", "plain", 1)[0]
+    work = tmp_path / "kk"
+    work.mkdir()
+    scene = DRUM_SCENE.format(newton="off", **PARTICLES["spheres"])
+    run = DRUM_RUN.format(stl=tmp_path / "drum.stl", **PARTICLES["spheres"])
+    log = run_lmp(scene + run + DUMP.format(n=1500) + "run 1500\n", work, 1, kokkos_args(2))
+    assert "pair_style exadem/sphere/kk" in log or "exadem/sphere/kk" in log
+    assert max_diff(plain, read_dump(work / "final.dump")) < 1e-8
+
+
 def test_per_triangle_load_sums_to_the_wall_load(tmp_path):
     floor = floor_file(tmp_path, "grid")
     lmp = sphere_scene(f"fix wall all exadem/wall/mesh file {floor} {LAW}", (0.2, 0.3, R - 1e-3),
@@ -446,6 +460,39 @@ def test_per_triangle_load_sums_to_the_wall_load(tmp_path):
     lmp.close()
     assert np.count_nonzero(np.abs(per).sum(axis=1)) == 1
     assert np.allclose(per.sum(axis=0), total, rtol=1e-14, atol=0)
+
+
+def test_mesh_dump_writes_the_placed_triangles_and_their_loads(tmp_path):
+    """dump exadem/mesh/vtk: the triangles where a turning mesh stands, each with its
+    load; the loads sum to the fix's, the pressure is the normal load per area."""
+    floor = floor_file(tmp_path, "grid")
+    lmp = sphere_scene(f"fix wall all exadem/wall/mesh file {floor} rotate axis 0 0 1 point 0 0 0 "
+                       f"omega 0.5 {LAW}", (0.2, 0.3, R - 1e-3))
+    lmp.command(f"dump m all exadem/mesh/vtk 100 {tmp_path / 'mesh.pvd'} fix wall")
+    lmp.command("run 300")
+    total = np.array([lmp.numpy.extract_fix("wall", 0, 1, k) for k in range(3)])
+    lmp.close()
+    series = (tmp_path / "mesh.pvd").read_text()
+    assert series.count("<DataSet") == 4 and "mesh_300.vtp" in series
+    text = (tmp_path / "mesh_300.vtp").read_text()
+    assert 'NumberOfPolys="128"' in text and 'NumberOfPoints="384"' in text
+
+    def array(name):
+        body = text.split(f'Name="{name}"')[1].split(">", 1)[1].split("</DataArray>")[0]
+        return np.array(body.split(), dtype=float)
+    points = np.array(text.split("<Points>")[1].split(">", 1)[1].split("</DataArray>")[0].split(),
+                      dtype=float).reshape(-1, 3, 3)
+    # the floor turned by 0.5 * 300 * 0.002 = 0.3 rad about z
+    c, s = math.cos(0.3), math.sin(0.3)
+    first = stl.plane(origin=(-4, -4, 0), **FLOORS["grid"])[0]
+    assert np.allclose(points[0], first @ np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]]), atol=1e-8)
+    force = array("force").reshape(-1, 3)
+    assert np.allclose(force.sum(axis=0), total, rtol=1e-7, atol=1e-12)
+    loaded = np.flatnonzero(np.abs(force).sum(axis=1))
+    assert len(loaded) == 1
+    area = array("area")
+    assert np.allclose(area, 0.5)
+    assert array("pressure")[loaded[0]] == pytest.approx(abs(force[loaded[0], 2]) / 0.5, rel=1e-7)
 
 
 ONE = """
