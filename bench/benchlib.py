@@ -46,7 +46,10 @@ def run_once(args, cwd, env=None, mpi=1, lmp=None):
 
 def max_rss_mb(args, cwd, env=None, lmp=None):
     """Max resident set size of one serial lmp (default LMP) run, in MB."""
-    cmd = _first_args(lmp) + ["-log", "none", "-echo", "none", "-screen", "none", *args]
+    # (LIGGGHTS 3.8 reading an STL mesh writes to the screen unchecked: -screen none
+    # would crash it)
+    quiet = "/dev/null" if _first_args(lmp)[1:] == [] else "none"
+    cmd = _first_args(lmp) + ["-log", "none", "-echo", "none", "-screen", quiet, *args]
     proc = subprocess.Popen(cmd, cwd=cwd, env={**os.environ, **(env or {})})
     _, status, usage = os.wait4(proc.pid, 0)
     if status != 0:

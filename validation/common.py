@@ -51,7 +51,9 @@ def run_code(code, script, workdir, timeout=300):
     if code == "exadem":
         cmd = [str(exadem_lmp()), "-nocite", "-in", "in.run", "-log", "log.run", "-screen", "none"]
     elif code == "liggghts":
-        cmd = [str(liggghts_bin()), "-in", "in.run", "-log", "log.run", "-screen", "none"]
+        # (LIGGGHTS 3.8 reading an STL mesh writes to the screen unchecked: with -screen
+        # none it crashes)
+        cmd = [str(liggghts_bin()), "-in", "in.run", "-log", "log.run", "-screen", "screen.run"]
     else:
         raise ValueError(code)
     res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,

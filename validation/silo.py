@@ -158,15 +158,16 @@ def flow_rate(t, m):
     return float(rate), float(np.std(parts, ddof=1) / 2.0), (float(ts[0]), float(ts[-1]))
 
 
-def bulk_density(p, wd):
+def bulk_density(p, wd, area=None):
     """Mass of the grains with centres 5 d to (bed top - 5 d) above the floor over that
-    slab's volume, from the settled state."""
+    slab's volume (area: the silo's cross-section, by default this case's), from the
+    settled state."""
     _, col = common.read_dump_frames(wd / "settled.dump")
     z, r = col["z"][0], col["radius"][0]
     top = np.sort(z)[-int(0.02 * len(z))]            # the bed's top (2 % saltating spared)
     z1, z2 = 5 * p.d, top - 5 * p.d
     sel = (z >= z1) & (z < z2)
-    vol = p.width * p.length * p.d ** 2 * (z2 - z1)
+    vol = (p.width * p.length * p.d ** 2 if area is None else area) * (z2 - z1)
     return float(p.rho * 4.0 / 3.0 * math.pi * np.sum(r[sel] ** 3) / vol), float(top / p.d)
 
 
@@ -260,40 +261,47 @@ def run(quick=False, workdir=None, figures=None):
 
 
 def _figures(p, sc, results, fits, figures):
+    return [discharge_figure(
+        p, sc.slots, results, fits, figures / "silo_discharge.png", "slot", "slot width D / d",
+        lambda dd, k, cb, rho_b: cb * rho_b * math.sqrt(p.g) * p.length * p.d * ((dd - k) * p.d) ** 1.5)]
+
+
+def discharge_figure(p, sizes, results, fits, path, opening, xlabel, law):
+    """The mass against time of each code's run per opening size, and the flow rates
+    against the size with each code's Beverloo fit, law(D/d, k, C, rho_b); results and
+    fits keyed as run() keys them (also for validation/hopper.py)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    figures.mkdir(parents=True, exist_ok=True)
+    path.parent.mkdir(parents=True, exist_ok=True)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for k, slot in enumerate(sc.slots):
+    for k, size in enumerate(sizes):
         for j, code in enumerate(CODES):
-            r = results[slot, code]
+            r = results[size, code]
             axes[0].plot(r["t"], r["m"], "-" if j == 0 else "--", color=f"C{k}",
-                         label=f"{LABEL[code]}, D = {slot:g} d")
-    axes[0].set_xlabel("time since the slot opened (s)")
+                         label=f"{LABEL[code]}, D = {size:g} d")
+    axes[0].set_xlabel(f"time since the {opening} opened (s)")
     axes[0].set_ylabel("mass in the silo (kg)")
     axes[0].legend(fontsize=8)
     axes[0].grid(alpha=0.3)
     for j, code in enumerate(CODES):
-        w = [results[s, code]["rate"] for s in sc.slots]
-        e = np.nan_to_num([results[s, code]["se"] for s in sc.slots])
-        axes[1].errorbar(sc.slots, w, yerr=e, fmt="o" if j == 0 else "s", mfc="none" if j else None,
+        w = [results[s, code]["rate"] for s in sizes]
+        e = np.nan_to_num([results[s, code]["se"] for s in sizes])
+        axes[1].errorbar(sizes, w, yerr=e, fmt="o" if j == 0 else "s", mfc="none" if j else None,
                          capsize=3, color=f"C{j}", label=LABEL[code])
         if code in fits:
             k, cb, rho_b = fits[code]
-            dd = np.linspace(max(k, 0) + 0.2, sc.slots[-1] + 1, 100)
-            axes[1].plot(dd, cb * rho_b * math.sqrt(p.g) * p.length * p.d * ((dd - k) * p.d) ** 1.5,
-                         "-" if j == 0 else "--", color=f"C{j}", lw=0.8,
+            dd = np.linspace(max(k, 0) + 0.2, sizes[-1] + 1, 100)
+            axes[1].plot(dd, law(dd, k, cb, rho_b), "-" if j == 0 else "--", color=f"C{j}", lw=0.8,
                          label=f"Beverloo fit, {LABEL[code]}: k = {k:.2f}, C = {cb:.2f}")
-    axes[1].set_xlabel("slot width D / d")
+    axes[1].set_xlabel(xlabel)
     axes[1].set_ylabel("mass flow rate (kg/s)")
     axes[1].legend(fontsize=8)
     axes[1].grid(alpha=0.3)
     fig.tight_layout()
-    path = figures / "silo_discharge.png"
     fig.savefig(path, dpi=120)
     plt.close(fig)
-    return [path]
+    return path
 
 
 def _markdown(p, sc, n, rows, fits, checks, elapsed):

@@ -2,7 +2,7 @@
 # Copyright (2026) the PKG-EXADEM developers.
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """STL files of equipment for fix exadem/wall/mesh: a triangulated plane, a drum with caps,
-a conical hopper with its outlet, a funnel.
+a conical hopper with its outlet, a funnel, a flat-bottomed silo.
 
     PYTHONPATH=python python3 -m exadem.stl drum OUT.stl --radius R --length L [--facets N]
         [--axis y] [--no-caps] [--binary]
@@ -150,6 +150,20 @@ def funnel(top_radius, outlet_radius, height, spout, facets=72, axis="z", center
     rings = [_ring(center, outlet_radius, 0.0, facets, axis),
              _ring(center, outlet_radius, spout, facets, axis),
              _ring(center, top_radius, spout + height, facets, axis)]
+    return np.array(_band(rings[0], rings[1]) + _band(rings[1], rings[2]))
+
+
+def disk(radius, facets=72, axis="z", center=(0.0, 0.0, 0.0)):
+    """A flat disk (a fan of facets triangles) across axis at center: the lid or the
+    gate of an outlet of the other pieces of the same facets."""
+    return np.array(_disk(np.asarray(center, dtype=float), _ring(center, radius, 0.0, facets, axis), True))
+
+
+def silo(radius, height, outlet_radius, facets=72, axis="z", center=(0.0, 0.0, 0.0)):
+    """A flat-bottomed cylindrical silo: the mantle of radius from the bottom (at center)
+    up to height, and the bottom, an annulus around a circular outlet of outlet_radius."""
+    rings = [_ring(center, outlet_radius, 0.0, facets, axis), _ring(center, radius, 0.0, facets, axis),
+             _ring(center, radius, height, facets, axis)]
     return np.array(_band(rings[0], rings[1]) + _band(rings[1], rings[2]))
 
 

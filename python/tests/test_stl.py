@@ -51,6 +51,19 @@ def test_hopper_and_funnel_are_open_cones_of_the_given_sizes():
     assert f[:, :, 2].min() == pytest.approx(0.0) and f[:, :, 2].max() == pytest.approx(4.0)
 
 
+def test_silo_bottom_is_an_annulus_below_the_mantle():
+    n, r, h, ro = 48, 0.03, 0.06, 0.01
+    tris = stl.silo(r, h, ro, facets=n)
+    z = tris[:, :, 2]
+    bottom = tris[np.all(z == 0.0, axis=1)]
+    polygon = lambda rad: 0.5 * n * rad * rad * math.sin(2 * math.pi / n)
+    assert areas(bottom).sum() == pytest.approx(polygon(r) - polygon(ro), rel=1e-12)
+    side = 2 * r * math.sin(math.pi / n)
+    assert areas(tris).sum() - areas(bottom).sum() == pytest.approx(n * side * h, rel=1e-12)
+    counts = edge_counts(tris)
+    assert list(counts.values()).count(1) == 2 * n    # the outlet's rim and the mantle's top
+
+
 @pytest.mark.parametrize("binary", [False, True])
 def test_files_read_back(tmp_path, binary):
     tris = stl.plane((2.0, 1.0), (3, 2), origin=(0.5, -0.25, 0.125), jitter=0.2)

@@ -84,7 +84,8 @@ FixExaDEMWallMesh::FixExaDEMWallMesh(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (word == "velocity") {
       if (iarg + 3 >= narg) error->all(FLERR, "{}: keyword 'velocity' expects 3 values", where);
-      for (int k = 0; k < 3; k++) parse_motion_value("velocity", arg[iarg + 1 + k], v[k], velocity_var[k]);
+      for (int k = 0; k < 3; k++)
+        parse_motion_value("velocity", arg[iarg + 1 + k], v[k], velocity_var[k]);
       iarg += 4;
     } else if (word == "rotate") {
       // rotate axis AX AY AZ point PX PY PZ omega W
@@ -145,7 +146,8 @@ void FixExaDEMWallMesh::read_mesh(double scale, Vec3 move)
       message = e.what();
     }
     if (message.empty() && xyz.size() > (size_t) INT_MAX)
-      message = fmt::format("STL file {}: {} triangles, more than one mesh can hold", file, xyz.size() / 9);
+      message = fmt::format("STL file {}: {} triangles, more than one mesh can hold", file,
+                            xyz.size() / 9);
   }
   int length = (int) message.size();
   MPI_Bcast(&length, 1, MPI_INT, 0, world);
@@ -203,7 +205,8 @@ void FixExaDEMWallMesh::init()
   // bins about as wide as the reach of the largest particle, for its queries
   double widest = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) widest = std::max(widest, avec ? polyhedron_bound(i) : atom->radius[i]);
+    if (atom->mask[i] & groupbit)
+      widest = std::max(widest, avec ? polyhedron_bound(i) : atom->radius[i]);
   mesh.bin(2.0 * (widest + mesh_radius + 1.5 * neighbor->skin));
   listed_build = -1;
 }
@@ -301,9 +304,10 @@ void FixExaDEMWallMesh::list_near(double in_reach)
     // nearest first, so that each step takes the triangles it can reach as a prefix
     order.resize(near_tri.size() - before);
     for (size_t m = 0; m < order.size(); m++) order[m] = (int) m;
+    const double *dist = near_distance.data() + before;
+    const int *tri = near_tri.data() + before;
     std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return near_distance[before + a] < near_distance[before + b] ||
-          (near_distance[before + a] == near_distance[before + b] && near_tri[before + a] < near_tri[before + b]);
+      return dist[a] < dist[b] || (dist[a] == dist[b] && tri[a] < tri[b]);
     });
     sorted_tri.resize(order.size());
     sorted_distance.resize(order.size());
@@ -402,7 +406,8 @@ double FixExaDEMWallMesh::atom_contacts(int k, double in_reach, double drift)
   // the triangles within the atom's reach: those that were within it grown by how far
   // the atom and the mesh have moved since the listing (nearest first)
   const Vec3 moved = Vec3{atom->x[i][0], atom->x[i][1], atom->x[i][2]} - near_x[k];
-  const double bound = (avec ? polyhedron_bound(i) : r) - r + reach + std::sqrt(dot(moved, moved)) + drift;
+  const double bound =
+      (avec ? polyhedron_bound(i) : r) - r + reach + std::sqrt(dot(moved, moved)) + drift;
   const int *tris = near_tri.data() + near_start[k];
   const double *distances = near_distance.data() + near_start[k];
   int ntris = 0;
@@ -519,7 +524,9 @@ void FixExaDEMWallMesh::body_feature_contacts(int i, const int *tris, int ntris,
       for (int s = 0; s < nbeside && in_wedge; s++) {
         const int t = beside[s];
         int c = 0;
-        while (mesh.corner_vertex(t, c) == mesh.edge_end(e, 0) || mesh.corner_vertex(t, c) == mesh.edge_end(e, 1)) c++;
+        while (mesh.corner_vertex(t, c) == mesh.edge_end(e, 0) ||
+               mesh.corner_vertex(t, c) == mesh.edge_end(e, 1))
+          c++;
         const Vec3 w = place.to_space(mesh.corner(t, c)) - a;
         const Vec3 into = w - (dot(w, mesh_line.u) / mesh_line.uu) * mesh_line.u;
         in_wedge = dot(d, into) < -tol * dist * std::sqrt(dot(into, into));

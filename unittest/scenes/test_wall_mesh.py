@@ -404,7 +404,7 @@ DUMP = "dump d all custom {n} final.dump id xu yu zu vx vy vz omegax omegay omeg
        "dump_modify d sort id format float %.16e\n"
 
 
-def mesh_drum_state(tmp_path, particles, name, nprocs, newton="off", split=False):
+def mesh_drum_state(tmp_path, particles, name, nprocs, newton="off", split=False, tiled=False):
     work = tmp_path / name
     work.mkdir()
     path = tmp_path / "drum.stl"
@@ -412,6 +412,9 @@ def mesh_drum_state(tmp_path, particles, name, nprocs, newton="off", split=False
         stl.write(path, stl.drum(3.0, 3.0, facets=72, axis="y"))
     scene = DRUM_SCENE.format(newton=newton, **PARTICLES[particles])
     run = DRUM_RUN.format(stl=path, **PARTICLES[particles])
+    if tiled:    # recursive-bisection balancing every 100 steps
+        scene = scene.replace("comm_modify     vel yes\n", "comm_modify     vel yes\ncomm_style      tiled\n")
+        run += "fix             lb all balance 100 1.0 rcb\n"
     if not split:
         run_lmp(scene + run + DUMP.format(n=1500) + "run 1500\n", work, nprocs)
     else:
@@ -433,6 +436,8 @@ def test_mesh_drum_ranks_and_restart(tmp_path, particles):
     assert max_diff(one, mesh_drum_state(tmp_path, particles, "two", 2)[0]) < 1e-8
     assert max_diff(one, mesh_drum_state(tmp_path, particles, "newton", 2, newton="on")[0]) < 1e-8
     assert max_diff(one, mesh_drum_state(tmp_path, particles, "split", 2, split=True)[0]) < 1e-8
+    if particles == "spheres":
+        assert max_diff(one, mesh_drum_state(tmp_path, particles, "tiled", 2, tiled=True)[0]) < 1e-8
 
 
 def test_mesh_drum_among_kokkos_styles_is_the_plain_run(tmp_path):
