@@ -334,10 +334,11 @@ int TriangleMesh::ball_contacts(Vec3 p, double reach, const int *tris, int n, Me
     if (found[m].distance < reach && found[m].distance > 0.0 && !dominated(found[m], tol))
       order.push_back(m);
 
-  // patches: the triangles in reach joined through smooth sides (a union-find)
+  // patches: the triangles in reach joined through smooth sides (a union-find; not
+  // needed for one point or none)
   patch.resize(n);
   for (int m = 0; m < n; m++) patch[m] = m;
-  for (int m = 0; m < n; m++) {
+  for (int m = 0; m < n && order.size() > 1; m++) {
     if (!(found[m].distance < reach)) continue;
     for (int k = 0; k < 3; k++) {
       const int across = smooth_across[3 * tris[m] + k];
