@@ -5,9 +5,10 @@
 """bench/mesh_drum: bench/drum's rotating drum of 10,368 glass beads with the drum an STL
 mesh (360 facets, 720 triangles): fix exadem/wall/mesh against LIGGGHTS 3.8 (fix
 mesh/surface + wall/gran mesh + move/mesh rotate, the same STL file and law), and against
-the package's own analytic drum (fix exadem/wall/cylinder); then the cost of a
-200,000-triangle drum against a 2,000-triangle one with the same facets (the fine one
-cuts each facet into 100 along the axis: the same contacts). Alternating runs, 1 core.
+the package's own analytic drum (fix exadem/wall/cylinder); then the cost of 200,000
+triangles against 2,000 (1000 facets): the same drum 100 times longer (the same triangles
+near the beads), and the drum with each facet cut into 100 along the axis (triangles
+smaller than the beads). Alternating runs, 1 core.
 
 Usage: bench/mesh_drum/run.py [--steps N] [--rounds R] [--check-steps N (0: no check)]
                               [--keep DIR [--reuse-bed]] [--no-liggghts]
@@ -19,7 +20,8 @@ rolling regime on the analytic drum; write_data, replicated twice along the axis
      and rotational energy, and their differences;
   2. times them: R alternating rounds of N steps of each, median timesteps/s, the ratios
      and the max RSS of one run of each;
-  3. times the 2,000- and 200,000-triangle drums the same way (and their loading time).
+  3. times the 2,000- and the two 200,000-triangle drums the same way (and their loading
+     time).
 LIGGGHTS: `liggghts` on the PATH (Debian package liggghts) or $LIGGGHTS.
 """
 import argparse
@@ -29,6 +31,7 @@ import platform
 import re
 import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -37,8 +40,6 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 import benchlib  # noqa: E402
 
 here = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(here.parents[1] / "python"))
-from exadem import stl  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--steps", type=int, default=3000)
@@ -79,12 +80,21 @@ natoms = re.search(r"^\s*(\d+) atoms", (work / "drum2.data").read_text(), re.M).
 print(f"bed: {natoms} spheres, settled and turned 1.19 s into the rolling regime "
       f"({time.time() - t0:.0f} s, {work / 'drum2.data'})")
 
-# the drums: radius 40 mm about y, over the periodic length (0 to 40 mm) and beyond it
-center = (0.0, 0.02, 0.0)
-stl.write(work / "drum360.stl", stl.drum(0.04, 0.05, 360, "y", center=center, caps=False))
-stl.write(work / "drum2k.stl", stl.drum(0.04, 0.05, 1000, "y", center=center, caps=False), binary=True)
-stl.write(work / "drum200k.stl", stl.drum(0.04, 0.05, 1000, "y", center=center, caps=False,
-                                          segments=100), binary=True)
+# the drums: radius 40 mm about y, over the periodic length (0 to 40 mm) and beyond it;
+# written by another process (a child of this one would count its memory in its max RSS)
+def drum_file(name, facets, length, segments=1, binary=True):
+    subprocess.run([sys.executable, "-m", "exadem.stl", "drum", name, "--radius", "0.04",
+                    "--length", str(length), "--facets", str(facets), "--axis", "y", "--center",
+                    "0", "0.02", "0", "--segments", str(segments), "--no-caps"]
+                   + (["--binary"] if binary else []),
+                   cwd=work, check=True, stdout=subprocess.DEVNULL,
+                   env={**os.environ, "PYTHONPATH": str(here.parents[1] / "python")})
+
+
+drum_file("drum360.stl", 360, 0.05, binary=False)    # (ASCII: LIGGGHTS 3.8 reads no binary STL)
+drum_file("drum2k.stl", 1000, 0.05)
+drum_file("drum200k_long.stl", 1000, 5.0, segments=100)    # the same triangles near the beads
+drum_file("drum200k_fine.stl", 1000, 0.05, segments=100)   # each facet cut into 100 along y
 
 common = ["-in", inp, "-var", "mode", "run", "-var", "data", "drum2.data"]
 ours = {"exadem/wall/mesh 720": common + ["-var", "wall", "mesh", "-var", "stl", "drum360.stl"],
@@ -142,16 +152,20 @@ if liggghts:
     print(f"ratio exadem/wall/mesh / LIGGGHTS mesh: speed {mesh[0] / lig[0]:.3f}x, "
           f"max RSS {mesh[2] / lig[2]:.3f}")
 
-# 3. 2,000 against 200,000 triangles
+# 3. 2,000 against 200,000 triangles: the same drum 100 times longer (the same triangles
+# near the beads), and the drum with each facet cut into 100 along the axis (triangles of
+# 0.5 mm by 0.25 mm, smaller than the beads: many more within a bead's reach)
 print(f"\ntriangles: {opt.rounds} rounds of {opt.steps} steps")
-fine = {f"mesh {n} triangles": (common + ["-var", "wall", "mesh", "-var", "stl", f"drum{k}.stl",
-                                          "-var", "steps", str(opt.steps)], None)
-        for n, k in (("2,000", "2k"), ("200,000", "200k"))}
-res = benchlib.compare(fine, work, opt.rounds)
+meshes = {"mesh 2,000": "drum2k.stl", "mesh 200,000, 100x longer": "drum200k_long.stl",
+          "mesh 200,000, 100x finer": "drum200k_fine.stl"}
+sizes = {name: (common + ["-var", "wall", "mesh", "-var", "stl", path, "-var", "steps", str(opt.steps)], None)
+         for name, path in meshes.items()}
+res = benchlib.compare(sizes, work, opt.rounds)
 for name, (med, rates, rss) in res.items():
-    _, out = benchlib.run_once(fine[name][0][:-2] + ["-var", "steps", "0"], work)
+    _, out = benchlib.run_once(sizes[name][0][:-2] + ["-var", "steps", "0"], work)
     load = re.search(r"triangles .* in ([0-9.e+-]+) s", out).group(1)
-    print(f"{name:24s} median {med:8.2f} timesteps/s  (min {min(rates):.2f}, max {max(rates):.2f})"
+    print(f"{name:28s} median {med:8.2f} timesteps/s  (min {min(rates):.2f}, max {max(rates):.2f})"
           f"  max RSS {rss:6.1f} MB, mesh read and built in {load} s")
-a, b = (res[n][0] for n in fine)
-print(f"cost of 200,000 triangles against 2,000: {a / b:.3f}x")
+base = res["mesh 2,000"][0]
+for name in list(meshes)[1:]:
+    print(f"cost of the {name[5:]} against 2,000 triangles: {base / res[name][0]:.3f}x")

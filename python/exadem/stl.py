@@ -5,7 +5,7 @@
 a conical hopper with its outlet, a funnel, a flat-bottomed silo.
 
     PYTHONPATH=python python3 -m exadem.stl drum OUT.stl --radius R --length L [--facets N]
-        [--axis y] [--no-caps] [--binary]
+        [--axis y] [--center X Y Z] [--segments K] [--no-caps] [--binary]
     PYTHONPATH=python python3 -m exadem.stl hopper OUT.stl --top-radius RT --outlet-radius RO
         --height H [--facets N] [--binary]
     PYTHONPATH=python python3 -m exadem.stl funnel OUT.stl --top-radius RT --outlet-radius RO
@@ -180,9 +180,12 @@ def main(argv=None):
             continue
         s.add_argument("--facets", type=int, default=360 if kind == "drum" else 72)
         s.add_argument("--axis", default="y" if kind == "drum" else "z")
+        s.add_argument("--center", type=float, nargs=3, default=(0.0, 0.0, 0.0),
+                       help="the drum's center, or the outlet's (default 0 0 0)")
         if kind == "drum":
             s.add_argument("--radius", type=float, required=True)
             s.add_argument("--length", type=float, required=True)
+            s.add_argument("--segments", type=int, default=1, help="pieces of each facet along the axis")
             s.add_argument("--no-caps", action="store_true")
         else:
             s.add_argument("--top-radius", type=float, required=True)
@@ -192,11 +195,13 @@ def main(argv=None):
                 s.add_argument("--spout", type=float, required=True)
     args = p.parse_args(argv)
     if args.kind == "drum":
-        tris = drum(args.radius, args.length, args.facets, args.axis, caps=not args.no_caps)
+        tris = drum(args.radius, args.length, args.facets, args.axis, args.center, not args.no_caps,
+                    args.segments)
     elif args.kind == "hopper":
-        tris = hopper(args.top_radius, args.outlet_radius, args.height, args.facets, args.axis)
+        tris = hopper(args.top_radius, args.outlet_radius, args.height, args.facets, args.axis, args.center)
     elif args.kind == "funnel":
-        tris = funnel(args.top_radius, args.outlet_radius, args.height, args.spout, args.facets, args.axis)
+        tris = funnel(args.top_radius, args.outlet_radius, args.height, args.spout, args.facets, args.axis,
+                      args.center)
     else:
         tris = plane(tuple(args.size), tuple(args.cells))
     write(args.out, tris, binary=args.binary)
