@@ -31,9 +31,9 @@ FixStyle(exadem/wall/cylinder/kk/host,FixExaDEMWallCylinderKokkos<LMPHostType>);
 namespace LAMMPS_NS {
 
 template <class DeviceType>
-class FixExaDEMWallCylinderKokkos : public FixExaDEMWallKokkos<DeviceType, FixExaDEMWallCylinder> {
+class FixExaDEMWallCylinderKokkos : public FixExaDEMWallSurfaceKokkos<DeviceType, FixExaDEMWallCylinder> {
  public:
-  using FixExaDEMWallKokkos<DeviceType, FixExaDEMWallCylinder>::FixExaDEMWallKokkos;
+  using FixExaDEMWallSurfaceKokkos<DeviceType, FixExaDEMWallCylinder>::FixExaDEMWallSurfaceKokkos;
 };
 
 }    // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "exadem_kokkos.h"
 #include "exadem_wall_contact.h"
 #include "fix_exadem_wall_cylinder.h"
+#include "fix_exadem_wall_mesh.h"
 #include "fix_exadem_wall_plane.h"
 
 #include "atom_kokkos.h"
@@ -36,48 +37,25 @@ using ExaDEM::Vec3;
 template <class DeviceType, class Surface, bool ROLLING, bool VATOM> struct ExaDEMWallLoop {
   typedef DeviceType device_type;
   typedef ExaDEMWallSums value_type;
-  typedef ArrayTypes<DeviceType> AT;
-  typename AT::t_x_array_randomread x;
-  typename AT::t_v_array_randomread v, omega;
-  typename AT::t_f_array f, torque;
-  typename AT::t_float_1d_randomread radius, rmass;
-  typename AT::t_int_1d_randomread mask;
-  typename AT::t_float_2d history;
-  typename AT::t_virial_array vatom;
+  ExaDEMWallLoopData<DeviceType> a;
   Surface wall;
-  Vec3 ref;
-  ExaDEM::ContactParams law;
-  double dt;
-  int groupbit, nsurf, nhist;
-  bool update_history;
+  int nsurf;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, ExaDEMWallSums &sum) const
   {
-    if (!(mask(i) & groupbit)) return;
-    const Vec3 xi = {x(i, 0), x(i, 1), x(i, 2)};
+    if (!(a.mask(i) & a.groupbit)) return;
+    const Vec3 xi = {a.x(i, 0), a.x(i, 1), a.x(i, 2)};
     for (int s = 0; s < nsurf; s++) {
-      double *h = &history(i, s * nhist);
+      double *h = &a.history(i, s * a.nhist);
       Vec3 n;
-      const double dn = wall.overlap(xi, radius(i), s, false, n);
-      if (!ExaDEM::wall_in_play(law, dn, h)) continue;
-      const Vec3 vi = {v(i, 0), v(i, 1), v(i, 2)};
-      const Vec3 wi = {omega(i, 0), omega(i, 1), omega(i, 2)};
+      const double dn = wall.overlap(xi, a.radius(i), s, false, n);
+      if (!ExaDEM::wall_in_play(a.law, dn, h)) continue;
+      const Vec3 vi = {a.v(i, 0), a.v(i, 1), a.v(i, 2)};
+      const Vec3 wi = {a.omega(i, 0), a.omega(i, 1), a.omega(i, 2)};
       ExaDEM::WallContactForce out;
-      ExaDEM::wall_contact(law, wall, s, xi, radius(i), dn, n, xi, vi, wi, rmass(i), dt,
-                           update_history, ROLLING, false, h, out);
-      f(i, 0) += out.force.x;
-      f(i, 1) += out.force.y;
-      f(i, 2) += out.force.z;
-      torque(i, 0) += out.torque.x;
-      torque(i, 1) += out.torque.y;
-      torque(i, 2) += out.torque.z;
-      sum.energy += out.energy;
-      double vir[6];
-      ExaDEM::wall_load_and_virial(out, xi, ref, sum.load, vir);
-      for (int k = 0; k < 6; k++) {
-        sum.virial[k] += vir[k];
-        if (VATOM) vatom(i, k) += vir[k];
-      }
+      ExaDEM::wall_contact(a.law, wall, s, xi, a.radius(i), dn, n, xi, vi, wi, a.rmass(i), a.dt,
+                           a.update_history, ROLLING, false, h, out);
+      a.template apply<VATOM>(i, xi, out, sum);
     }
   }
 };
@@ -157,45 +135,10 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_force(int vflag)
   atomKK->modified(this->execution_space, this->datamask_modify);
   k_history.template sync<DeviceType>();
   k_history.template modify<DeviceType>();
-
-  typedef decltype(this->surface()) Surface;
   const int nlocal = this->atom->nlocal;
   const bool vatom_asked = this->vflag_atom;
   if (vatom_asked) d_vatom = typename ArrayTypes<DeviceType>::t_virial_array("exadem/wall:vatom", nlocal);
-
-  // one loop type per choice of rolling resistance and per-atom virial
-  auto run = [&](auto rolling, auto vatom) {
-    ExaDEMWallLoop<DeviceType, Surface, decltype(rolling)::value, decltype(vatom)::value> loop;
-    loop.x = atomKK->k_x.template view<DeviceType>();
-    loop.v = atomKK->k_v.template view<DeviceType>();
-    loop.omega = atomKK->k_omega.template view<DeviceType>();
-    loop.f = atomKK->k_f.template view<DeviceType>();
-    loop.torque = atomKK->k_torque.template view<DeviceType>();
-    loop.radius = atomKK->k_radius.template view<DeviceType>();
-    loop.rmass = atomKK->k_rmass.template view<DeviceType>();
-    loop.mask = atomKK->k_mask.template view<DeviceType>();
-    loop.history = k_history.template view<DeviceType>();
-    loop.vatom = d_vatom;
-    loop.wall = this->surface();
-    loop.ref = this->reference_point();
-    loop.law = this->law;
-    loop.dt = this->update->dt;
-    loop.groupbit = this->groupbit;
-    loop.nsurf = this->nsurfaces();
-    loop.nhist = this->nhist;
-    loop.update_history = !this->update->setupflag;
-    ExaDEMWallSums sums;
-    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, nlocal), loop, sums);
-    return sums;
-  };
-  using yes = std::true_type;
-  using no = std::false_type;
-  const bool rolling = this->nhist == ExaDEM::WALL_HISTORY_ROLLING;
-  ExaDEMWallSums sums;
-  if (rolling)
-    sums = vatom_asked ? run(yes(), yes()) : run(yes(), no());
-  else
-    sums = vatom_asked ? run(no(), yes()) : run(no(), no());
+  const ExaDEMWallSums sums = contact_sums(vatom_asked);
 
   this->energy = sums.energy;
   for (int k = 0; k < 6; k++) this->wall_load[k] = sums.load[k];
@@ -206,6 +149,50 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_force(int vflag)
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 6; k++) this->vatom[i][k] += h_vatom(i, k);
   }
+}
+
+template <class DeviceType, class PlainWall>
+ExaDEMWallLoopData<DeviceType> FixExaDEMWallKokkos<DeviceType, PlainWall>::loop_data() const
+{
+  AtomKokkos *atomKK = this->atomKK;
+  ExaDEMWallLoopData<DeviceType> a;
+  a.x = atomKK->k_x.template view<DeviceType>();
+  a.v = atomKK->k_v.template view<DeviceType>();
+  a.omega = atomKK->k_omega.template view<DeviceType>();
+  a.f = atomKK->k_f.template view<DeviceType>();
+  a.torque = atomKK->k_torque.template view<DeviceType>();
+  a.radius = atomKK->k_radius.template view<DeviceType>();
+  a.rmass = atomKK->k_rmass.template view<DeviceType>();
+  a.mask = atomKK->k_mask.template view<DeviceType>();
+  a.history = k_history.template view<DeviceType>();
+  a.vatom = d_vatom;
+  a.ref = this->reference_point();
+  a.law = this->law;
+  a.dt = this->update->dt;
+  a.groupbit = this->groupbit;
+  a.nhist = this->nhist;
+  a.update_history = !this->update->setupflag;
+  return a;
+}
+
+// one loop type per choice of rolling resistance and per-atom virial
+template <class DeviceType, class PlainWall>
+ExaDEMWallSums FixExaDEMWallSurfaceKokkos<DeviceType, PlainWall>::contact_sums(bool vatom_asked)
+{
+  typedef decltype(this->surface()) Surface;
+  auto run = [&](auto rolling, auto vatom) {
+    ExaDEMWallLoop<DeviceType, Surface, decltype(rolling)::value, decltype(vatom)::value> loop;
+    loop.a = this->loop_data();
+    loop.wall = this->surface();
+    loop.nsurf = this->nsurfaces();
+    ExaDEMWallSums sums;
+    Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, this->atom->nlocal), loop, sums);
+    return sums;
+  };
+  using yes = std::true_type;
+  using no = std::false_type;
+  if (this->law.kr > 0.0) return vatom_asked ? run(yes(), yes()) : run(yes(), no());
+  return vatom_asked ? run(no(), yes()) : run(no(), no());
 }
 
 /* ----------------------------------------------------------------------
@@ -242,6 +229,14 @@ double *FixExaDEMWallKokkos<DeviceType, PlainWall>::new_contact(int i, int key)
   double *h = &history[i][key * this->nhist];
   for (int k = 0; k < this->nhist; k++) h[k] = 0.0;
   return h;
+}
+
+template <class DeviceType, class PlainWall>
+bool FixExaDEMWallKokkos<DeviceType, PlainWall>::has_contacts(int i) const
+{
+  for (int key = 0; key < this->nsurfaces(); key++)
+    if (stored_contact(i, key)) return true;
+  return false;
 }
 
 template <class DeviceType, class PlainWall>
@@ -320,8 +315,14 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::unpack_restart(int nlocal, int 
 namespace LAMMPS_NS {
 template class FixExaDEMWallKokkos<LMPDeviceType, FixExaDEMWallPlane>;
 template class FixExaDEMWallKokkos<LMPDeviceType, FixExaDEMWallCylinder>;
+template class FixExaDEMWallKokkos<LMPDeviceType, FixExaDEMWallMesh>;
+template class FixExaDEMWallSurfaceKokkos<LMPDeviceType, FixExaDEMWallPlane>;
+template class FixExaDEMWallSurfaceKokkos<LMPDeviceType, FixExaDEMWallCylinder>;
 #ifdef LMP_KOKKOS_GPU
 template class FixExaDEMWallKokkos<LMPHostType, FixExaDEMWallPlane>;
 template class FixExaDEMWallKokkos<LMPHostType, FixExaDEMWallCylinder>;
+template class FixExaDEMWallKokkos<LMPHostType, FixExaDEMWallMesh>;
+template class FixExaDEMWallSurfaceKokkos<LMPHostType, FixExaDEMWallPlane>;
+template class FixExaDEMWallSurfaceKokkos<LMPHostType, FixExaDEMWallCylinder>;
 #endif
 }    // namespace LAMMPS_NS

@@ -31,9 +31,9 @@ FixStyle(exadem/wall/plane/kk/host,FixExaDEMWallPlaneKokkos<LMPHostType>);
 namespace LAMMPS_NS {
 
 template <class DeviceType>
-class FixExaDEMWallPlaneKokkos : public FixExaDEMWallKokkos<DeviceType, FixExaDEMWallPlane> {
+class FixExaDEMWallPlaneKokkos : public FixExaDEMWallSurfaceKokkos<DeviceType, FixExaDEMWallPlane> {
  public:
-  using FixExaDEMWallKokkos<DeviceType, FixExaDEMWallPlane>::FixExaDEMWallKokkos;
+  using FixExaDEMWallSurfaceKokkos<DeviceType, FixExaDEMWallPlane>::FixExaDEMWallSurfaceKokkos;
 };
 
 }    // namespace LAMMPS_NS

@@ -258,116 +258,20 @@ double TriangleMesh::distance(Vec3 p, const int *tris, int n) const
   return best;
 }
 
-/* ----------------------------------------------------------------------
-   the contacts of a ball: each candidate triangle's closest point, those on an
-   edge or a corner kept only if no triangle sharing it is closer, then those
-   that coincide taken once (the nearest)
-
-   Round-off: the distances are good to about 1e-16 of the triangles' and the
-   reach's size; a point counts as dominated when a neighbour is closer by more
-   than tol = 1e-13 of that size, and two points as one when they are within
-   3 sqrt(reach tol) (beyond which a neighbour on a flat or convex region is
-   closer by more than tol), so that no pair is neither.
-------------------------------------------------------------------------- */
-
-int TriangleMesh::patch_of(int m) const
-{
-  while (patch[m] != m) m = patch[m] = patch[patch[m]];
-  return m;
-}
-
-bool TriangleMesh::dominated(const MeshContact &c, double tol) const
-{
-  if (c.kind == MESH_FACE) return false;
-  const int *first = c.kind == MESH_EDGE ? &edge_tri[edge_start[c.feature]]
-                                         : &vertex_tri[vertex_start[c.feature]];
-  const int *last = c.kind == MESH_EDGE ? &edge_tri[0] + edge_start[c.feature + 1]
-                                        : &vertex_tri[0] + vertex_start[c.feature + 1];
-  for (const int *t = first; t < last; t++) {
-    const int s = slot_of[*t];
-    if (s >= 0 && found[s].distance < c.distance - tol) return true;
-  }
-  return false;
-}
-
+// (the candidates' scratch as long as the candidates: no query runs out of room)
 int TriangleMesh::ball_contacts(Vec3 p, double reach, const int *tris, int n, MeshContact *out,
                                 int most) const
 {
   found.resize(n);
-  double size = 0.0;
-  for (int m = 0; m < n; m++) {
-    const int t = tris[m];
-    MeshContact &c = found[m];
-    c.tri = t;
-    slot_of[t] = m;
-    // a triangle whose plane is beyond the reach can neither touch the ball nor be
-    // closer than a contact (most of the candidates of a ball on a fine mesh)
-    const double height = dot(p - corner(t, 0), normal[t]);
-    if (!(std::fabs(height) < reach)) {
-      c.distance = INFINITY;
-      c.kind = MESH_FACE;
-      continue;
-    }
-    const TrianglePoint cp = closest(p, t);
-    c.kind = cp.kind;
-    c.q = cp.q;
-    if (cp.kind == MESH_FACE) {
-      // the height over the plane, as a plane wall has it
-      c.normal = height >= 0.0 ? normal[t] : -normal[t];
-      c.distance = std::fabs(height);
-      c.feature = t;
-    } else {
-      const Vec3 d = p - cp.q;
-      const double dd = dot(d, d);
-      // (beyond the reach the distance only needs to be known as such)
-      c.distance = dd < reach * reach ? std::sqrt(dd) : INFINITY;
-      c.normal = c.distance > 0.0 && dd < reach * reach ? (1.0 / c.distance) * d : Vec3{0.0, 0.0, 0.0};
-      c.feature = cp.kind == MESH_EDGE ? side_edge[3 * t + cp.index] : corners[3 * t + cp.index];
-    }
-    size = std::max(size, extent[t]);
-  }
-  const double tol = 1e-13 * (size + reach);
-  const double same = 3.0 * std::sqrt(reach * tol);
-  int count = 0;
-  order.clear();
-  for (int m = 0; m < n; m++)
-    if (found[m].distance < reach && found[m].distance > 0.0 && !dominated(found[m], tol))
-      order.push_back(m);
-
-  // patches: the triangles in reach joined through smooth sides (a union-find; not
-  // needed for one point or none)
+  order.resize(n);
   patch.resize(n);
-  for (int m = 0; m < n; m++) patch[m] = m;
-  for (int m = 0; m < n && order.size() > 1; m++) {
-    if (!(found[m].distance < reach)) continue;
-    for (int k = 0; k < 3; k++) {
-      const int across = smooth_across[3 * tris[m] + k];
-      const int other = across < 0 ? -1 : slot_of[across];
-      if (other < 0 || !(found[other].distance < reach)) continue;
-      const int a = patch_of(m), b = patch_of(other);
-      if (a != b) patch[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  // (a handful: by insertion)
-  const auto before = [&](int a, int b) {
-    return found[a].distance < found[b].distance ||
-        (found[a].distance == found[b].distance && found[a].tri < found[b].tri);
-  };
-  for (size_t m = 1; m < order.size(); m++)
-    for (size_t q = m; q > 0 && before(order[q], order[q - 1]); q--) std::swap(order[q], order[q - 1]);
-  // nearest first: one contact per patch, and none where one was taken already
-  for (int m : order) {
-    const MeshContact &c = found[m];
-    const int p = patch_of(m);
-    bool repeated = false;
-    for (int k = 0; k < count && !repeated; k++) {
-      const Vec3 d = c.q - out[k].q;
-      repeated = dot(d, d) <= same * same || patch_of(slot_of[out[k].tri]) == p;
-    }
-    if (repeated) continue;
-    if (count == most) break;
-    out[count++] = c;
-  }
-  for (int m = 0; m < n; m++) slot_of[tris[m]] = -1;
-  return count;
+  const MeshQueryScratch scratch = {found.data(), patch.data(), order.data(), n, slot_of.data()};
+  return mesh_ball_contacts(arrays(), p, reach, tris, n, out, most, scratch);
+}
+
+MeshArrays TriangleMesh::arrays() const
+{
+  return {vertex.data(), normal.data(), corners.data(), side_edge.data(), smooth_across.data(),
+          edge_ends.data(), edge_start.data(), edge_tri.data(), vertex_start.data(),
+          vertex_tri.data(), extent.data()};
 }

@@ -124,6 +124,7 @@ class FixExaDEMWall : public Fix {
   virtual const double *stored_contact(int i, int key) const;
   virtual double *new_contact(int i, int key);
   virtual void clear_contacts(int i);
+  virtual bool has_contacts(int i) const { return first_contact[i] >= 0; }
   virtual void set_keys(int n);    // more keys (polyhedra with more vertices)
   // The pool's contacts of atom i for a subclass's own loop (plain storage only):
   // the values of key (null for none), the keys it has, one dropped.

@@ -256,25 +256,11 @@ Vec3 FixExaDEMWallMesh::reference_point() const
   return place.to_space(0.5 * (mesh.lower() + mesh.upper()));
 }
 
-// the feature of contact c placed in space, moving with the mesh
-ExaDEM::MeshFeatureSurface FixExaDEMWallMesh::feature_in_space(const ExaDEM::MeshContact &c) const
+// how the mesh stands and moves this step
+ExaDEM::MeshMotion FixExaDEMWallMesh::motion() const
 {
-  ExaDEM::MeshFeatureSurface s;
-  s.kind = c.kind;
-  if (c.kind == ExaDEM::MESH_FACE) {
-    s.point = place.to_space(mesh.corner(c.tri, 0));
-    s.dir = place.direction_to_space(c.normal);
-  } else {
-    s.point = place.to_space(c.q);
-    s.dir = c.kind == ExaDEM::MESH_EDGE ? place.direction_to_space(mesh.edge_direction(c.feature))
-                                        : Vec3{0.0, 0.0, 0.0};
-  }
-  s.radius = mesh_radius;
-  s.velocity = velocity;
-  s.spin = turning ? spin * place.axis : Vec3{0.0, 0.0, 0.0};
-  s.center = place.pivot + place.shift;
-  s.dt = update->dt;
-  return s;
+  return {place, mesh_radius, velocity, turning ? spin * place.axis : Vec3{0.0, 0.0, 0.0},
+          update->dt};
 }
 
 /* ----------------------------------------------------------------------
@@ -299,8 +285,7 @@ void FixExaDEMWallMesh::list_near(double in_reach)
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
     mesh.triangles_near(place.to_mesh(xi), bound + mesh_radius - std::min(in_reach, 0.0) + 1.5 * skin,
                         near_tri, &near_distance);
-    contact_keys(i, stored_keys);
-    if (near_tri.size() == before && stored_keys.empty()) continue;
+    if (near_tri.size() == before && !has_contacts(i)) continue;
     // nearest first, so that each step takes the triangles it can reach as a prefix
     order.resize(near_tri.size() - before);
     for (size_t m = 0; m < order.size(); m++) order[m] = (int) m;
@@ -327,22 +312,45 @@ void FixExaDEMWallMesh::list_near(double in_reach)
   listed_angle = place.angle;
 }
 
-void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
+// Whether the listing is out of date (then drift is 0 after list_near()); drift:
+// how far a point of the mesh has moved at most since the listing.
+bool FixExaDEMWallMesh::listing_stale(double &drift) const
+{
+  const Vec3 moved = place.shift - listed_shift;
+  drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
+  return update->setupflag || neighbor->ncalls != listed_build || atom->nlocal != listed_atoms ||
+      drift > 0.5 * neighbor->skin;
+}
+
+void FixExaDEMWallMesh::clear_triangle_loads()
 {
   for (int t : loaded)
     for (int k = 0; k < 3; k++) triangle_load[3 * t + k] = 0.0;
   loaded.clear();
   triangle_load.resize(3 * (size_t) mesh.ntri(), 0.0);
   load_summed = false;
+}
 
+void FixExaDEMWallMesh::add_triangle_load(int t, Vec3 f)
+{
+  double *load = &triangle_load[3 * (size_t) t];
+  if (load[0] == 0.0 && load[1] == 0.0 && load[2] == 0.0) loaded.push_back(t);
+  load[0] -= f.x;
+  load[1] -= f.y;
+  load[2] -= f.z;
+}
+
+void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
+{
+  clear_triangle_loads();
   const double in_reach = ExaDEM::interaction_overlap(law);
-  const Vec3 moved = place.shift - listed_shift;
-  double drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
-  if (update->setupflag || neighbor->ncalls != listed_build || atom->nlocal != listed_atoms ||
-      drift > 0.5 * neighbor->skin) {
+  double drift;
+  if (listing_stale(drift)) {
     list_near(in_reach);
     drift = 0.0;
   }
+  const ExaDEM::MeshArrays arrays = mesh.arrays();
+  const ExaDEM::MeshMotion now = motion();
 
   const int *mask = atom->mask;
   const Vec3 ref = reference_point();
@@ -359,14 +367,14 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
       int in_overlap = 0, flagged = 0;
       for (const BallContact &c : contacts) {
         Vec3 n;
-        in_overlap += feature_in_space(c.at).overlap(c.center, r, 0, false, n) > 0.0;
+        in_overlap += ExaDEM::mesh_feature_surface(arrays, now, c.at).overlap(c.center, r, 0, false, n) > 0.0;
         const double *h = contact_values(i, c.key);
         flagged += h && h[ExaDEM::WALL_FLAG] != 0.0;
       }
       mass = ExaDEM::contact_mass(law, atom->rmass[i], MAX(in_overlap, flagged));
     }
     for (const BallContact &c : contacts) {
-      const ExaDEM::MeshFeatureSurface feature = feature_in_space(c.at);
+      const ExaDEM::MeshFeatureSurface feature = ExaDEM::mesh_feature_surface(arrays, now, c.at);
       Vec3 n;
       const double dn = feature.overlap(c.center, r, 0, false, n);
       const double *h = contact_values(i, c.key);
@@ -378,11 +386,7 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
         kept[nhist - 2] = c.at.normal.y;
         kept[nhist - 1] = c.at.normal.z;
       }
-      double *load = &triangle_load[3 * (size_t) c.at.tri];
-      if (load[0] == 0.0 && load[1] == 0.0 && load[2] == 0.0) loaded.push_back(c.at.tri);
-      load[0] -= f.x;
-      load[1] -= f.y;
-      load[2] -= f.z;
+      add_triangle_load(c.at.tri, f);
     }
   }
 }

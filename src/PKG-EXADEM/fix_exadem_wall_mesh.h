@@ -50,7 +50,7 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   // For the mesh dump: the triangles where the mesh stands (9 coordinates each), and
   // the load on each (3 per triangle, summed over the ranks: call on all ranks).
   void placed_triangles(std::vector<double> &xyz) const;
-  const std::vector<double> &triangle_loads();
+  virtual const std::vector<double> &triangle_loads();
 
   // contacts one ball can have with the mesh at once (the nearest are kept)
   static constexpr int CONTACTS_PER_BALL = 4;
@@ -63,11 +63,24 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   void evaluate_contacts(bool update_history) override;
   tagint atom_behind() const override;
 
+  // for the Kokkos variant, which runs the contact loop on the listing below
+  ExaDEM::TriangleMesh mesh;
+  double mesh_radius;    // Minkowski radius of the triangles
+  ExaDEM::MeshMotion motion() const;
+  bool listing_stale(double &drift) const;
+  void list_near(double in_reach);
+  // the atoms near the mesh and their triangles, listed as the other walls list
+  // theirs (list_near())
+  std::vector<int> near, near_start, near_tri;    // (near_tri: nearest first, per atom)
+  std::vector<double> near_distance;              // of each near_tri at the listing
+  std::vector<ExaDEM::Vec3> near_x;               // where each near atom was then
+  // per-triangle load (force on the wall) on this rank
+  void clear_triangle_loads();
+  void add_triangle_load(int t, ExaDEM::Vec3 force_on_particle);
+
  private:
   std::string file;
-  ExaDEM::TriangleMesh mesh;
   ExaDEM::MeshPlacement place;
-  double mesh_radius;    // Minkowski radius of the triangles
   double smooth_degrees;    // edges that bend by less are smooth (exadem_triangle_mesh.h)
   double checksum;       // of the triangles, to know the mesh again in a restart file
 
@@ -82,11 +95,6 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   int velocity_ivar[3], spin_ivar;
   double reach_from_pivot;    // the farthest a mesh point is from the pivot
 
-  // the atoms near the mesh and their triangles, listed as the other walls list
-  // theirs (list_near())
-  std::vector<int> near, near_start, near_tri;    // (near_tri: nearest first, per atom)
-  std::vector<double> near_distance;              // of each near_tri at the listing
-  std::vector<ExaDEM::Vec3> near_x;               // where each near atom was then
   std::vector<int> order, sorted_tri;
   std::vector<double> sorted_distance;
   bigint listed_build = -1;
@@ -94,7 +102,7 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   ExaDEM::Vec3 listed_shift;
   double listed_angle = 0.0;
 
-  // per-triangle load (force on the wall), on this rank and summed
+  // per-triangle load, on this rank and summed
   std::vector<double> triangle_load, triangle_load_all;
   std::vector<int> loaded;
   bool load_summed = false;
@@ -114,7 +122,6 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   void parse_motion_value(const char *keyword, const char *word, double &value, std::string &var);
   ExaDEM::Vec3 velocity_now();
   double spin_now();
-  void list_near(double in_reach);
   double atom_contacts(int k, double in_reach, double drift);
   int assign_key(int i, int b, ExaDEM::Vec3 normal);
 #ifndef EXADEM_SPHERES_ONLY
@@ -123,7 +130,6 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
                                       ExaDEM::Vec3 &pa, ExaDEM::Vec3 &pb);
   int keyed_features(const ExaDEM::Shape &sh) const override;
 #endif
-  ExaDEM::MeshFeatureSurface feature_in_space(const ExaDEM::MeshContact &c) const;
 };
 
 }    // namespace LAMMPS_NS

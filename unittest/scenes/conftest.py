@@ -65,7 +65,7 @@ def run_lmp(script_text, workdir, nprocs=1, extra=()):
     return (workdir / "log.lammps").read_text()
 
 
-def lmp_error(text, workdir, nprocs=1, timeout=120):
+def lmp_error(text, workdir, nprocs=1, timeout=120, extra=()):
     """The error an input stops with, run by lmp (under mpirun when nprocs > 1) with the
     screen and the log in files, as on a batch queue. The first ERROR line must be in the
     output and, when all ranks raise it ("ERROR: ..."), in log.lammps too; an error of one
@@ -74,7 +74,7 @@ def lmp_error(text, workdir, nprocs=1, timeout=120):
     LAMMPS: the binary shows them whole.)"""
     workdir = pathlib.Path(workdir)
     (workdir / "in.bad").write_text(text)
-    cmd = f"{LMP} -nocite -in in.bad -log log.lammps"
+    cmd = f"{LMP} -nocite -in in.bad -log log.lammps " + " ".join(extra)
     if nprocs > 1:
         cmd = " ".join(MPIRUN + ["-np", str(nprocs)]) + " " + cmd
     env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}

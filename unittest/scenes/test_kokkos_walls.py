@@ -1,18 +1,27 @@
 # PKG-EXADEM - ExaDEM's discrete-element physics for LAMMPS
 # Copyright (2026) the PKG-EXADEM developers.
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
-"""fix exadem/wall/plane/kk and exadem/wall/cylinder/kk against the plain fixes: the same
-trajectories, wall energy, load (force and torque on the wall) and virial, on 1 and 2
-OpenMP threads and on 2 MPI ranks; restart files read across plain and /kk runs, the
-wall history included; errors. Everything runs under -sf kk (pair, walls, gravity,
-integrator all /kk) unless a test says otherwise."""
+"""fix exadem/wall/plane/kk, exadem/wall/cylinder/kk and exadem/wall/mesh/kk against the
+plain fixes: the same trajectories, wall energy, load (force and torque on the wall) and
+virial, on 1 and 2 OpenMP threads and on 2 MPI ranks; restart files read across plain
+and /kk runs, the wall history included; the mesh's per-triangle loads; errors.
+Everything runs under -sf kk (pair, walls, gravity, integrator all /kk) unless a test
+says otherwise."""
+import atexit
+import pathlib
 import re
+import shutil
+import sys
+import tempfile
 
 import numpy as np
 import pytest
 
-from conftest import max_diff, read_dump, run_lmp
+from conftest import REPO, commands, lmp_error, max_diff, read_dump, run_lmp
 from test_kokkos import kokkos_args
+
+sys.path.insert(0, str(REPO / "python"))
+from exadem import stl    # noqa: E402
 
 
 def lattice(inside, lo, hi, spacing=1.08):
@@ -77,7 +86,19 @@ fix             1 all nve/sphere
 timestep        1e-3
 """
 
-SCENES = {"drum": DRUM, "planes": PLANES}
+# The drum as an STL mesh of 72 facets with its end caps (each a fan of 72 triangles
+# about its center), turning as the analytic drum does.
+MESH_DIR = pathlib.Path(tempfile.mkdtemp(prefix="exadem-kk-mesh-"))
+atexit.register(shutil.rmtree, MESH_DIR, True)
+MESH_FILE = MESH_DIR / "drum.stl"
+stl.write(MESH_FILE, stl.drum(4.9, 6.0, facets=72, axis="z", center=(5.0, 5.0, 3.0)))
+MESH_DRUM = DRUM.replace(
+    "fix             w all exadem/wall/cylinder axis z center 5 5 0 radius 4.9 omega v_spin caps 0 6",
+    f"fix             w all exadem/wall/mesh file {MESH_FILE} rotate axis 0 0 1 point 5 5 0 omega v_spin")
+assert MESH_DRUM != DRUM
+
+SCENES = {"drum": DRUM, "planes": PLANES, "mesh_drum": MESH_DRUM}
+STYLE = {"drum": "cylinder", "planes": "plane", "mesh_drum": "mesh"}
 
 THERMO = """
 compute         sa all stress/atom NULL fix
@@ -125,8 +146,7 @@ def assert_thermo_matches(reference, rows):
 def test_kokkos_walls_match_plain(plain, tmp_path, threads):
     name, reference, ref_thermo = plain
     state, log = run_scene(tmp_path / "kk", full_run(name), extra=kokkos_args(threads))
-    style = "cylinder" if name == "drum" else "plane"
-    assert f"fix w exadem/wall/{style}/kk:" in log    # its collision time report
+    assert f"fix w exadem/wall/{STYLE[name]}/kk:" in log    # its collision time report
     assert max_diff(reference, state) < 1e-8
     assert_thermo_matches(ref_thermo, thermo_rows(log))
 
@@ -193,7 +213,7 @@ def test_restart_read_across_plain_and_kokkos_walls(plain, tmp_path, first, seco
     script = CONTINUED.format(atom_style=atom_style) + "read_restart state.restart\n" + tail \
         + DUMP.format(every=500) + "run 500\n"
     state, log = run_scene(work, script, extra=extra)
-    assert ("exadem/wall/" + ("cylinder" if name == "drum" else "plane") + "/kk:" in log) == (second == "kk")
+    assert (f"exadem/wall/{STYLE[name]}/kk:" in log) == (second == "kk")
     assert max_diff(reference, state) < 1e-8
 
 
@@ -209,3 +229,68 @@ def test_drum_history_matters(plain, tmp_path):
         + DUMP.format(every=500) + "run 500\n"
     state, _ = run_scene(work, script, extra=kokkos_args(1))
     assert max_diff(reference, state) > 1e-6
+
+
+def test_mesh_triangle_loads_match_plain():
+    """The mesh's per-triangle loads (its global array), summed on the host from the
+    device's contacts when asked for: those of the plain fix, and they add up to the
+    wall's force."""
+    from lammps import lammps
+    ntri = len(stl.read(MESH_FILE))
+    loads = {}
+    for name, extra in (("plain", ()), ("kk", kokkos_args(2))):
+        lmp = lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none", *extra])
+        commands(lmp, MESH_DRUM + "run 600\n")
+        per = np.array([[lmp.extract_fix("w", 0, 2, t, k) for k in range(3)] for t in range(ntri)])
+        total = np.array([lmp.extract_fix("w", 0, 1, k) for k in range(3)])
+        lmp.close()
+        loads[name] = per, total
+    per, total = loads["plain"]
+    assert np.count_nonzero(np.abs(per).sum(axis=1)) > 10
+    assert np.allclose(per.sum(axis=0), total, rtol=1e-12, atol=1e-12 * np.abs(per).max())
+    assert np.abs(loads["kk"][0] - per).max() <= 1e-8 * np.abs(per).max()
+    assert np.abs(loads["kk"][1] - total).max() <= 1e-8 * np.abs(total).max()
+
+
+def test_mesh_kokkos_dump_writes_the_loads(tmp_path):
+    """dump exadem/mesh/vtk of a /kk mesh: the loads of its cells sum to the wall's force."""
+    work = tmp_path / "dump"
+    work.mkdir()
+    log = run_lmp(MESH_DRUM + "dump m all exadem/mesh/vtk 300 mesh.pvd fix w\nrun 600\n"
+                  'print "total $(f_w[1]:%.16e) $(f_w[2]:%.16e) $(f_w[3]:%.16e)"\n', work, 1, kokkos_args(1))
+    total = np.array([float(v) for v in re.findall(r"^total (.*)$", log, re.M)[-1].split()])
+    series = (work / "mesh.pvd").read_text()
+    assert series.count("<DataSet") == 3 and "mesh_600.vtp" in series
+    text = (work / "mesh_600.vtp").read_text()
+    body = text.split('Name="force"')[1].split(">", 1)[1].split("</DataArray>")[0]
+    force = np.array(body.split(), dtype=float).reshape(-1, 3)
+    assert np.count_nonzero(np.abs(force).sum(axis=1)) > 10
+    assert np.allclose(force.sum(axis=0), total, rtol=1e-7, atol=1e-9 * np.abs(force).max())
+
+
+def test_mesh_kokkos_errors(tmp_path):
+    """A ball that reaches more triangles than a work item holds is named; the plain
+    style takes the same scene."""
+    fine = tmp_path / "fine.stl"
+    stl.write(fine, stl.plane((6.0, 6.0), (48, 48), origin=(-3.0, -3.0, 0.0)))
+    scene = f"""units lj
+atom_style sphere
+comm_modify vel yes
+boundary p p f
+region box block -3 3 -3 3 -1 5 units box
+create_box 1 box
+create_atoms 1 single 0.1 0.1 1.45 units box
+set type 1 diameter 3.0 density 1.0
+pair_style exadem/sphere
+pair_coeff 1 1 kn 1e4 kt 3e3 mu 0.5 damp 0.2
+fix w all exadem/wall/mesh file {fine} kn 1e4 kt 3e3 mu 0.5 damp 0.2
+fix 1 all nve/sphere
+run 2
+"""
+    (tmp_path / "crowded").mkdir()
+    text = lmp_error(scene, tmp_path / "crowded", extra=kokkos_args(1))
+    assert "fix w exadem/wall/mesh/kk: atom 1 reaches more than 128 triangles at once" in text
+    assert "use the plain style" in text
+    work = tmp_path / "plain"
+    work.mkdir()
+    assert "ERROR" not in run_lmp(scene, work, 1)

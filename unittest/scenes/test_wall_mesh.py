@@ -441,8 +441,9 @@ def test_mesh_drum_ranks_and_restart(tmp_path, particles):
 
 
 def test_mesh_drum_among_kokkos_styles_is_the_plain_run(tmp_path):
-    """Under -sf kk (exadem/sphere/kk, nve/sphere/kk, gravity/kk) the mesh wall, which has
-    no Kokkos variant, runs on the host copy of the atoms: the same trajectories."""
+    """Under -sf kk (exadem/sphere/kk, nve/sphere/kk, gravity/kk, exadem/wall/mesh/kk) the
+    turning mesh drum of the rank and restart tests: the same trajectories (more /kk
+    cases: test_kokkos_walls.py)."""
     from test_kokkos import kokkos_args
     plain = mesh_drum_state(tmp_path, "spheres", "plain", 1)[0]
     work = tmp_path / "kk"
@@ -450,7 +451,7 @@ def test_mesh_drum_among_kokkos_styles_is_the_plain_run(tmp_path):
     scene = DRUM_SCENE.format(newton="off", **PARTICLES["spheres"])
     run = DRUM_RUN.format(stl=tmp_path / "drum.stl", **PARTICLES["spheres"])
     log = run_lmp(scene + run + DUMP.format(n=1500) + "run 1500\n", work, 1, kokkos_args(2))
-    assert "pair_style exadem/sphere/kk" in log or "exadem/sphere/kk" in log
+    assert "fix drum exadem/wall/mesh/kk:" in log
     assert max_diff(plain, read_dump(work / "final.dump")) < 1e-8
 
 
