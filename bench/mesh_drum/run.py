@@ -4,8 +4,9 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """bench/mesh_drum: bench/drum's rotating drum of 10,368 glass beads with the drum an STL
 mesh (360 facets, 720 triangles): fix exadem/wall/mesh against LIGGGHTS 3.8 (fix
-mesh/surface + wall/gran mesh + move/mesh rotate, the same STL file and law), and against
-the package's own analytic drum (fix exadem/wall/cylinder); then the cost of 200,000
+mesh/surface + wall/gran mesh + move/mesh rotate, the same STL file and law), against
+the package's own analytic drum (fix exadem/wall/cylinder), and under -sf kk
+(exadem/wall/mesh/kk with the other /kk styles, OpenMP, 1 thread); then the cost of 200,000
 triangles against 2,000 (1000 facets): the same drum 100 times longer (the same triangles
 near the beads), and the drum with each facet cut into 100 along the axis (triangles
 smaller than the beads). Alternating runs, 1 core.
@@ -97,8 +98,10 @@ drum_file("drum200k_long.stl", 1000, 5.0, segments=100)    # the same triangles 
 drum_file("drum200k_fine.stl", 1000, 0.05, segments=100)   # each facet cut into 100 along y
 
 common = ["-in", inp, "-var", "mode", "run", "-var", "data", "drum2.data"]
+KK1 = ["-k", "on", "t", "1", "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"]
 ours = {"exadem/wall/mesh 720": common + ["-var", "wall", "mesh", "-var", "stl", "drum360.stl"],
-        "exadem/wall/cylinder": common + ["-var", "wall", "cylinder"]}
+        "exadem/wall/cylinder": common + ["-var", "wall", "cylinder"],
+        "mesh 720 -sf kk, 1 thread": common + ["-var", "wall", "mesh", "-var", "stl", "drum360.stl"] + KK1}
 cases = {name: (args, None) for name, args in ours.items()}
 if liggghts:
     cases["LIGGGHTS mesh 720"] = (["-in", str(here / "in.liggghts"), "-var", "data", "drum2.data",
@@ -147,6 +150,9 @@ for name, (med, rates, rss) in res.items():
 mesh, cyl = res["exadem/wall/mesh 720"], res["exadem/wall/cylinder"]
 print(f"cost of the mesh drum against the analytic one: {cyl[0] / mesh[0]:.3f}x "
       f"(RSS {mesh[2] / cyl[2]:.3f})")
+kk = res["mesh 720 -sf kk, 1 thread"]
+print(f"the mesh drum under -sf kk (all /kk styles, OpenMP, 1 thread) against the plain styles: "
+      f"speed {kk[0] / mesh[0]:.3f}x")
 if liggghts:
     lig = res["LIGGGHTS mesh 720"]
     print(f"ratio exadem/wall/mesh / LIGGGHTS mesh: speed {mesh[0] / lig[0]:.3f}x, "
@@ -162,7 +168,7 @@ sizes = {name: (common + ["-var", "wall", "mesh", "-var", "stl", path, "-var", "
          for name, path in meshes.items()}
 res = benchlib.compare(sizes, work, opt.rounds)
 for name, (med, rates, rss) in res.items():
-    _, out = benchlib.run_once(sizes[name][0][:-2] + ["-var", "steps", "0"], work)
+    _, out = benchlib.run_once(sizes[name][0][:-3] + ["-var", "steps", "0"], work)
     load = re.search(r"triangles .* in ([0-9.e+-]+) s", out).group(1)
     print(f"{name:28s} median {med:8.2f} timesteps/s  (min {min(rates):.2f}, max {max(rates):.2f})"
           f"  max RSS {rss:6.1f} MB, mesh read and built in {load} s")

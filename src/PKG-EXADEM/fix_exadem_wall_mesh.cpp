@@ -47,7 +47,7 @@ const double NO_HISTORY[16] = {};    // a contact not kept
 
 FixExaDEMWallMesh::FixExaDEMWallMesh(LAMMPS *lmp, int narg, char **arg) :
     FixExaDEMWall(lmp, narg, arg), mesh_radius(0.0), smooth_degrees(10.0), checksum(0.0), turning(false),
-    spin(0.0), next_spin(0.0), started(false), spin_ivar(-1), reach_from_pivot(0.0)
+    spin(0.0), next_spin(0.0), started(false), spin_ivar(-1), reach_from_axis(0.0)
 {
   double scale = 1.0;
   Vec3 move = {0.0, 0.0, 0.0};
@@ -178,8 +178,11 @@ void FixExaDEMWallMesh::read_mesh(double scale, Vec3 move)
   for (double x : {lo.x, hi.x})
     for (double y : {lo.y, hi.y})
       for (double z : {lo.z, hi.z}) {
+        // (a turn moves a point by the angle times its distance from the axis; the
+        // farthest point of the box is one of its corners)
         const Vec3 d = Vec3{x, y, z} - place.pivot;
-        reach_from_pivot = std::max(reach_from_pivot, std::sqrt(dot(d, d)));
+        const Vec3 off_axis = d - dot(d, place.axis) * place.axis;
+        reach_from_axis = std::max(reach_from_axis, std::sqrt(dot(off_axis, off_axis)));
       }
   mesh.bin(0.0);
   const double seconds =
@@ -317,7 +320,7 @@ void FixExaDEMWallMesh::list_near(double in_reach)
 bool FixExaDEMWallMesh::listing_stale(double &drift) const
 {
   const Vec3 moved = place.shift - listed_shift;
-  drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_pivot;
+  drift = std::sqrt(dot(moved, moved)) + std::fabs(place.angle - listed_angle) * reach_from_axis;
   return update->setupflag || neighbor->ncalls != listed_build || atom->nlocal != listed_atoms ||
       drift > 0.5 * neighbor->skin;
 }
@@ -367,7 +370,8 @@ void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
       int in_overlap = 0, flagged = 0;
       for (const BallContact &c : contacts) {
         Vec3 n;
-        in_overlap += ExaDEM::mesh_feature_surface(arrays, now, c.at).overlap(c.center, r, 0, false, n) > 0.0;
+        const ExaDEM::MeshFeatureSurface feature = ExaDEM::mesh_feature_surface(arrays, now, c.at);
+        in_overlap += feature.overlap(c.center, r, 0, false, n) > 0.0;
         const double *h = contact_values(i, c.key);
         flagged += h && h[ExaDEM::WALL_FLAG] != 0.0;
       }

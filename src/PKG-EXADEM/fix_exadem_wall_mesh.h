@@ -93,7 +93,7 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   bool started;
   std::string velocity_var[3], spin_var;
   int velocity_ivar[3], spin_ivar;
-  double reach_from_pivot;    // the farthest a mesh point is from the pivot
+  double reach_from_axis;    // the farthest a mesh point is from the rotation's axis
 
   std::vector<int> order, sorted_tri;
   std::vector<double> sorted_distance;
