@@ -157,7 +157,13 @@ FixExaDEMWallMeshKokkos<DeviceType>::FixExaDEMWallMeshKokkos(LAMMPS *lmp, int na
     FixExaDEMWallKokkos<DeviceType, FixExaDEMWallMesh>(lmp, narg, arg)
 {
   this->datamask_read |= TAG_MASK;
-  // the mesh, once: it moves as a whole (MeshMotion), its arrays do not change
+  mesh_changed();
+}
+
+// The mesh's arrays to the device: at the start, and when this rank keeps other
+// triangles (it moves as a whole, MeshMotion: its arrays do not change with it).
+template <class DeviceType> void FixExaDEMWallMeshKokkos<DeviceType>::mesh_changed()
+{
   const ExaDEM::TriangleMesh &m = this->mesh;
   const ExaDEM::MeshArrays h = m.arrays();
   const size_t nt = m.ntri(), nv = m.nvertices(), ne = m.nedges();

@@ -50,6 +50,7 @@ class FixExaDEMWallMeshKokkos : public FixExaDEMWallKokkos<DeviceType, FixExaDEM
 
  protected:
   ExaDEMWallSums contact_sums(bool vatom_asked) override;
+  void mesh_changed() override;    // (copied again)
 
  private:
   template <class T> using DeviceArray = Kokkos::View<T *, DeviceType>;

@@ -332,6 +332,24 @@ double FixExaDEMInsert::draw_scale(RanPark &random) const
 }
 
 // Bounding radius and volume at scale 1 of listed type index k.
+bool FixExaDEMInsert::placement_box(double lo[3], double hi[3]) const
+{
+  const int iregion = domain->find_region(region_id);
+  if (iregion < 0) return false;
+  const Region *r = domain->regions[iregion];
+  if (!r->bboxflag || r->dynamic || r->varshape) return false;
+  if (types.empty() || (polyhedra && !shapes)) return false;
+  double bound = 0.0;
+  for (int k = 0; k < (int) types.size(); k++) bound = MAX(bound, scale_max() * type_bound(k));
+  const double rlo[3] = {r->extent_xlo, r->extent_ylo, r->extent_zlo};
+  const double rhi[3] = {r->extent_xhi, r->extent_yhi, r->extent_zhi};
+  for (int d = 0; d < 3; d++) {
+    lo[d] = rlo[d] - bound;
+    hi[d] = rhi[d] + bound;
+  }
+  return true;
+}
+
 double FixExaDEMInsert::type_bound(int k) const
 {
 #ifndef EXADEM_SPHERES_ONLY

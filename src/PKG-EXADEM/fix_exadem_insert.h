@@ -49,6 +49,10 @@ class FixExaDEMInsert : public Fix {
   void restart(char *) override;
   void *extract(const char *, int &) override;
 
+  // The box the bodies this fix places lie in (the region's, grown by their largest
+  // bounding radius); false when the region has no fixed box (or none yet).
+  bool placement_box(double lo[3], double hi[3]) const;
+
   // A particle already in place near the region, or one this event inserted.
   struct Body {
     double x[3], quat[4];

@@ -113,7 +113,7 @@ FixExaDEMWallMesh::FixExaDEMWallMesh(LAMMPS *lmp, int narg, char **arg) :
 
   restart_global = 1;
   array_flag = 1;
-  size_array_rows = mesh.ntri();
+  size_array_rows = ntri_all;
   size_array_cols = 3;
   extarray = 1;
   finish_law();
@@ -174,7 +174,12 @@ void FixExaDEMWallMesh::read_mesh(double scale, Vec3 move)
       const Vec3 c = mesh.corner(t, k);
       checksum += (c.x + 2.0 * c.y + 3.0 * c.z) * (1 + (t + k) % 97);
     }
-  const Vec3 lo = mesh.lower(), hi = mesh.upper();
+  ntri_all = mesh.ntri();
+  lower_all = mesh.lower();
+  upper_all = mesh.upper();
+  longest_all = mesh.longest_edge();
+  kept_shift = {0.0, 0.0, 0.0};
+  const Vec3 lo = lower_all, hi = upper_all;
   for (double x : {lo.x, hi.x})
     for (double y : {lo.y, hi.y})
       for (double z : {lo.z, hi.z}) {
@@ -210,8 +215,16 @@ void FixExaDEMWallMesh::init()
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
       widest = std::max(widest, avec ? polyhedron_bound(i) : atom->radius[i]);
-  mesh.bin(2.0 * (widest + mesh_radius + 1.5 * neighbor->skin));
+  bin_cell = 2.0 * (widest + mesh_radius + 1.5 * neighbor->skin);
+  mesh.bin(bin_cell);
   listed_build = -1;
+}
+
+// (the triangles kept by this rank are chosen before the walls' checks of the setup)
+void FixExaDEMWallMesh::setup(int vflag)
+{
+  keep_near_triangles();
+  FixExaDEMWall::setup(vflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -256,7 +269,7 @@ void FixExaDEMWallMesh::move_to(bigint step)
 Vec3 FixExaDEMWallMesh::reference_point() const
 {
   if (turning) return place.pivot + place.shift;
-  return place.to_space(0.5 * (mesh.lower() + mesh.upper()));
+  return place.to_space(0.5 * (lower_all + upper_all));
 }
 
 // how the mesh stands and moves this step
@@ -345,6 +358,7 @@ void FixExaDEMWallMesh::add_triangle_load(int t, Vec3 f)
 
 void FixExaDEMWallMesh::evaluate_contacts(bool update_history)
 {
+  keep_near_triangles();
   clear_triangle_loads();
   const double in_reach = ExaDEM::interaction_overlap(law);
   double drift;
@@ -646,10 +660,18 @@ bool FixExaDEMWallMesh::overlaps(const std::vector<Vec3> &at, double r) const
 const std::vector<double> &FixExaDEMWallMesh::triangle_loads()
 {
   if (!load_summed) {
+    // this rank's loads at their places in the whole mesh, then summed
     triangle_load.resize(3 * (size_t) mesh.ntri(), 0.0);
-    triangle_load_all.resize(triangle_load.size());
-    MPI_Allreduce(triangle_load.data(), triangle_load_all.data(), (int) triangle_load.size(),
-                  MPI_DOUBLE, MPI_SUM, world);
+    triangle_load_all.assign(3 * (size_t) ntri_all, 0.0);
+    std::vector<double> spread;
+    const double *mine = triangle_load.data();
+    if (!global_of.empty()) {
+      spread.assign(triangle_load_all.size(), 0.0);
+      for (int t : loaded)
+        for (int k = 0; k < 3; k++) spread[3 * (size_t) global_of[t] + k] = triangle_load[3 * (size_t) t + k];
+      mine = spread.data();
+    }
+    MPI_Allreduce(mine, triangle_load_all.data(), 3 * ntri_all, MPI_DOUBLE, MPI_SUM, world);
     load_summed = true;
   }
   return triangle_load_all;
@@ -691,7 +713,7 @@ void FixExaDEMWallMesh::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   const double list[MESH_RESTART_VALUES] = {
-      MESH_RESTART_TAG, (double) mesh.ntri(), checksum, (double) placed_step,
+      MESH_RESTART_TAG, (double) ntri_all, checksum, (double) placed_step,
       place.shift.x, place.shift.y, place.shift.z, place.angle,
       velocity.x, velocity.y, velocity.z, next_velocity.x, next_velocity.y, next_velocity.z, spin};
   const int size = (MESH_RESTART_VALUES + 1) * sizeof(double);
@@ -709,11 +731,11 @@ void FixExaDEMWallMesh::restart(char *buf)
     if (!std::isfinite(list[k]))
       error->all(FLERR, "{}: the restart file's record of this wall is damaged (value {} is {})",
                  where, k + 1, list[k]);
-  if ((int) list[1] != mesh.ntri() ||
+  if ((int) list[1] != ntri_all ||
       std::fabs(list[2] - checksum) > 1e-12 * (std::fabs(checksum) + 1.0))
     error->all(FLERR, "{}: the restart file's mesh had {} triangles (checksum {}), {} gives {} "
                "(checksum {}): give the same file, scale and move", where, (int) list[1], list[2],
-               file, mesh.ntri(), checksum);
+               file, ntri_all, checksum);
   placed_step = (bigint) list[3];
   place.shift = {list[4], list[5], list[6]};
   if (list[7] != 0.0) place.turn_to(list[7]);

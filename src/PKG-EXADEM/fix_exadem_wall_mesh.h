@@ -41,14 +41,16 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
  public:
   FixExaDEMWallMesh(class LAMMPS *, int, char **);
   void init() override;
+  void setup(int) override;
   double compute_array(int, int) override;
   double memory_usage() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
   bool overlaps(const std::vector<ExaDEM::Vec3> &balls, double r) const override;
 
-  // For the mesh dump: the triangles where the mesh stands (9 coordinates each), and
-  // the load on each (3 per triangle, summed over the ranks: call on all ranks).
+  // For the mesh dump: the triangles where the mesh stands (9 coordinates each; the
+  // whole mesh on rank 0), and the load on each (3 per triangle of the whole mesh,
+  // summed over the ranks: call on all ranks).
   void placed_triangles(std::vector<double> &xyz) const;
   virtual const std::vector<double> &triangle_loads();
 
@@ -77,6 +79,11 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   // per-triangle load (force on the wall) on this rank
   void clear_triangle_loads();
   void add_triangle_load(int t, ExaDEM::Vec3 force_on_particle);
+  // The triangles this rank keeps (fix_exadem_wall_mesh_ranks.cpp): those near its
+  // subdomain and the insertion regions, chosen again when these move off them
+  // (collective; rank 0 keeps the whole mesh). mesh_changed() follows a new choice.
+  void keep_near_triangles();
+  virtual void mesh_changed() {}
 
  private:
   std::string file;
@@ -94,6 +101,28 @@ class FixExaDEMWallMesh : public FixExaDEMWall {
   std::string velocity_var[3], spin_var;
   int velocity_ivar[3], spin_ivar;
   double reach_from_axis;    // the farthest a mesh point is from the rotation's axis
+
+  // the whole mesh: its triangles, box and longest edge; bins as wide as the queries
+  int ntri_all;
+  ExaDEM::Vec3 lower_all, upper_all;
+  double longest_all;
+  double bin_cell = 0.0;
+  // the triangles kept (keep_near_triangles()): each one's index in the whole mesh
+  // (empty: the whole mesh), the spheres (mesh frame) they cover, when they were
+  // last checked and where the mesh stood then, how often they were chosen
+  struct KeptSphere {
+    ExaDEM::Vec3 center;
+    double radius;
+  };
+  std::vector<int> global_of;
+  std::vector<KeptSphere> kept;
+  bigint kept_build = -1;
+  ExaDEM::Vec3 kept_shift;
+  double kept_angle = 0.0;
+  int choices = 0;
+  void wanted_spheres(std::vector<KeptSphere> &want) const;
+  bool kept_cover(const std::vector<KeptSphere> &want) const;
+  void choose_triangles(const std::vector<double> &xyz_all, const std::vector<KeptSphere> &want);
 
   std::vector<int> order, sorted_tri;
   std::vector<double> sorted_distance;

@@ -6,6 +6,7 @@ any triangulation, over shared edges and corners), a concave crease and a convex
 against the closed-form force, facets of a meshed cylinder against their geometry,
 moving meshes, 1 vs 2 ranks and restart of a turning mesh drum, bad input."""
 import math
+import re
 import struct
 import sys
 
@@ -586,3 +587,95 @@ def test_restart_with_another_mesh_is_refused(tmp_path):
     run_lmp(ONE + f"fix w all exadem/wall/mesh file {a} {LAW}\nrun 0\nwrite_restart w.restart\n", work)
     message = lmp_error(f"read_restart w.restart\nfix w all exadem/wall/mesh file {b} {LAW}\nrun 0\n", work)
     assert message is not None and "the restart file's mesh had 8 triangles" in message, message
+
+
+# A sliding floor much longer than either rank's part of the box: each rank keeps the
+# triangles near its subdomain, and chooses them again as the floor moves on (fast, and
+# without friction, so that the spheres stay on it).
+LONG_FLOOR = """
+units           lj
+atom_style      sphere
+atom_modify     map array
+comm_modify     vel yes
+boundary        p p f
+region          box block 0 40 0 4 -1 5 units box
+create_box      1 box
+{atoms}set             type 1 diameter 0.5 density 1.0
+velocity        all set 0.3 0.2 -0.5
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+neighbor        0.1 bin
+neigh_modify    every 1 delay 0
+fix             1 all nve/sphere
+fix             g all gravity 10.0 vector 0 0 -1
+fix             floor all exadem/wall/mesh file {stl} velocity 16.0 0 0 kn 2e4 kt 6e3 mu 0.0 damp 0.3
+timestep        5e-4
+run             1500
+"""
+
+
+def test_ranks_keep_the_triangles_near_them(tmp_path):
+    """On 2 ranks each keeps the triangles near its half of the box (rank 0 the whole
+    mesh), chooses them again as the floor slides 12 units along x, and the run is the
+    one-rank run."""
+    path = tmp_path / "floor.stl"
+    stl.write(path, stl.plane((80.0, 4.0), (160, 8), origin=(-30.0, 0.0, 0.0)))
+    # (atom by atom: create_atoms region numbers them rank by rank)
+    atoms = "".join(f"create_atoms 1 single {x + 0.5} {y + 0.5} {z} units box\n"
+                    for z in (1.0, 2.0) for y in range(4) for x in range(40))
+    states, logs, loads = [], [], []
+    for n in (1, 2):
+        work = tmp_path / f"ranks{n}"
+        work.mkdir()
+        run_lmp(LONG_FLOOR.format(stl=path, atoms=atoms) + DUMP.format(n=1500) +
+                "dump m all exadem/mesh/vtk 1500 floor.pvd fix floor\nrun 0\n", work, n)
+        states.append(read_dump(work / "final.dump"))
+        logs.append((work / "log.lammps").read_text())
+        text = (work / "floor_1500.vtp").read_text()
+        body = text.split('Name="force"')[1].split(">", 1)[1].split("</DataArray>")[0]
+        loads.append(np.array(body.split(), dtype=float).reshape(-1, 3))
+    assert max_diff(states[0], states[1]) < 1e-8
+    kept = re.findall(r"the ranks keep (\d+) to (\d+) of the 2560 triangles \(chosen (\d+) times\)", logs[1])
+    assert kept, logs[1][-2000:]
+    fewest, most, chosen = map(int, kept[-1])
+    assert most == 2560 and fewest < 0.7 * 2560    # (rank 0's whole mesh; rank 1's part)
+    assert chosen >= 2
+    # the per-triangle loads, each at its triangle of the whole mesh
+    assert np.count_nonzero(np.abs(loads[0]).sum(axis=1)) > 100
+    assert np.abs(loads[1] - loads[0]).max() <= 1e-8 * np.abs(loads[0]).max()
+
+
+def test_insertion_beside_a_mesh_the_same_on_two_ranks(tmp_path):
+    """fix exadem/insert tests its candidates against the mesh on every rank: each rank
+    keeps the triangles near the insertion region as well, and both place the same
+    spheres, none of them in the floor."""
+    path = tmp_path / "floor.stl"
+    stl.write(path, stl.plane((80.0, 4.0), (160, 8), origin=(-30.0, 0.0, 0.0)))
+    frames = []
+    for n in (1, 2):
+        work = tmp_path / f"ranks{n}"
+        work.mkdir()
+        run_lmp(f"""units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+boundary p p f
+region box block 0 40 0 4 -1 5 units box
+create_box 1 box
+pair_style exadem/sphere
+pair_coeff 1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+fix floor all exadem/wall/mesh file {path} kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+region feed block 2 12 0 4 -0.6 0.6 units box
+fix feed all exadem/insert 1 200 region feed volume_fraction 0.3 types 1 1.0 diameter 0.5 density 1.0 seed 7
+dump d all custom 1 final.dump id x y z radius
+dump_modify d sort id format float %.17g
+run 1
+""", work, n)
+        frames.append(read_dump(work / "final.dump"))
+        if n == 2:
+            kept = re.findall(r"the ranks keep (\d+) to (\d+)", (work / "log.lammps").read_text())
+            assert kept and int(kept[-1][0]) < 2560
+    assert len(frames[0]["id"]) > 50
+    for key in ("id", "x", "y", "z"):
+        assert np.array_equal(frames[0][key], frames[1][key]), key
+    assert (np.abs(frames[0]["z"]) >= frames[0]["radius"] - 1e-12).all()
