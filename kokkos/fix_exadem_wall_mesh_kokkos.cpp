@@ -198,6 +198,7 @@ template <class DeviceType>
 ExaDEMWallSums FixExaDEMWallMeshKokkos<DeviceType>::contact_sums(bool vatom_asked)
 {
   loads_gathered = false;
+  this->keep_near_triangles();
   const double in_reach = ExaDEM::interaction_overlap(this->law);
   double drift;
   if (this->listing_stale(drift)) {

@@ -617,32 +617,35 @@ run             1500
 def test_ranks_keep_the_triangles_near_them(tmp_path):
     """On 2 ranks each keeps the triangles near its half of the box (rank 0 the whole
     mesh), chooses them again as the floor slides 12 units along x, and the run is the
-    one-rank run."""
+    one-rank run, with the plain fix and with exadem/wall/mesh/kk."""
     path = tmp_path / "floor.stl"
     stl.write(path, stl.plane((80.0, 4.0), (160, 8), origin=(-30.0, 0.0, 0.0)))
     # (atom by atom: create_atoms region numbers them rank by rank)
     atoms = "".join(f"create_atoms 1 single {x + 0.5} {y + 0.5} {z} units box\n"
                     for z in (1.0, 2.0) for y in range(4) for x in range(40))
+    from test_kokkos import kokkos_args
     states, logs, loads = [], [], []
-    for n in (1, 2):
-        work = tmp_path / f"ranks{n}"
+    for n, extra in ((1, ()), (2, ()), (2, kokkos_args(1))):
+        work = tmp_path / f"ranks{n}{'kk' if extra else ''}"
         work.mkdir()
         run_lmp(LONG_FLOOR.format(stl=path, atoms=atoms) + DUMP.format(n=1500) +
-                "dump m all exadem/mesh/vtk 1500 floor.pvd fix floor\nrun 0\n", work, n)
+                "dump m all exadem/mesh/vtk 1500 floor.pvd fix floor\nrun 0\n", work, n, extra)
         states.append(read_dump(work / "final.dump"))
         logs.append((work / "log.lammps").read_text())
         text = (work / "floor_1500.vtp").read_text()
         body = text.split('Name="force"')[1].split(">", 1)[1].split("</DataArray>")[0]
         loads.append(np.array(body.split(), dtype=float).reshape(-1, 3))
-    assert max_diff(states[0], states[1]) < 1e-8
-    kept = re.findall(r"the ranks keep (\d+) to (\d+) of the 2560 triangles \(chosen (\d+) times\)", logs[1])
-    assert kept, logs[1][-2000:]
-    fewest, most, chosen = map(int, kept[-1])
-    assert most == 2560 and fewest < 0.7 * 2560    # (rank 0's whole mesh; rank 1's part)
-    assert chosen >= 2
-    # the per-triangle loads, each at its triangle of the whole mesh
-    assert np.count_nonzero(np.abs(loads[0]).sum(axis=1)) > 100
-    assert np.abs(loads[1] - loads[0]).max() <= 1e-8 * np.abs(loads[0]).max()
+    assert "fix floor exadem/wall/mesh/kk:" in logs[2]
+    for state, log, load in zip(states[1:], logs[1:], loads[1:]):
+        assert max_diff(states[0], state) < 1e-8
+        kept = re.findall(r"the ranks keep (\d+) to (\d+) of the 2560 triangles \(chosen (\d+) times\)", log)
+        assert kept, log[-2000:]
+        fewest, most, chosen = map(int, kept[-1])
+        assert most == 2560 and fewest < 0.7 * 2560    # (rank 0's whole mesh; rank 1's part)
+        assert chosen >= 2
+        # the per-triangle loads, each at its triangle of the whole mesh
+        assert np.count_nonzero(np.abs(loads[0]).sum(axis=1)) > 100
+        assert np.abs(load - loads[0]).max() <= 1e-8 * np.abs(loads[0]).max()
 
 
 def test_insertion_beside_a_mesh_the_same_on_two_ranks(tmp_path):
