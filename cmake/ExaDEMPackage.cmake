@@ -1,4 +1,4 @@
-# Registering PKG-EXADEM with the LAMMPS CMake build (LAMMPS 29 Sep 2021).
+# Registering PKG-EXADEM with the LAMMPS CMake build (LAMMPS 29 Sep 2021 to 4 Feb 2025).
 #
 # exadem_register_styles(DIR): before add_subdirectory(<lammps>/cmake): our style
 #   headers join LAMMPS's global style lists, so the generated style_*.h include them.
@@ -45,6 +45,33 @@ function(exadem_register_styles pkg_dir kk_dir)
   endif()
 endfunction()
 
+# The LAMMPS interfaces that changed between the versions the package builds in, read
+# from the tree's headers (not from its date: each changed in a release of its own):
+# the compile definitions exadem_lammps_compat.h reads, into VAR.
+function(exadem_lammps_api var)
+  set(defs)
+  set(src ${LAMMPS_ROOT}/src)
+  foreach(probe
+      "ADD_REQUEST|neighbor.h|add_request\\(class Pair"
+      "REGION_BY_ID|domain.h|get_region_by_id"
+      "FIX_BY_STYLE_LIST|modify.h|get_fix_by_style"
+      "REVERSE_COMM_OVERLOADS|comm.h|reverse_comm\\(class Fix"
+      "HISTORY_TYPES|pair.h|transfer_history\\(double \\*, double \\*, int, int\\)"
+      "FIELDS_AS_STRINGS|atom_vec.h|std::vector<std::string> fields_grow"
+      "PERATOM_VECTOR|atom.h|std::vector<PerAtom> peratom")
+    string(REPLACE "|" ";" parts "${probe}")
+    list(GET parts 0 name)
+    list(GET parts 1 file)
+    list(GET parts 2 pattern)
+    file(STRINGS ${src}/${file} found REGEX "${pattern}")
+    if(found)
+      list(APPEND defs EXADEM_LMP_${name})
+    endif()
+  endforeach()
+  message(STATUS "PKG-EXADEM: LAMMPS interfaces of ${LAMMPS_ROOT}: ${defs}")
+  set(${var} ${defs} PARENT_SCOPE)
+endfunction()
+
 function(exadem_add_to_lammps pkg_dir kk_dir)
   file(GLOB sources CONFIGURE_DEPENDS ${pkg_dir}/[^.]*.cpp)
   if(NOT EXADEM_POLYHEDRA)
@@ -67,6 +94,11 @@ function(exadem_add_to_lammps pkg_dir kk_dir)
   # contacts (pair exadem/sphere's batches). Results are unchanged.
   set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS
     "-g;-fno-tree-slp-vectorize;-fno-math-errno;-fno-trapping-math")
+  # the interfaces' forms on the whole library: LAMMPS's style lists include our headers
+  exadem_lammps_api(api)
+  if(api)
+    target_compile_definitions(lammps PRIVATE ${api})
+  endif()
   if(NOT EXADEM_POLYHEDRA)
     # on our sources only: LAMMPS's own keep their command lines (and ccache entries)
     set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_DEFINITIONS EXADEM_SPHERES_ONLY)

@@ -13,6 +13,7 @@
 
 #include "fix_exadem_contact_history_kokkos.h"
 
+#include "exadem_lammps_compat.h"
 #include "exadem_sphere_pair.h"
 
 #include "atom_kokkos.h"
@@ -170,7 +171,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::pre_
   if (to_ghosts) {
     k_npartner.sync_host();
     commflag = COMM_NPARTNER;
-    comm->reverse_comm_fix(this, 0);
+    ExaDEM::reverse_comm_fix(comm, this);
     k_npartner.modify_host();
     most = 0;
     for (int i = 0; i < nall_neigh; i++) most = MAX(most, npartner[i]);
@@ -214,7 +215,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::pre_
     k_partner.sync_host();
     k_valuepartner.sync_host();
     commflag = COMM_PERPARTNER;
-    comm->reverse_comm_fix_variable(this);
+    ExaDEM::reverse_comm_fix_variable(comm, this);
     k_npartner.modify_host();
     k_partner.modify_host();
     k_valuepartner.modify_host();

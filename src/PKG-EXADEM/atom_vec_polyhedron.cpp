@@ -14,6 +14,7 @@
 #include "atom_vec_polyhedron.h"
 
 #include "exadem_checks.h"
+#include "exadem_lammps_compat.h"
 #include "fix_exadem_shapes.h"
 
 #include "atom.h"
@@ -34,30 +35,23 @@ AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp), quat(nullptr),
 
   // The orientation and the scale are not LAMMPS's own per-atom arrays (in this
   // version): register them, reusing the entries a previous polyhedron style left.
-  auto add = [&](const char *name, void *address, int cols) {
-    for (int k = 0; k < atom->nperatom; k++)
-      if (strcmp(atom->peratom[k].name, name) == 0) {
-        atom->peratom[k].address = address;
-        return;
-      }
-    atom->add_peratom(name, address, Atom::DOUBLE, cols);
-  };
-  add("quat", &quat, 4);
-  add("scale", &scale, 0);
+  ExaDEM::register_peratom(atom, "quat", &quat, 4);
+  ExaDEM::register_peratom(atom, "scale", &scale, 0);
 
   // ghosts carry the orientation every step (contacts depend on it)
-  fields_grow = (char *) "radius rmass omega angmom torque quat scale";
-  fields_copy = (char *) "radius rmass omega angmom quat scale";
-  fields_comm = (char *) "quat";
-  fields_comm_vel = (char *) "quat omega angmom";
-  fields_reverse = (char *) "torque";
-  fields_border = (char *) "radius rmass quat scale";
-  fields_border_vel = (char *) "radius rmass quat scale omega angmom";
-  fields_exchange = (char *) "radius rmass omega angmom quat scale";
-  fields_restart = (char *) "radius rmass omega angmom quat scale";
-  fields_create = (char *) "radius rmass omega angmom quat scale";
-  fields_data_atom = (char *) "id type rmass x quat scale";
-  fields_data_vel = (char *) "id v angmom";
+  using ExaDEM::set_fields;
+  set_fields(fields_grow, "radius rmass omega angmom torque quat scale");
+  set_fields(fields_copy, "radius rmass omega angmom quat scale");
+  set_fields(fields_comm, "quat");
+  set_fields(fields_comm_vel, "quat omega angmom");
+  set_fields(fields_reverse, "torque");
+  set_fields(fields_border, "radius rmass quat scale");
+  set_fields(fields_border_vel, "radius rmass quat scale omega angmom");
+  set_fields(fields_exchange, "radius rmass omega angmom quat scale");
+  set_fields(fields_restart, "radius rmass omega angmom quat scale");
+  set_fields(fields_create, "radius rmass omega angmom quat scale");
+  set_fields(fields_data_atom, "id type rmass x quat scale");
+  set_fields(fields_data_vel, "id v angmom");
 }
 
 void AtomVecPolyhedron::process_args(int narg, char **arg)
@@ -146,11 +140,11 @@ void AtomVecPolyhedron::data_atom_post(int ilocal)
    order shapes were defined, from 1), scale
 ------------------------------------------------------------------------- */
 
-int AtomVecPolyhedron::property_atom(char *name)
+int AtomVecPolyhedron::property_atom(ExaDEM::PropertyName name)
 {
   static const char *names[] = {"qw", "qi", "qj", "qk", "shape", "scale"};
   for (int k = 0; k < 6; k++)
-    if (strcmp(name, names[k]) == 0) return k;
+    if (std::string(name) == names[k]) return k;
   return -1;
 }
 

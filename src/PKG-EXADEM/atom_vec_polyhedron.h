@@ -32,6 +32,8 @@ AtomStyle(polyhedron,AtomVecPolyhedron);
 
 #include "atom_vec.h"
 
+#include "exadem_lammps_compat.h"
+
 namespace LAMMPS_NS {
 
 class AtomVecPolyhedron : public AtomVec {
@@ -43,7 +45,7 @@ class AtomVecPolyhedron : public AtomVec {
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
-  int property_atom(char *) override;
+  int property_atom(ExaDEM::PropertyName) override;
   void pack_property_atom(int, double *, int, int) override;
 
   double **quat;    // per atom: orientation, body to space (w x y z)

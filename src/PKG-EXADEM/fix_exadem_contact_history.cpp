@@ -14,6 +14,7 @@
 #include "fix_exadem_contact_history.h"
 
 #include "exadem_checks.h"
+#include "exadem_lammps_compat.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -80,7 +81,7 @@ void FixExaDEMContactHistory::pre_exchange()
   });
   if (newton_pair) {
     commflag = COMM_NPARTNER;
-    comm->reverse_comm_fix(this, 0);
+    ExaDEM::reverse_comm_fix(comm, this);
   }
   for (int i = 0; i < nkept; i++) {
     partner[i] = ipage_atom->get(npartner[i]);
@@ -99,13 +100,14 @@ void FixExaDEMContactHistory::pre_exchange()
     partner[j][m] = tag[i];
     double *mirrored = &valuepartner[j][dnum * m];
     if (pair->nondefault_history_transfer)
-      pair->transfer_history(const_cast<double *>(values), mirrored);
+      ExaDEM::transfer_history(pair, const_cast<double *>(values), mirrored, atom->type[i],
+                               atom->type[j]);
     else
       for (int k = 0; k < dnum; k++) mirrored[k] = -values[k];
   });
   if (newton_pair) {
     commflag = COMM_PERPARTNER;
-    comm->reverse_comm_fix_variable(this);
+    ExaDEM::reverse_comm_fix_variable(comm, this);
   }
 
   maxpartner = 0;
@@ -159,7 +161,7 @@ void FixExaDEMContactHistory::post_neighbor()
       // the neighbor build marks the pairs that may touch (sizes); the mark goes
       bool maybe = true;
       if (use_bit_flag) {
-        maybe = sbmask(j) || pair->beyond_contact;
+        maybe = ExaDEM::marked_touching(j) || pair->beyond_contact;
         j &= NEIGHMASK;
         jlist[jj] = j;
       }

@@ -14,6 +14,7 @@
 #include "fix_exadem_insert.h"
 
 #include "exadem_checks.h"
+#include "exadem_lammps_compat.h"
 
 #include "fix_exadem_wall.h"
 #ifndef EXADEM_SPHERES_ONLY
@@ -201,9 +202,8 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
 
   if (region_id.empty()) error->all(FLERR, "{}: missing keyword region", where);
   if (seed == 0) error->all(FLERR, "{}: missing keyword seed", where);
-  const int iregion = domain->find_region(region_id);
-  if (iregion < 0) error->all(FLERR, "{}: region {} does not exist", where, region_id);
-  region = domain->regions[iregion];
+  region = ExaDEM::region_by_id(domain, region_id);
+  if (!region) error->all(FLERR, "{}: region {} does not exist", where, region_id);
   if (!region->bboxflag)
     error->all(FLERR, "{}: region {} is unbounded: insertion needs a region with a bounding box", where,
                region_id);
@@ -286,9 +286,8 @@ int FixExaDEMInsert::setmask()
 void FixExaDEMInsert::init()
 {
   warned = false;
-  const int iregion = domain->find_region(region_id);
-  if (iregion < 0) error->all(FLERR, "{}: region {} does not exist", where, region_id);
-  region = domain->regions[iregion];
+  region = ExaDEM::region_by_id(domain, region_id);
+  if (!region) error->all(FLERR, "{}: region {} does not exist", where, region_id);
 #ifndef EXADEM_SPHERES_ONLY
   if (polyhedra) {
     shapes = FixExaDEMShapes::of(lmp, false);    // (atom_style polyhedron's init made it)
@@ -334,9 +333,8 @@ double FixExaDEMInsert::draw_scale(RanPark &random) const
 // Bounding radius and volume at scale 1 of listed type index k.
 bool FixExaDEMInsert::placement_box(double lo[3], double hi[3]) const
 {
-  const int iregion = domain->find_region(region_id);
-  if (iregion < 0) return false;
-  const Region *r = domain->regions[iregion];
+  const Region *r = ExaDEM::region_by_id(domain, region_id);
+  if (!r) return false;
   if (!r->bboxflag || r->dynamic || r->varshape) return false;
   if (types.empty() || (polyhedra && !shapes)) return false;
   double bound = 0.0;

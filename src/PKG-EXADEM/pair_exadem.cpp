@@ -14,6 +14,7 @@
 #include "pair_exadem.h"
 
 #include "exadem_checks.h"
+#include "exadem_lammps_compat.h"
 #include "exadem_coeffs.h"
 #include "exadem_contact_record.h"
 
@@ -178,9 +179,7 @@ void PairExaDEM::init_style()
   // Neighbor pairs are listed within the sum of their radii plus the skin; a
   // cohesive pair interacts further out, so with cohesion the list is built on the
   // type-pair cutoff instead (largest radii plus dncut, see init_one) plus the skin.
-  int irequest = neighbor->request(this, instance_me);
-  neighbor->requests[irequest]->size = with_cohesion ? 0 : 1;
-  neighbor->requests[irequest]->history = 1;
+  ExaDEM::request_granular_list(neighbor, this, instance_me, !with_cohesion);
 
   dt = update->dt;
 
@@ -192,8 +191,8 @@ void PairExaDEM::init_style()
   }
   fix_history->flat_pairs = loops_over_flat_pairs();
 
-  int ifreeze = modify->find_fix_by_style("^freeze");
-  freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
+  const Fix *freeze = ExaDEM::first_fix_by_style(modify, "^freeze");
+  freeze_group_bit = freeze ? freeze->groupbit : 0;
 
   // Largest radius per type, for the neighbor cutoff: atoms present now and
   // those the insertion fixes (fix pour, fix deposit, fix exadem/insert) will make.

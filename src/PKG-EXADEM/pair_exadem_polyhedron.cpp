@@ -500,7 +500,7 @@ void PairExaDEMPolyhedron::feature_counts(double *counts)
    reversed, lever arms swapped
 ------------------------------------------------------------------------- */
 
-void PairExaDEMPolyhedron::transfer_history(double *source, double *target)
+void PairExaDEMPolyhedron::transfer_history(double *source, double *target EXADEM_TRANSFER_HISTORY_TYPES)
 {
   target[0] = swapped_key(source[0]);
   ExaDEM::mirror_record(source + 1, target + 1);

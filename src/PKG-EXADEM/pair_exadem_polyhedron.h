@@ -29,6 +29,7 @@ PairStyle(exadem/polyhedron,PairExaDEMPolyhedron);
 #define LMP_PAIR_EXADEM_POLYHEDRON_H
 
 #include "exadem_candidate_cache.h"
+#include "exadem_lammps_compat.h"
 #include "exadem_polyhedron_geometry.h"
 #include "pair_exadem.h"
 
@@ -42,7 +43,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   void compute(int, int) override;
   void settings(int, char **) override;
   void init_style() override;
-  void transfer_history(double *, double *) override;
+  void transfer_history(double *, double * EXADEM_TRANSFER_HISTORY_TYPES) override;
   int older_history_size() const override;
   void convert_history(const double *, double *) const override;
   void write_restart(FILE *) override;

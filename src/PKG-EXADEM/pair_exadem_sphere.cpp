@@ -366,7 +366,7 @@ int PairExaDEMSphere::contacts_from(int inum, const int *ilist, const int *numne
    force do not
 ------------------------------------------------------------------------- */
 
-void PairExaDEMSphere::transfer_history(double *source, double *target)
+void PairExaDEMSphere::transfer_history(double *source, double *target EXADEM_TRANSFER_HISTORY_TYPES)
 {
   for (int k = 0; k < nhistory; k++) target[k] = ExaDEM::sphere_history_mirror_sign(k) * source[k];
 }

@@ -27,6 +27,7 @@ PairStyle(exadem/sphere,PairExaDEMSphere);
 #define LMP_PAIR_EXADEM_SPHERE_H
 
 #include "exadem_flat_pairs.h"
+#include "exadem_lammps_compat.h"
 #include "exadem_sphere_pipeline.h"
 #include "pair_exadem.h"
 
@@ -41,7 +42,7 @@ class PairExaDEMSphere : public PairExaDEM {
   void compute(int, int) override;
   void settings(int, char **) override;
   double single(int, int, int, int, double, double, double, double &) override;
-  void transfer_history(double *, double *) override;
+  void transfer_history(double *, double * EXADEM_TRANSFER_HISTORY_TYPES) override;
 
   // The interacting pairs with both atoms in the group, each once over all ranks,
   // as the last step evaluated them; rows of CONTACT_COLUMNS values (see the

@@ -73,7 +73,10 @@ int main(int argc, char **argv)
     report(ae.what(), true);
     abort_run();
   } catch (LAMMPSException &) {
-    // error->all: rank 0 has written the message to its screen and log; exit flushes them
+    // error->all: rank 0 has written the message to its screen and log. Flushed
+    // before the barrier: past it, a rank that exits first with status 1 makes
+    // mpirun end the others, which would drop what their buffers still hold.
+    report("", true);
     KokkosLMP::finalize();
     Python::finalize();
     MPI_Barrier(MPI_COMM_WORLD);
