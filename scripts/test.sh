@@ -4,8 +4,15 @@
 # LAMMPS Python API and lmp).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# EXADEM_LAMMPS=2025: the build against trixie's LAMMPS 4 Feb 2025 (scripts/setup.sh),
+# its Python module first on the path
 bash "$repo/scripts/setup.sh"
-build=${EXADEM_BUILD:-$repo/build}
+if [ "${EXADEM_LAMMPS:-2021}" = 2025 ]; then
+  build=${EXADEM_BUILD:-$repo/build-2025}
+  export PYTHONPATH=$build/python${PYTHONPATH:+:$PYTHONPATH}
+else
+  build=${EXADEM_BUILD:-$repo/build}
+fi
 export EXADEM_BUILD=$build OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 printf '\n== [test] unit tests (ctest)\n'
 ctest --test-dir "$build" --output-on-failure
