@@ -459,7 +459,8 @@ comm_modify     vel yes
 
 _DRUM_THERMO = """compute         rot all erotate/sphere
 compute         pairs all pair/local p5
-compute         maxdn all reduce max c_pairs
+if "$(version) >= 20250204" then "compute maxdn all reduce max c_pairs inputs local" &
+  else "compute maxdn all reduce max c_pairs"
 variable        ovmax equal (c_maxdn>0.0)*c_maxdn/0.002
 thermo_style    custom step time ke c_rot f_drum[5] v_ovmax
 thermo_modify   norm no

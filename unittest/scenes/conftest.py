@@ -16,6 +16,38 @@ LMP = BUILD / "lmp"
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 
 
+def _build_facts():
+    """The LAMMPS release of the build (yyyymmdd) and its installed packages, from lmp -h."""
+    import datetime
+    text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
+    day = text.split("Simulator - ", 1)[1].split("\n", 1)[0].split(" - ")[0].strip()
+    release = int(datetime.datetime.strptime(day, "%d %b %Y").strftime("%Y%m%d"))
+    packages = text.split("Installed packages:", 1)[1].strip().split("\n\n", 1)[0].split()
+    return release, packages
+
+
+LAMMPS_RELEASE, PACKAGES = _build_facts() if LMP.exists() else (0, [])
+# LAMMPS 4 Feb 2025 refuses an out-of-range number in a data file itself, before the
+# atom style sees it (29 Sep 2021 reads it as inf)
+LAMMPS_RANGE_ERROR = "Floating point number 1e999 in input script or data file is out of range"
+NUMBERS_CHECKED_BY_LAMMPS = LAMMPS_RELEASE >= 20250204
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "kokkos: runs the /kk styles (needs the KOKKOS package)")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Without KOKKOS in the build (the LAMMPS 2025 one), the tests of the /kk styles are
+    deselected, and counted as such in the summary (not as passed or skipped)."""
+    if "KOKKOS" in PACKAGES:
+        return
+    dropped = [item for item in items if item.get_closest_marker("kokkos")]
+    if dropped:
+        config.hook.pytest_deselected(items=dropped)
+        items[:] = [item for item in items if not item.get_closest_marker("kokkos")]
+
+
 def new_lammps():
     return lammps(cmdargs=["-nocite", "-log", "none", "-screen", "none"])
 

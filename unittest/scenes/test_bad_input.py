@@ -7,7 +7,7 @@ variables that turn non-finite during a run. Each case must stop with an error n
 command, the argument and the value, also with the output going to a file."""
 import pytest
 
-from conftest import error_of, lmp_error, run_lmp
+from conftest import LAMMPS_RANGE_ERROR, NUMBERS_CHECKED_BY_LAMMPS, error_of, lmp_error, run_lmp
 
 
 SPHERES = """
@@ -330,6 +330,9 @@ def data_file(tmp_path, atoms_line, style="polyhedron"):
 def test_polyhedron_data_file_values_checked(tmp_path, line, expected):
     path = data_file(tmp_path, line)
     msg = lmp_error(f"units lj\natom_style polyhedron\nread_data {path}\n", tmp_path)
+    if NUMBERS_CHECKED_BY_LAMMPS and "1e999" in line:
+        assert LAMMPS_RANGE_ERROR in msg, msg
+        return
     assert expected in msg and "read_data Atoms for atom_style polyhedron: atom 1" in msg, msg
 
 

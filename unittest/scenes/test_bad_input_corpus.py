@@ -9,7 +9,7 @@ rank alone finds (the rank that owns the atom at fault). Restart files with dama
 package sections are in test_bad_restart.py."""
 import pytest
 
-from conftest import lmp_error
+from conftest import LAMMPS_RANGE_ERROR, NUMBERS_CHECKED_BY_LAMMPS, lmp_error
 
 LAW = "kn 1e4 kt 2e3 mu 0.5 damp 0.3"
 
@@ -286,6 +286,8 @@ def test_a_bad_data_file_line_is_named(line, expected, nprocs, tmp_path):
     (tmp_path / "in.data").write_text(DATA_HEAD + line + "\n")
     msg = lmp_error("units lj\natom_style polyhedron\nprocessors * 1 1\nread_data in.data\n", tmp_path,
                     nprocs=nprocs)
+    if NUMBERS_CHECKED_BY_LAMMPS and "1e999" in line:
+        expected = LAMMPS_RANGE_ERROR
     assert expected in msg, msg
     if nprocs == 2:
         assert msg.startswith("ERROR on proc 1"), msg

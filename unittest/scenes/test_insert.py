@@ -389,6 +389,7 @@ fix ins all exadem/insert 1 10 region box seed 1 types 1 0.5 2 0.5 diameter 1 2 
     assert "diameter has 3 values for 2 types" in err
 
 
+@pytest.mark.kokkos
 def test_kokkos_inserts_the_same_particles(tmp_path):
     """Spheres fed into a box with a floor while they fall: exadem/sphere/kk and the /kk
     wall give the plain styles' trajectories to round-off."""

@@ -15,6 +15,8 @@ import pytest
 from conftest import error_of, max_diff, read_dump, run_lmp
 from test_invariance import CONTINUED, DUMP, PAIRS, RUN, scene
 
+pytestmark = pytest.mark.kokkos
+
 # 'newton' comes from the input (the package default would be on)
 KOKKOS = ("-k", "on", "t", "{threads}", "-sf", "kk", "-pk", "kokkos", "neigh", "half")
 

@@ -23,6 +23,8 @@ from test_kokkos import kokkos_args
 sys.path.insert(0, str(REPO / "python"))
 from exadem import stl    # noqa: E402
 
+pytestmark = pytest.mark.kokkos
+
 
 def lattice(inside, lo, hi, spacing=1.08):
     """create_atoms lines for the points of a simple cubic lattice inside a region: the

@@ -69,6 +69,7 @@ def test_many_pages_match_default_pages(default_pages, tmp_path):
     assert max_diff(default_pages, state) < 1e-8
 
 
+@pytest.mark.kokkos
 def test_pairs_after_a_gap_match_kokkos(default_pages, tmp_path):
     state = final_state(tmp_path / "kk", extra=kokkos_args(1))
     assert max_diff(default_pages, state) < 1e-8

@@ -15,7 +15,7 @@ import feeding            # noqa: E402  (validation/feeding.py: the pour's law a
 DT = feeding.DT
 
 
-@pytest.mark.parametrize("kokkos", [False, True])
+@pytest.mark.parametrize("kokkos", [False, pytest.param(True, marks=pytest.mark.kokkos)])
 def test_deposit_sets_the_cutoff(tmp_path, kokkos):
     """fix deposit of spheres of diameter 1 (its atoms' radius 0.5) next to a sphere of
     diameter 0.25: the neighbor cutoff is 0.5 + 0.5 + skin, not the small sphere's; the

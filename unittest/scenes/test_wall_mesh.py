@@ -441,6 +441,7 @@ def test_mesh_drum_ranks_and_restart(tmp_path, particles):
         assert max_diff(one, mesh_drum_state(tmp_path, particles, "tiled", 2, tiled=True)[0]) < 1e-8
 
 
+@pytest.mark.kokkos
 def test_mesh_drum_among_kokkos_styles_is_the_plain_run(tmp_path):
     """Under -sf kk (exadem/sphere/kk, nve/sphere/kk, gravity/kk, exadem/wall/mesh/kk) the
     turning mesh drum of the rank and restart tests: the same trajectories (more /kk
@@ -614,7 +615,8 @@ run             1500
 """
 
 
-def test_ranks_keep_the_triangles_near_them(tmp_path):
+@pytest.mark.parametrize("style", ["plain", pytest.param("kk", marks=pytest.mark.kokkos)])
+def test_ranks_keep_the_triangles_near_them(tmp_path, style):
     """On 2 ranks each keeps the triangles near its half of the box (rank 0 the whole
     mesh), chooses them again as the floor slides 12 units along x, and the run is the
     one-rank run, with the plain fix and with exadem/wall/mesh/kk."""
@@ -625,7 +627,7 @@ def test_ranks_keep_the_triangles_near_them(tmp_path):
                     for z in (1.0, 2.0) for y in range(4) for x in range(40))
     from test_kokkos import kokkos_args
     states, logs, loads = [], [], []
-    for n, extra in ((1, ()), (2, ()), (2, kokkos_args(1))):
+    for n, extra in ((1, ()), (2, kokkos_args(1) if style == "kk" else ())):
         work = tmp_path / f"ranks{n}{'kk' if extra else ''}"
         work.mkdir()
         run_lmp(LONG_FLOOR.format(stl=path, atoms=atoms) + DUMP.format(n=1500) +
@@ -635,7 +637,7 @@ def test_ranks_keep_the_triangles_near_them(tmp_path):
         text = (work / "floor_1500.vtp").read_text()
         body = text.split('Name="force"')[1].split(">", 1)[1].split("</DataArray>")[0]
         loads.append(np.array(body.split(), dtype=float).reshape(-1, 3))
-    assert "fix floor exadem/wall/mesh/kk:" in logs[2]
+    assert ("fix floor exadem/wall/mesh/kk:" in logs[1]) == (style == "kk")
     for state, log, load in zip(states[1:], logs[1:], loads[1:]):
         assert max_diff(states[0], state) < 1e-8
         kept = re.findall(r"the ranks keep (\d+) to (\d+) of the 2560 triangles \(chosen (\d+) times\)", log)
