@@ -214,9 +214,23 @@ void FixExaDEMContactHistory::write_restart(FILE *fp)
   }
 }
 
-// An atom's partners and their contacts, as FixNeighHistory reads them, unless the
-// file holds contacts of an older layout of the pair style (another number of
-// values per contact), which the style converts to the present one.
+// Atom i's record: its length, the partner count, then per partner its ID and the
+// contact's values.
+int FixExaDEMContactHistory::pack_restart(int i, double *buf)
+{
+  int m = 1;
+  buf[m++] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) {
+    buf[m++] = partner[i][k];
+    std::memcpy(&buf[m], &valuepartner[i][dnum * k], dnumbytes);
+    m += dnum;
+  }
+  buf[0] = m;
+  return m;
+}
+
+// An atom's partners and their contacts, the values converted by the pair style when
+// the file holds an older layout of its contacts (another number of values each).
 void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
 {
   double **extra = atom->extra;
@@ -225,12 +239,10 @@ void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
   const double *buf = &extra[nlocal][m];
   const int size = static_cast<int>(buf[0]), n = static_cast<int>(buf[1]);
   const int width = n > 0 ? (size - 2) / n - 1 : dnum;
-  if (n >= 0 && width == dnum && size == 2 + n * (1 + dnum)) {
-    FixNeighHistory::unpack_restart(nlocal, nth);
-    return;
-  }
   const auto *style = dynamic_cast<const PairExaDEM *>(force->pair);
-  if (n < 0 || !style || width != style->older_history_size() || size != 2 + n * (1 + width))
+  const bool present = n >= 0 && width == dnum && size == 2 + n * (1 + dnum);
+  if (!present &&
+      (n < 0 || !style || width != style->older_history_size() || size != 2 + n * (1 + width)))
     ExaDEM::error_one(lmp, FLERR, "fix EXADEM/HISTORY: restart: the contact history of atom {} "
                       "({} values for {} contacts) does not match the {} values per contact of "
                       "the pair style: the file is damaged", atom->tag[nlocal], size, n, dnum);
@@ -242,6 +254,9 @@ void FixExaDEMContactHistory::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < n; k++) {
     const double *contact = buf + 2 + k * (1 + width);
     partner[nlocal][k] = static_cast<tagint>(contact[0]);
-    style->convert_history(contact + 1, &valuepartner[nlocal][dnum * k]);
+    if (present)
+      std::memcpy(&valuepartner[nlocal][dnum * k], contact + 1, dnumbytes);
+    else
+      style->convert_history(contact + 1, &valuepartner[nlocal][dnum * k]);
   }
 }

@@ -23,7 +23,9 @@
 
    The per-atom partner lists (migration, restart files) are LAMMPS's, with
    one entry per slot (a partner may appear more than once); so is their
-   layout in restart files. One correction: the write_restart command
+   layout in restart files, that of LAMMPS 29 Sep 2021 in every build (the
+   partners' IDs as numbers: later LAMMPS stores their bits), so that builds
+   against either release read each other's files. One correction: the write_restart command
    moves atoms between ranks and rebuilds the ghosts before the history is
    written, so the history must not be copied again from the (now stale)
    neighbor lists then; the copy taken at the end of the run is current.
@@ -51,6 +53,7 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   void pre_exchange() override;
   void post_neighbor() override;
   void write_restart(FILE *) override;
+  int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
   double memory_usage() override;
 
