@@ -5,6 +5,8 @@
 # exadem_add_to_lammps(DIR): after it: our sources and include directory on the
 #   lammps target, and EXADEM among the installed packages (lmp -h, Python API).
 
+include(${CMAKE_CURRENT_LIST_DIR}/ExaDEMLammpsApi.cmake)
+
 # A second directory (KK_DIR, the *_kokkos variants) joins both steps when KOKKOS is on.
 
 # The polyhedron code: left out, sources and style headers, when EXADEM_POLYHEDRA is off
@@ -45,33 +47,6 @@ function(exadem_register_styles pkg_dir kk_dir)
   endif()
 endfunction()
 
-# The LAMMPS interfaces that changed between the versions the package builds in, read
-# from the tree's headers (not from its date: each changed in a release of its own):
-# the compile definitions exadem_lammps_compat.h reads, into VAR.
-function(exadem_lammps_api var)
-  set(defs)
-  set(src ${LAMMPS_ROOT}/src)
-  foreach(probe
-      "ADD_REQUEST|neighbor.h|add_request\\(class Pair"
-      "REGION_BY_ID|domain.h|get_region_by_id"
-      "FIX_BY_STYLE_LIST|modify.h|get_fix_by_style"
-      "REVERSE_COMM_OVERLOADS|comm.h|reverse_comm\\(class Fix"
-      "HISTORY_TYPES|pair.h|transfer_history\\(double \\*, double \\*, int, int\\)"
-      "FIELDS_AS_STRINGS|atom_vec.h|std::vector<std::string> fields_grow"
-      "PERATOM_VECTOR|atom.h|std::vector<PerAtom> peratom")
-    string(REPLACE "|" ";" parts "${probe}")
-    list(GET parts 0 name)
-    list(GET parts 1 file)
-    list(GET parts 2 pattern)
-    file(STRINGS ${src}/${file} found REGEX "${pattern}")
-    if(found)
-      list(APPEND defs EXADEM_LMP_${name})
-    endif()
-  endforeach()
-  message(STATUS "PKG-EXADEM: LAMMPS interfaces of ${LAMMPS_ROOT}: ${defs}")
-  set(${var} ${defs} PARENT_SCOPE)
-endfunction()
-
 function(exadem_add_to_lammps pkg_dir kk_dir)
   file(GLOB sources CONFIGURE_DEPENDS ${pkg_dir}/[^.]*.cpp)
   if(NOT EXADEM_POLYHEDRA)
@@ -95,7 +70,7 @@ function(exadem_add_to_lammps pkg_dir kk_dir)
   set_source_files_properties(${sources} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS
     "-g;-fno-tree-slp-vectorize;-fno-math-errno;-fno-trapping-math")
   # the interfaces' forms on the whole library: LAMMPS's style lists include our headers
-  exadem_lammps_api(api)
+  exadem_lammps_api(api ${LAMMPS_ROOT}/src)
   if(api)
     target_compile_definitions(lammps PRIVATE ${api})
   endif()

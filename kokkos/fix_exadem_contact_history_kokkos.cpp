@@ -319,7 +319,7 @@ template <class DeviceType> void FixExaDEMContactHistoryKokkos<DeviceType>::post
           }
           // kept: overlapping at the build (history bit) or any pair when the
           // pair style keeps flags beyond contact
-          const int kept = ((jraw >> SBBITS) & 3) | keep_all;
+          const int kept = ((jraw >> ExaDEM::TOUCHING_SHIFT) & ExaDEM::TOUCHING_MASK) | keep_all;
           const tagint jtag = d_tag(jraw & NEIGHMASK);
           int m = np;
           if (kept)

@@ -59,6 +59,17 @@ inline void transfer_history(LAMMPS_NS::Pair *pair, double *source, double *targ
 #endif
 }
 
+// Pair::atom2cut and radii2cut, the neighbor cutoffs of finite-size atoms, in a pair
+// style's class: gone in 22 Jul 2025, whose Neighbor takes twice the radius and the sum
+// of the radii itself, as these do.
+#ifdef EXADEM_LMP_NO_SIZE_CUTOFF_METHODS
+#define EXADEM_SIZE_CUTOFF_METHODS
+#else
+#define EXADEM_SIZE_CUTOFF_METHODS                                            \
+  double atom2cut(int i) override { return 2.0 * atom->radius[i]; }          \
+  double radii2cut(double r1, double r2) override { return r1 + r2; }
+#endif
+
 // AtomVec::property_atom's parameter.
 #ifdef EXADEM_LMP_FIELDS_AS_STRINGS
 using PropertyName = const std::string &;
@@ -66,15 +77,19 @@ using PropertyName = const std::string &;
 using PropertyName = char *;
 #endif
 
-// Whether neighbor j of a size-history list was marked as possibly touching at the
-// build (the mark moved from the two special bits to a history bit of its own).
+// Where a size-history list marks neighbor j as possibly touching at the build: the
+// two special bits, later a history bit of its own. Constants, so that device code
+// (the Kokkos history fix) reads the same mark.
+#ifdef HISTBITS
+constexpr int TOUCHING_SHIFT = HISTBITS;
+constexpr int TOUCHING_MASK = 1;
+#else
+constexpr int TOUCHING_SHIFT = SBBITS;
+constexpr int TOUCHING_MASK = 3;
+#endif
 inline bool marked_touching(int j)
 {
-#ifdef HISTBITS
-  return (j >> HISTBITS) & 1;
-#else
-  return (j >> SBBITS) & 3;
-#endif
+  return (j >> TOUCHING_SHIFT) & TOUCHING_MASK;
 }
 
 // A perpetual half list for a granular pair style: within the sum of the radii

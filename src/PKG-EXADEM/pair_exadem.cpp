@@ -439,13 +439,3 @@ double PairExaDEM::memory_usage()
   return (double) coeffs.size() * sizeof(ContactParams) + Pair::memory_usage();
 }
 
-
-double PairExaDEM::atom2cut(int i)
-{
-  return 2.0 * atom->radius[i];
-}
-
-double PairExaDEM::radii2cut(double r1, double r2)
-{
-  return r1 + r2;
-}

@@ -21,6 +21,7 @@
 #define LMP_PAIR_EXADEM_H
 
 #include "exadem_contact_law.h"
+#include "exadem_lammps_compat.h"
 #include "pair.h"
 
 #include <string>
@@ -40,8 +41,7 @@ class PairExaDEM : public Pair {
   void read_restart(FILE *) override;
   void reset_dt() override;
   double memory_usage() override;
-  double atom2cut(int) override;
-  double radii2cut(double, double) override;
+  EXADEM_SIZE_CUTOFF_METHODS
 
   // The values per contact of an older history layout this style reads from restart
   // files (0: none), and one such contact into the present layout.

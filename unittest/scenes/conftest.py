@@ -16,10 +16,10 @@ LMP = BUILD / "lmp"
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 
 
-def _build_facts():
-    """The LAMMPS release of the build (yyyymmdd) and its installed packages, from lmp -h."""
+def _build_facts(lmp=LMP):
+    """The LAMMPS release of a build (yyyymmdd) and its installed packages, from lmp -h."""
     import datetime
-    text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
+    text = subprocess.run([str(lmp), "-h"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
     day = text.split("Simulator - ", 1)[1].split("\n", 1)[0].split(" - ")[0].strip()
     release = int(datetime.datetime.strptime(day, "%d %b %Y").strftime("%Y%m%d"))
     packages = text.split("Installed packages:", 1)[1].strip().split("\n\n", 1)[0].split()
@@ -32,20 +32,32 @@ LAMMPS_RELEASE, PACKAGES = _build_facts() if LMP.exists() else (0, [])
 LAMMPS_RANGE_ERROR = "Floating point number 1e999 in input script or data file is out of range"
 NUMBERS_CHECKED_BY_LAMMPS = LAMMPS_RELEASE >= 20250204
 
+# A build of the package in another LAMMPS release, for the tests across releases
+# (marked two_releases): scripts/test.sh names the default build for the pass on
+# LAMMPS 4 Feb 2025.
+OTHER_LMP = pathlib.Path(os.environ.get("EXADEM_OTHER_BUILD", "/nonexistent")) / "lmp"
+OTHER_RELEASE = _build_facts(OTHER_LMP)[0] if OTHER_LMP.exists() else 0
+
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "kokkos: runs the /kk styles (needs the KOKKOS package)")
+    config.addinivalue_line("markers", "two_releases: compares this build with one in another "
+                            "LAMMPS release (EXADEM_OTHER_BUILD)")
 
 
 def pytest_collection_modifyitems(config, items):
     """Without KOKKOS in the build (the LAMMPS 2025 one), the tests of the /kk styles are
-    deselected, and counted as such in the summary (not as passed or skipped)."""
-    if "KOKKOS" in PACKAGES:
-        return
-    dropped = [item for item in items if item.get_closest_marker("kokkos")]
+    deselected, and without a build in another release (EXADEM_OTHER_BUILD) those across
+    releases: counted as deselected in the summary (not as passed or skipped)."""
+    absent = set()
+    if "KOKKOS" not in PACKAGES:
+        absent.add("kokkos")
+    if OTHER_RELEASE in (0, LAMMPS_RELEASE):
+        absent.add("two_releases")
+    dropped = [item for item in items if any(item.get_closest_marker(m) for m in absent)]
     if dropped:
         config.hook.pytest_deselected(items=dropped)
-        items[:] = [item for item in items if not item.get_closest_marker("kokkos")]
+        items[:] = [item for item in items if item not in dropped]
 
 
 def new_lammps():
@@ -79,11 +91,11 @@ def error_of(text):
     return None
 
 
-def run_lmp(script_text, workdir, nprocs=1, extra=()):
+def run_lmp(script_text, workdir, nprocs=1, extra=(), lmp=LMP):
     """Run an input through the lmp binary (under mpirun when nprocs > 1)."""
     workdir = pathlib.Path(workdir)
     (workdir / "in.test").write_text(script_text)
-    cmd = [str(LMP), "-nocite", "-in", "in.test", "-log", "log.lammps", "-screen", "none", *extra]
+    cmd = [str(lmp), "-nocite", "-in", "in.test", "-log", "log.lammps", "-screen", "none", *extra]
     if nprocs > 1:
         cmd = MPIRUN + ["-np", str(nprocs)] + cmd
     # The LAMMPS module initialised MPI in this process (singleton); its variables
@@ -97,7 +109,7 @@ def run_lmp(script_text, workdir, nprocs=1, extra=()):
     return (workdir / "log.lammps").read_text()
 
 
-def lmp_error(text, workdir, nprocs=1, timeout=120, extra=()):
+def lmp_error(text, workdir, nprocs=1, timeout=120, extra=(), lmp=LMP):
     """The error an input stops with, run by lmp (under mpirun when nprocs > 1) with the
     screen and the log in files, as on a batch queue. The first ERROR line must be in the
     output and, when all ranks raise it ("ERROR: ..."), in log.lammps too; an error of one
@@ -106,7 +118,7 @@ def lmp_error(text, workdir, nprocs=1, timeout=120, extra=()):
     LAMMPS: the binary shows them whole.)"""
     workdir = pathlib.Path(workdir)
     (workdir / "in.bad").write_text(text)
-    cmd = f"{LMP} -nocite -in in.bad -log log.lammps " + " ".join(extra)
+    cmd = f"{lmp} -nocite -in in.bad -log log.lammps " + " ".join(extra)
     if nprocs > 1:
         cmd = " ".join(MPIRUN + ["-np", str(nprocs)]) + " " + cmd
     env = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}

@@ -9,7 +9,7 @@ rank alone finds (the rank that owns the atom at fault). Restart files with dama
 package sections are in test_bad_restart.py."""
 import pytest
 
-from conftest import LAMMPS_RANGE_ERROR, NUMBERS_CHECKED_BY_LAMMPS, lmp_error
+from conftest import LAMMPS_RANGE_ERROR, LAMMPS_RELEASE, NUMBERS_CHECKED_BY_LAMMPS, lmp_error
 
 LAW = "kn 1e4 kt 2e3 mu 0.5 damp 0.3"
 
@@ -257,9 +257,11 @@ TWO_RANKS = [
      + f"pair_style exadem/sphere\npair_coeff 1 1 {LAW}\nrun 1", "atoms 1 and 2 at the same or a NaN position"),
     (POLY + "exadem/shape 1 cube 1 radius 0.1\ncreate_atoms 1 single 1.5 0 0\ncreate_atoms 1 single 1.5 0 0\n"
      f"pair_style exadem/polyhedron\npair_coeff * * {LAW}\nrun 1", "atoms 1 and 2 at the same or a NaN position"),
-    # LAMMPS's own error of one rank, visible too (the lmp driver flushes and writes it)
+    # LAMMPS's own error of one rank, visible too (the lmp driver flushes and writes it);
+    # every rank checks set's values in the set command of LAMMPS after 4 Feb 2025
     (SPHERES.replace("create_atoms 1 single -1.5 0 0.6", "create_atoms 1 single 1.5 0 0.6") +
-     "set atom 1 diameter -1\n", "ERROR on proc 1: Invalid diameter in set command"),
+     "set atom 1 diameter -1\n", "ERROR on proc 1: Invalid diameter in set command"
+     if LAMMPS_RELEASE <= 20250204 else "Invalid diameter value diameter in set command"),
 ]
 
 
