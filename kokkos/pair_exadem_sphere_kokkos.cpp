@@ -52,7 +52,7 @@ using ExaDEM::Vec3;
    views).
 ------------------------------------------------------------------------- */
 
-template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
 struct ExaDEMSphereLoop {
   typedef DeviceType device_type;
   typedef EV_FLOAT value_type;
@@ -207,7 +207,7 @@ struct ExaDEMSphereLoop {
                         &d.deferred[segment]};
     sink.deferred->clear();
     ExaDEM::SphereCandidate buffers[2 * ExaDEM::SPHERE_CHUNK_CAPACITY];
-    ExaDEM::SpherePipeline<COHESION, ROLLING, SegmentPairs, SegmentSink> pipeline(
+    ExaDEM::SpherePipeline<COHESION, ROLLING, HERTZ, SegmentPairs, SegmentSink> pipeline(
         pairs, sink, atoms, d.type.data(), d.stride, d.dt, d.update_history,
         EVFLAG && d.eflag_either);
     pipeline.run(buffers);
@@ -308,7 +308,7 @@ struct ExaDEMSphereLoop {
         double *hist = &d.d_history(d.nhist * (first + jj));
         const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, frozen_j);
         ExaDEM::SpherePairForce out;
-        const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING>(
+        const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING, HERTZ>(
             d.coeffs(row + d.type(j)), del, radi, d.radius(j), dv, wi, wj, meff, d.dt,
             d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj), hist, out);
         if (outcome == ExaDEM::PAIR_APART) continue;
@@ -397,10 +397,10 @@ static Loop make_loop(const Data &data, const Kept &f, const Kept &torque)
 }
 
 template <class DeviceType>
-template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
 void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev)
 {
-  typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING> Loop;
+  typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING, HERTZ> Loop;
   // the per-thread copies, where there are some, from the last step's
   // (compiled only for loops that use copies: a GPU build's device loop adds
   // atomically, the host loop without a GPU backend owns atom ranges)
@@ -491,20 +491,29 @@ void PairExaDEMSphereKokkos<DeviceType>::split_pairs(ExaDEMSphereLoopData<Device
 #endif
 
 // One place turns the run-time choices into the loop's template arguments.
-template <class DeviceType, int NEIGHFLAG, int EVFLAG, class Pair, class Data>
-static void dispatch_law(Pair *pair, bool cohesion, bool rolling, Data &data, EV_FLOAT &ev)
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool HERTZ, class Pair, class Data>
+static void dispatch_features(Pair *pair, bool cohesion, bool rolling, Data &data, EV_FLOAT &ev)
 {
   if (cohesion) {
     if (rolling)
-      pair->template run_loop<NEIGHFLAG, EVFLAG, true, true>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, true, HERTZ>(data, ev);
     else
-      pair->template run_loop<NEIGHFLAG, EVFLAG, true, false>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, false, HERTZ>(data, ev);
   } else {
     if (rolling)
-      pair->template run_loop<NEIGHFLAG, EVFLAG, false, true>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, true, HERTZ>(data, ev);
     else
-      pair->template run_loop<NEIGHFLAG, EVFLAG, false, false>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, false, HERTZ>(data, ev);
   }
+}
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, class Pair, class Data>
+static void dispatch_law(Pair *pair, bool cohesion, bool rolling, bool hertz, Data &data,
+                         EV_FLOAT &ev)
+{
+  if (hertz)
+    dispatch_features<DeviceType, NEIGHFLAG, EVFLAG, true>(pair, cohesion, rolling, data, ev);
+  else
+    dispatch_features<DeviceType, NEIGHFLAG, EVFLAG, false>(pair, cohesion, rolling, data, ev);
 }
 
 template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
@@ -583,14 +592,14 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   const bool tally = evflag;
   if (neighflag == HALF) {
     if (tally)
-      dispatch_law<DeviceType, HALF, 1>(this, with_cohesion, with_rolling, d, ev);
+      dispatch_law<DeviceType, HALF, 1>(this, with_cohesion, with_rolling, with_hertz, d, ev);
     else
-      dispatch_law<DeviceType, HALF, 0>(this, with_cohesion, with_rolling, d, ev);
+      dispatch_law<DeviceType, HALF, 0>(this, with_cohesion, with_rolling, with_hertz, d, ev);
   } else {
     if (tally)
-      dispatch_law<DeviceType, HALFTHREAD, 1>(this, with_cohesion, with_rolling, d, ev);
+      dispatch_law<DeviceType, HALFTHREAD, 1>(this, with_cohesion, with_rolling, with_hertz, d, ev);
     else
-      dispatch_law<DeviceType, HALFTHREAD, 0>(this, with_cohesion, with_rolling, d, ev);
+      dispatch_law<DeviceType, HALFTHREAD, 0>(this, with_cohesion, with_rolling, with_hertz, d, ev);
   }
   copymode = 0;
   fix_history_kk->k_firstflag.template modify<DeviceType>();

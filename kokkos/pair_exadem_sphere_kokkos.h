@@ -100,7 +100,7 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   int contacts(int groupbit, double **rows) const override;
   double memory_usage() override;
 
-  template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING>
+  template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
   void run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev);
 
  protected:

@@ -5,6 +5,11 @@ target_include_directories(test_contact_law PRIVATE ${EXADEM_PKG_DIR})
 target_link_libraries(test_contact_law PRIVATE GTest::gtest_main)
 add_test(NAME contact_law COMMAND test_contact_law)
 
+add_executable(test_hertz_law test_hertz_law.cpp)
+target_include_directories(test_hertz_law PRIVATE ${EXADEM_PKG_DIR})
+target_link_libraries(test_hertz_law PRIVATE GTest::gtest_main)
+add_test(NAME hertz_law COMMAND test_hertz_law)
+
 # shape library: linked from the LAMMPS library, which carries it
 add_executable(test_shapes test_shapes.cpp)
 target_include_directories(test_shapes PRIVATE ${EXADEM_PKG_DIR})

@@ -5,13 +5,15 @@
 """bench/chute: LAMMPS's 32,000-sphere chute (bench/in.chute) with exadem/sphere and with
 gran/hooke/history: same kn, damping, friction, timestep; same binary; alternating runs.
 
-Usage: bench/chute/run.py [--steps N] [--rounds R] [--kokkos] [--features]
+Usage: bench/chute/run.py [--steps N] [--rounds R] [--kokkos] [--features] [--hertz]
 Prints timesteps/s of both, their ratio and the max RSS of each run. With --kokkos, the
 /kk styles (-k on -sf kk) on 1 and 2 OpenMP threads are timed beside the plain ones:
 exadem/sphere/kk against gran/hooke/history/kk, and 2 threads against 1. With --features,
 exadem/sphere with cohesion and rolling resistance on at negligible strength is timed
 beside it: what those features cost when on, and so what the scenes that leave them off
-do not pay (the loop is compiled once per choice of features).
+do not pay (the loop is compiled once per choice of features). With --hertz,
+exadem/sphere with Hertz-Mindlin coefficients is timed against gran/hertz/history and pair
+granular hertz/material + mindlin of the same LAMMPS (in.chute's materials).
 """
 import argparse
 import pathlib
@@ -30,6 +32,9 @@ ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--kokkos", action="store_true", help="also time the /kk styles on 1 and 2 threads")
 ap.add_argument("--features", action="store_true",
                 help="also time exadem/sphere with cohesion and rolling on at negligible strength")
+ap.add_argument("--hertz", action="store_true",
+                help="also time exadem/sphere with Hertz-Mindlin against gran/hertz/history and "
+                     "pair granular hertz/material mindlin")
 opt = ap.parse_args()
 
 data = benchlib.lammps_root() / "bench" / "data.chute"
@@ -40,6 +45,10 @@ cases = {
 }
 if opt.features:
     cases["exadem/sphere +coh+roll"] = (common + ["-var", "pair", "exadem_features"], None)
+if opt.hertz:
+    cases["exadem/sphere hertz"] = (common + ["-var", "pair", "exadem_hertz"], None)
+    cases["gran/hertz/history"] = (common + ["-var", "pair", "gran_hertz"], None)
+    cases["granular hertz/material"] = (common + ["-var", "pair", "granular_hertz"], None)
 if opt.kokkos:
     for threads in (1, 2):
         kk = ["-k", "on", "t", str(threads), "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"]
@@ -64,6 +73,11 @@ if opt.features:
     on = res["exadem/sphere +coh+roll"][0]
     print(f"cohesion and rolling on (negligible strength) / off: speed {on / ours[0]:.3f}x "
           f"(off saves {1 - on / ours[0]:.1%})")
+if opt.hertz:
+    hz = res["exadem/sphere hertz"][0]
+    print(f"ratio exadem/sphere hertz / gran/hertz/history: {hz / res['gran/hertz/history'][0]:.3f}x, "
+          f"/ granular hertz/material mindlin: {hz / res['granular hertz/material'][0]:.3f}x; "
+          f"hertz / the linear law: {hz / ours[0]:.3f}x")
 if opt.kokkos:
     kk = {name: res[name][0] for name in res}
     print(f"ratio exadem/sphere/kk / gran/hooke/history/kk, 2 threads: "

@@ -14,6 +14,7 @@
 #include "exadem_coeffs.h"
 
 #include "exadem_checks.h"
+#include "exadem_hertz_law.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -29,7 +30,9 @@ using namespace LAMMPS_NS;
 
 namespace ExaDEM {
 
-static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion, rolling or damping";
+static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion, rolling, "
+                                  "damping, hertz, E, nu or tangential";
+enum GivenBit { KN, KT, MU, COHESION, ROLLING, DAMPING, HERTZ, YOUNG, POISSON, TANGENTIAL };
 
 static double value_of(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg)
 {
@@ -44,8 +47,9 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
   Error *error = lmp->error;
   const std::string key = arg[iarg];
   ContactParams &p = spec.params;
-  static const char *keys[] = {"kn", "kt", "mu", "cohesion", "rolling", "damping"};
-  for (int k = 0; k < 6; k++)
+  static const char *keys[] = {"kn", "kt", "mu", "cohesion", "rolling", "damping",
+                               "hertz", "E", "nu", "tangential"};
+  for (int k = 0; k < 10; k++)
     if (key == keys[k]) {
       if (spec.given & (1u << k)) error->all(FLERR, "{}: keyword '{}' given twice", where, key);
       spec.given |= 1u << k;
@@ -84,6 +88,7 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
       if (!(value > 0.0 && value <= 1.0))
         error->all(FLERR, "{}: restitution must be in (0, 1], got {}", where, arg[iarg + 1]);
       p.damp_ratio = damping_ratio_from_restitution(value);
+      spec.restitution = value;
     } else {
       if (!(value >= 0.0)) error->all(FLERR, "{}: gamman must be >= 0, got {}", where, arg[iarg + 1]);
       p.gamman = value;
@@ -97,6 +102,37 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
       error->all(FLERR, "{}: keyword 'damping' expects per_contact or per_pair, got '{}'", where,
                  iarg + 1 < narg ? arg[iarg + 1] : "nothing");
     p.damping_per_pair = how == "per_pair";
+    return 2;
+  }
+  if (key == "hertz") {
+    p.law = LAW_HERTZ;
+    p.tangential_displacement = 1;    // (LIGGGHTS's and LAMMPS's mindlin default)
+    return 1;
+  }
+  if (key == "E" || key == "nu") {
+    // one value, or two: the first body's and the second's (a wall's)
+    double *values = key == "E" ? spec.young : spec.poisson;
+    int count = 0;
+    for (; count < 2 && iarg + 1 + count < narg; count++) {
+      if (count == 1 && !utils::is_double(arg[iarg + 2])) break;
+      values[count] = finite_number(lmp, where, key, arg[iarg + 1 + count]);
+      const double v = values[count];
+      if (key == "E" && !(v > 0.0))
+        error->all(FLERR, "{}: E (Young's modulus) must be > 0, got {}", where, arg[iarg + 1 + count]);
+      if (key == "nu" && !(v > -1.0 && v <= 0.5))
+        error->all(FLERR, "{}: nu (Poisson's ratio) must be in (-1, 0.5], got {}", where,
+                   arg[iarg + 1 + count]);
+    }
+    if (count == 0) error->all(FLERR, "{}: keyword '{}' expects a value", where, key);
+    if (count == 1) values[1] = values[0];
+    return 1 + count;
+  }
+  if (key == "tangential") {
+    const std::string how = iarg + 1 < narg ? arg[iarg + 1] : "";
+    if (how != "displacement" && how != "incremental")
+      error->all(FLERR, "{}: keyword 'tangential' expects displacement or incremental, got '{}'",
+                 where, iarg + 1 < narg ? arg[iarg + 1] : "nothing");
+    p.tangential_displacement = how == "displacement";
     return 2;
   }
   if (key == "cohesion" || key == "rolling") {
@@ -121,17 +157,42 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
 
 ContactParams finish_contact_keywords(LAMMPS *lmp, const std::string &where, const ContactSpec &spec)
 {
+  Error *error = lmp->error;
+  ContactParams p = spec.params;
+  const bool hertz = spec.given & (1u << HERTZ);
+  // one law per coefficient set: the linear law's stiffnesses or Hertz-Mindlin's materials
+  if (hertz && (spec.given & ((1u << KN) | (1u << KT))))
+    error->all(FLERR, "{}: keyword '{}' is the linear law's: a 'hertz' coefficient set takes the "
+               "materials' E and nu instead of kn and kt", where, spec.given & (1u << KN) ? "kn" : "kt");
+  if (!hertz && (spec.given & ((1u << YOUNG) | (1u << POISSON) | (1u << TANGENTIAL))))
+    error->all(FLERR, "{}: keyword '{}' is Hertz-Mindlin's: add the keyword 'hertz' (or give kn and "
+               "kt for the linear law)", where, spec.given & (1u << YOUNG) ? "E" :
+               spec.given & (1u << POISSON) ? "nu" : "tangential");
+  if (hertz && spec.damping == "gamman")
+    error->all(FLERR, "{}: a 'hertz' coefficient set takes restitution or damp, not gamman", where);
+
   const char *missing = nullptr;
-  if (!spec.has_kn)
+  if (hertz && !(spec.given & (1u << YOUNG)))
+    missing = "E";
+  else if (hertz && !(spec.given & (1u << POISSON)))
+    missing = "nu";
+  else if (!hertz && !spec.has_kn)
     missing = "kn";
-  else if (!spec.has_kt)
+  else if (!hertz && !spec.has_kt)
     missing = "kt";
   else if (!spec.has_mu)
     missing = "mu";
   else if (spec.damping.empty())
-    missing = "damp, restitution or gamman";
-  if (missing) lmp->error->all(FLERR, "{}: missing keyword {}", where, missing);
-  return spec.params;
+    missing = hertz ? "restitution or damp" : "damp, restitution or gamman";
+  if (missing) error->all(FLERR, "{}: missing keyword {}", where, missing);
+
+  if (hertz) {
+    p.estar = hertz_estar(spec.young[0], spec.poisson[0], spec.young[1], spec.poisson[1]);
+    p.gstar = hertz_gstar(spec.young[0], spec.poisson[0], spec.young[1], spec.poisson[1]);
+    // the restitution's damping ratio, relative to the secant stiffness
+    if (spec.damping == "restitution") p.damp_ratio = hertz_damping_ratio(spec.restitution);
+  }
+  return p;
 }
 
 ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int narg, char **arg)
@@ -149,14 +210,22 @@ ContactParams parse_contact_keywords(LAMMPS *lmp, const std::string &where, int 
 
 std::string contact_params_problem(const ContactParams &p)
 {
-  const double all[] = {p.kn, p.kt, p.mu, p.damp_ratio, p.gamman, p.fc, p.dncut, p.kr, p.mur};
+  const double all[] = {p.kn,    p.kt, p.mu,  p.damp_ratio, p.gamman, p.fc,
+                        p.dncut, p.kr, p.mur, p.estar,      p.gstar};
   for (double v : all)
     if (!std::isfinite(v)) return "a value is not a finite number";
-  if (!(p.kn > 0.0)) return fmt::format("kn {} is not > 0", p.kn);
+  if (p.law != LAW_HOOKE && p.law != LAW_HERTZ) return fmt::format("law {} is unknown", p.law);
+  if (p.tangential_displacement != 0 && p.tangential_displacement != 1)
+    return fmt::format("tangential flag {} is neither 0 nor 1", p.tangential_displacement);
+  if (p.law == LAW_HOOKE && !(p.kn > 0.0)) return fmt::format("kn {} is not > 0", p.kn);
+  if (p.law == LAW_HERTZ && !(p.estar > 0.0 && p.gstar > 0.0))
+    return fmt::format("E* {} or G* {} is not > 0", p.estar, p.gstar);
   if (p.kt < 0.0 || p.mu < 0.0 || p.gamman < 0.0 || p.fc < 0.0 || p.kr < 0.0 || p.mur < 0.0)
     return "kt, mu, gamman, cohesion or rolling is negative";
-  if (p.damp_ratio < 0.0 || p.damp_ratio > 1.0)
-    return fmt::format("damping ratio {} is outside [0, 1]", p.damp_ratio);
+  // (Hertz's restitution maps onto damping ratios up to sqrt(5/4))
+  const double most_damping = p.law == LAW_HERTZ ? std::sqrt(1.25) : 1.0;
+  if (p.damp_ratio < 0.0 || p.damp_ratio > most_damping)
+    return fmt::format("damping ratio {} is outside [0, {:.6g}]", p.damp_ratio, most_damping);
   if (p.fc > 0.0 && !(p.dncut > 0.0)) return fmt::format("cohesion distance {} is not > 0", p.dncut);
   if (p.damping_per_pair != 0 && p.damping_per_pair != 1)
     return fmt::format("damping flag {} is neither 0 nor 1", p.damping_per_pair);

@@ -12,6 +12,8 @@
 
    kn K kt K mu M (damp Z | restitution E | gamman G) [cohesion FC DNCUT] [rolling KR MUR]
    [damping per_contact | per_pair]
+   hertz E E1 [E2] nu NU1 [NU2] mu M (damp Z | restitution E) [tangential displacement |
+   incremental] [cohesion ...] [rolling ...]       (Hertz-Mindlin: exadem_hertz_law.h)
 
    pair_coeff lines and wall fixes accept the same words with the same checks.
 ------------------------------------------------------------------------- */
@@ -34,7 +36,11 @@ struct ContactSpec {
   ContactParams params;
   bool has_kn = false, has_kt = false, has_mu = false;
   std::string damping;    // the damping keyword used, empty if none yet
-  unsigned given = 0;     // the keywords given (bits: kn kt mu cohesion rolling damping), each once
+  unsigned given = 0;     // the keywords given (bits: kn kt mu cohesion rolling damping
+                          // hertz E nu tangential), each once
+  // Hertz-Mindlin: the two bodies' materials (one value: the same for both)
+  double young[2] = {0.0, 0.0}, poisson[2] = {0.0, 0.0};
+  double restitution = 0.0;    // as given (its damping ratio depends on the law)
 };
 
 // Parses the law keyword at arg[iarg] and its values into spec. Returns the number

@@ -44,6 +44,9 @@ EXADEM_INLINE Vec3 cross(Vec3 a, Vec3 b)
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
+// The contact law of a coefficient set.
+enum ContactLaw { LAW_HOOKE = 0, LAW_HERTZ = 1 };
+
 // Coefficients of one type pair (or of a wall).
 struct ContactParams {
   double kn = 0.0;          // normal spring stiffness
@@ -59,6 +62,14 @@ struct ContactParams {
   // m_eff (ExaDEM's choice: n simultaneous contacts damp like n dashpots), 1 with
   // m_eff / n, so that the n together give the pair the restitution asked for.
   int damping_per_pair = 0;
+  // Hertz-Mindlin (law LAW_HERTZ, exadem_hertz_law.h): the effective moduli; kn and kt
+  // are then those at a contact's overlap (hertz_at_overlap()), damp_ratio relative to
+  // that kn. (After the members above: restart files of the layout without these
+  // are read into the front of this one.)
+  double estar = 0.0;    // effective Young's modulus E*
+  double gstar = 0.0;    // effective shear modulus G*
+  int law = LAW_HOOKE;
+  int tangential_displacement = 0;    // 1: the tangential spring's displacement is kept
 };
 
 // The mass a feature contact's law is evaluated with when the pair (or a body and a

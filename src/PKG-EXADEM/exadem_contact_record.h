@@ -27,6 +27,7 @@
 #define LMP_EXADEM_CONTACT_RECORD_H
 
 #include "exadem_contact_law.h"
+#include "exadem_hertz_law.h"
 
 namespace ExaDEM {
 
@@ -95,6 +96,49 @@ EXADEM_INLINE double separation_step(const ContactParams &p, double dn_prev, dou
   const double f = dn_prev > 0.0 ? separation_force(p, dn_prev, dn, vn_half, meff, dt) : 0.0;
   rec = {{0.0, 0.0, 0.0}, 0.0, f};
   return f;
+}
+
+// Hertz-Mindlin (law.law == LAW_HERTZ): contact_step() with the linear law at this
+// overlap for a contact of effective radius reff, the kept tangential spring first
+// brought to this overlap's stiffness (exadem_hertz_law.h).
+EXADEM_INLINE ContactForce hertz_contact_step(const ContactParams &law, double reff, Vec3 n,
+                                              double dn, double dn_prev, Vec3 vrel, double meff,
+                                              double dt, bool update_history, bool had,
+                                              ContactRecord &rec)
+{
+  if (update_history && had) rec.ft = hertz_kept_tangential(law, rec.ft, dn, dot(vrel, n), dt);
+  return contact_step(hertz_at_overlap(law, reff, dn), n, dn, dn_prev, vrel, meff, dt,
+                      update_history, had, rec);
+}
+
+// separation_step() of a Hertz-Mindlin contact: its dashpot as it was at the last
+// overlap dn_prev.
+EXADEM_INLINE double hertz_separation_step(const ContactParams &law, double reff, double dn_prev,
+                                           double dn, double vn_half, double meff, double dt,
+                                           ContactRecord &rec)
+{
+  const ContactParams last = dn_prev > 0.0 ? hertz_at_overlap(law, reff, dn_prev) : law;
+  return separation_step(last, dn_prev, dn, vn_half, meff, dt, rec);
+}
+
+// separation_step() of a contact of either law (HERTZ: the scene has Hertz-Mindlin
+// coefficient sets).
+template <bool HERTZ>
+EXADEM_INLINE double ending_step(const ContactParams &law, double reff, double dn_prev, double dn,
+                                 double vn_half, double meff, double dt, ContactRecord &rec)
+{
+  if (HERTZ && law.law == LAW_HERTZ)
+    return hertz_separation_step(law, reff, dn_prev, dn, vn_half, meff, dt, rec);
+  return separation_step(law, dn_prev, dn, vn_half, meff, dt, rec);
+}
+
+// elastic_energy() of a Hertz-Mindlin contact: the normal part is 2/5 kn dn^2 (the
+// integral of 4/3 E* sqrt(R*) dn^(3/2)), not the linear spring's 1/2 kn dn^2.
+EXADEM_INLINE double hertz_elastic_energy(const ContactParams &law, double reff, double dn, Vec3 ft)
+{
+  if (!(dn > 0.0)) return elastic_energy(law, dn, ft);
+  const ContactParams p = hertz_at_overlap(law, reff, dn);
+  return elastic_energy(p, dn, ft) - 0.1 * p.kn * dn * dn;
 }
 
 }    // namespace ExaDEM

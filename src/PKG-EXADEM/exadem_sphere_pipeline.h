@@ -76,7 +76,8 @@ inline int append_sphere_candidates(int count, int q0, AtomI &&atom_i, const int
   return n;
 }
 
-template <bool COHESION, bool ROLLING, class Pairs, class Sink> class SpherePipeline {
+// HERTZ: the scene has Hertz-Mindlin coefficient sets.
+template <bool COHESION, bool ROLLING, bool HERTZ, class Pairs, class Sink> class SpherePipeline {
  public:
   static constexpr int NHIST = ROLLING ? SPHERE_HISTORY_ROLLING : SPHERE_HISTORY;
 
@@ -142,10 +143,9 @@ template <bool COHESION, bool ROLLING, class Pairs, class Sink> class SpherePipe
     int touch = touching != 0;
     double *hist = touch ? pairs.history(q) : fresh;
     SpherePairForce out;
-    const int outcome = sphere_pair<COHESION, ROLLING>(a.coeffs[coeff], del, radi, radj,
-                                                       at(a.v, i) - at(a.v, j), at(a.omega, i),
-                                                       at(a.omega, j), meff, dt, update_history,
-                                                       energy, touch, hist, out);
+    const int outcome = sphere_pair<COHESION, ROLLING, HERTZ>(
+        a.coeffs[coeff], del, radi, radj, at(a.v, i) - at(a.v, j), at(a.omega, i), at(a.omega, j),
+        meff, dt, update_history, energy, touch, hist, out);
     if (touch != (touching != 0)) {
       if (touch) {
         double *h = pairs.open(q);
@@ -169,9 +169,9 @@ template <bool COHESION, bool ROLLING, class Pairs, class Sink> class SpherePipe
   void flush()
   {
     if (energy)
-      batch.template evaluate<ROLLING, true>(dt, a);
+      batch.template evaluate<ROLLING, true, HERTZ>(dt, a);
     else
-      batch.template evaluate<ROLLING, false>(dt, a);
+      batch.template evaluate<ROLLING, false, HERTZ>(dt, a);
     // The batch is in list order: the pairs of one atom i follow each other, and
     // their sums go to i once (not through memory, one pair after the other).
     int i_run = batch.n ? batch.atom_i[0] : -1;

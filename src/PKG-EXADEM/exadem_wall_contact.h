@@ -12,7 +12,8 @@
 
    The body of the wall fixes' loop, shared by the plain fixes and their Kokkos
    variants: the law of exadem_contact_law.h with infinite mass and radius on
-   the wall's side, by the step of exadem_contact_record.h (the velocity-Verlet
+   the wall's side (Hertz-Mindlin: R* is the ball's radius), by the step of
+   exadem_contact_record.h (the velocity-Verlet
    corrections of the onset and end of a contact, the setup replay of the last
    step). The wall is any type with the members of the surfaces in
    exadem_wall_surfaces.h.
@@ -59,6 +60,8 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
                                      bool rolling, bool body, double *h, WallContactForce &out)
 {
   const bool in_reach = dn > interaction_overlap(law);
+  // Hertz-Mindlin: the wall's radius is infinite, so R* is the ball's
+  const bool hertz = law.law == LAW_HERTZ;
   if (body) vi = vi + cross(wi, ball - xi);    // the ball's center moves with the body
   const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
   out.contact = ball - arm * n;
@@ -77,7 +80,8 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
       Vec3 n_prev;
       const double dn_prev = wall.overlap(ball - dt * vi, r, s, true, n_prev);
       ContactRecord rec;
-      fc = separation_step(law, dn_prev, dn, dot(dv, n), m, dt, rec);
+      fc = hertz ? hertz_separation_step(law, r, dn_prev, dn, dot(dv, n), m, dt, rec)
+                 : separation_step(law, dn_prev, dn, dot(dv, n), m, dt, rec);
       store_record(h, rec);
       if (rolling)
         for (int k = WALL_HISTORY; k < WALL_HISTORY_ROLLING; k++) h[k] = 0.0;
@@ -97,7 +101,9 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
   const Vec3 vrel = dv - arm * cross(wi, n);
   const bool touched = h[WALL_FLAG] != 0.0;
   ContactRecord rec = load_record(h);
-  const ContactForce c = contact_step(law, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec);
+  const ContactForce c =
+      hertz ? hertz_contact_step(law, r, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec)
+            : contact_step(law, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec);
   if (update_history) {
     store_record(h, rec);
     h[WALL_FLAG] = 1.0;
@@ -106,7 +112,7 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
   out.force = c.force;
   // (fn n passes through a sphere's center, not through a body's)
   out.torque = cross(out.contact - xi, body ? c.force : c.ft);
-  out.energy = elastic_energy(law, dn, c.ft);
+  out.energy = hertz ? hertz_elastic_energy(law, r, dn, c.ft) : elastic_energy(law, dn, c.ft);
   if (rolling) {
     Vec3 couple = {h[WALL_HISTORY], h[WALL_HISTORY + 1], h[WALL_HISTORY + 2]};
     if (!replay) couple = rolling_moment(law, n, wi - wall.omega(), c.fn, r, dt, couple);

@@ -14,6 +14,7 @@
 #include "fix_exadem_wall.h"
 
 #include "exadem_checks.h"
+#include "exadem_hertz_law.h"
 #include "exadem_wall_contact.h"
 #include "exadem_wall_surfaces.h"
 // EXADEM_SPHERES_ONLY: the package built without its polyhedron code (EXADEM_POLYHEDRA
@@ -109,20 +110,47 @@ void FixExaDEMWall::init()
   report_collision_time();
 }
 
-// the wall's collision time with the lightest particle of the group (m_eff = m)
+// the wall's collision time with the lightest particle of the group (m_eff = m); for
+// Hertz-Mindlin with its smallest ball (a sphere's radius, a polyhedron's Minkowski
+// radius) at the fastest atom's speed
 void FixExaDEMWall::report_collision_time()
 {
-  double mine = INFINITY, least = INFINITY;
+  double mine[3] = {INFINITY, INFINITY, 0.0}, least[3];    // mass, radius, - speed
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) mine = MIN(mine, atom->rmass[i]);
-  MPI_Allreduce(&mine, &least, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (!std::isfinite(least)) return;
-  double tc = ExaDEM::collision_time(law, least);
-  if (!std::isfinite(tc)) tc = M_PI * std::sqrt(least / law.kn);    // beyond critical damping
-  ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", "", tc,
+    if (atom->mask[i] & groupbit) {
+      const double *v = atom->v[i];
+      mine[0] = MIN(mine[0], atom->rmass[i]);
+      mine[1] = MIN(mine[1], atom->radius[i]);
+      mine[2] = MIN(mine[2], -std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    }
+#ifndef EXADEM_SPHERES_ONLY
+  if (shapes)
+    for (const ExaDEM::Shape &sh : shapes->all()) mine[1] = MIN(mine[1], sh.radius);
+#endif
+  MPI_Allreduce(mine, least, 3, MPI_DOUBLE, MPI_MIN, world);
+  if (!std::isfinite(least[0])) return;
+  double tc, stable;
+  std::string detail;
+  if (law.law == ExaDEM::LAW_HERTZ) {
+    const double v = -least[2];
+    if (!(v > 0.0)) {
+      if (comm->me == 0)
+        utils::logmesg(lmp, "{}: the Hertz-Mindlin collision time depends on the impact velocity, "
+                       "and the atoms are at rest\n", where);
+      return;
+    }
+    tc = ExaDEM::hertz_collision_time(law, least[1], least[0], v);
+    stable = ExaDEM::hertz_stable_timestep(law, least[1], least[0],
+                                           ExaDEM::hertz_max_overlap(law, least[1], least[0], v));
+    detail = fmt::format(" (Hertz-Mindlin at the fastest atom's speed {:.6g})", v);
+  } else {
+    tc = ExaDEM::collision_time(law, least[0]);
+    if (!std::isfinite(tc)) tc = M_PI * std::sqrt(least[0] / law.kn);    // beyond critical damping
+    stable = ExaDEM::stable_timestep(law, least[0]);
+  }
+  ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", detail, tc,
                             "contacts are poorly resolved");
-  ExaDEM::check_stable_timestep(lmp, where, "the contacts with the wall",
-                                ExaDEM::stable_timestep(law, least), stability_warn);
+  ExaDEM::check_stable_timestep(lmp, where, "the contacts with the wall", stable, stability_warn);
 }
 
 void FixExaDEMWall::set_keys(int n)

@@ -16,6 +16,7 @@
 #include "exadem_checks.h"
 #include "exadem_lammps_compat.h"
 #include "exadem_coeffs.h"
+#include "exadem_hertz_law.h"
 #include "exadem_contact_record.h"
 
 #include "atom.h"
@@ -35,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -45,7 +47,7 @@ using ExaDEM::ContactParams;
 PairExaDEM::PairExaDEM(LAMMPS *lmp) : Pair(lmp)
 {
   single_enable = 0;
-  with_cohesion = with_rolling = false;
+  with_cohesion = with_rolling = with_hertz = false;
   max_cohesion_distance = 0.0;
   nhistory = 0;
   restart_nhistory = 0;
@@ -111,6 +113,7 @@ void PairExaDEM::allocate()
 /* ----------------------------------------------------------------------
    pair_coeff I J kn K kt K mu M (damp Z | restitution E | gamman G)
               [cohesion FC DNCUT] [rolling KR MUR]
+   pair_coeff I J hertz E EI [EJ] nu NUI [NUJ] mu M (damp Z | restitution E) ...
 ------------------------------------------------------------------------- */
 
 void PairExaDEM::coeff(int narg, char **arg)
@@ -124,6 +127,9 @@ void PairExaDEM::coeff(int narg, char **arg)
 
   const std::string where = fmt::format("pair_coeff {} {}", arg[0], arg[1]);
   const ContactParams p = ExaDEM::parse_contact_keywords(lmp, where, narg - 2, arg + 2);
+  if (p.law == ExaDEM::LAW_HERTZ && !takes_hertz())
+    error->all(FLERR, "{}: {} has no Hertz-Mindlin law yet: give kn and kt (the linear law)",
+               where, label);
 
   int count = 0;
   const int n = ntypes_alloc + 1;
@@ -156,7 +162,7 @@ void PairExaDEM::init_style()
       if (!coeff_given[i * (ntypes_alloc + 1) + j])
         error->all(FLERR, "{}: missing pair_coeff for atom types {} {}", label, i, j);
 
-  with_cohesion = with_rolling = false;
+  with_cohesion = with_rolling = with_hertz = false;
   max_cohesion_distance = 0.0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -166,6 +172,7 @@ void PairExaDEM::init_style()
         max_cohesion_distance = MAX(max_cohesion_distance, p.dncut);
       }
       if (p.kr > 0.0) with_rolling = true;
+      if (p.law == ExaDEM::LAW_HERTZ) with_hertz = true;
     }
   const int nhist = history_size();
   if (fix_history && nhistory != nhist)    // (nhistory: the size the history fix has)
@@ -228,6 +235,7 @@ void PairExaDEM::init_style()
   if (with_cohesion) check_cohesion_range();
 
   report_collision_time();
+  hertz_warned = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -266,15 +274,25 @@ void PairExaDEM::check_cohesion_range()
 void PairExaDEM::report_collision_time()
 {
   const int ntypes = atom->ntypes;
-  // per type: the lightest mass and the smallest moment of inertia (2/5 m r^2)
-  std::vector<double> local(2 * (ntypes + 1), INFINITY), least(2 * (ntypes + 1), INFINITY);
+  // per type: the lightest mass, the smallest moment of inertia (2/5 m r^2) and the
+  // smallest radius; the fastest atom
+  std::vector<double> local(3 * (ntypes + 1) + 1, INFINITY), least(3 * (ntypes + 1) + 1, INFINITY);
+  double &slowest = local.back();    // (- the largest speed: reduced by MPI_MIN with the rest)
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
     const double m = atom->rmass[i], r = atom->radius[i];
-    local[2 * t] = MIN(local[2 * t], m);
-    local[2 * t + 1] = MIN(local[2 * t + 1], 0.4 * m * r * r);
+    local[3 * t] = MIN(local[3 * t], m);
+    local[3 * t + 1] = MIN(local[3 * t + 1], 0.4 * m * r * r);
+    local[3 * t + 2] = MIN(local[3 * t + 2], r);
+    const double *v = atom->v[i];
+    slowest = MIN(slowest, -std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
   }
-  MPI_Allreduce(local.data(), least.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(local.data(), least.data(), (int) local.size(), MPI_DOUBLE, MPI_MIN, world);
+  // Hertz-Mindlin's collision time depends on the impact velocity: the one asked, or
+  // twice the fastest atom's speed (two atoms meeting head on)
+  const double fastest = std::isfinite(least.back()) ? -least.back() : 0.0;
+  const double impact = impact_velocity > 0.0 ? impact_velocity : 2.0 * fastest;
+  bool hertz_unreported = false;
 
   // the collision time, and with rolling resistance the half period of the rolling
   // spring, pi sqrt(I_eff / kr): the timestep must resolve both
@@ -283,21 +301,33 @@ void PairExaDEM::report_collision_time()
   auto reduced = [](double a, double b) { return a * b / (a + b); };
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
-      if (!std::isfinite(least[2 * i]) || !std::isfinite(least[2 * j])) continue;
-      const double meff = reduced(least[2 * i], least[2 * j]);
+      if (!std::isfinite(least[3 * i]) || !std::isfinite(least[3 * j])) continue;
+      const double meff = reduced(least[3 * i], least[3 * j]);
       const ContactParams p = params(i, j);
-      double t = ExaDEM::collision_time(p, meff);
-      // At or beyond critical damping the contact never ends; the undamped
-      // period still sets the integration limit.
-      if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
-      stable = MIN(stable, ExaDEM::stable_timestep(p, meff));
+      double t;
+      if (p.law == ExaDEM::LAW_HERTZ) {
+        if (!(impact > 0.0)) {
+          hertz_unreported = true;
+          continue;
+        }
+        const double reff = reduced(least[3 * i + 2], least[3 * j + 2]);
+        t = ExaDEM::hertz_collision_time(p, reff, meff, impact);
+        stable = MIN(stable, ExaDEM::hertz_stable_timestep(
+                                 p, reff, meff, ExaDEM::hertz_max_overlap(p, reff, meff, impact)));
+      } else {
+        t = ExaDEM::collision_time(p, meff);
+        // At or beyond critical damping the contact never ends; the undamped
+        // period still sets the integration limit.
+        if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
+        stable = MIN(stable, ExaDEM::stable_timestep(p, meff));
+      }
       if (t < tc) {
         tc = t;
         ti = i;
         tj = j;
       }
       if (p.kr > 0.0) {
-        const double tr = M_PI * std::sqrt(reduced(least[2 * i + 1], least[2 * j + 1]) / p.kr);
+        const double tr = M_PI * std::sqrt(reduced(least[3 * i + 1], least[3 * j + 1]) / p.kr);
         if (tr < troll) {
           troll = tr;
           ri = i;
@@ -305,10 +335,19 @@ void PairExaDEM::report_collision_time()
         }
       }
     }
-  if (std::isfinite(tc))
+  if (hertz_unreported && comm->me == 0)
+    utils::logmesg(lmp, "{}: the Hertz-Mindlin contacts' collision time depends on the impact "
+                   "velocity, and the atoms are at rest: pair_style ... impact_velocity V reports "
+                   "it for V\n", label);
+  if (std::isfinite(tc)) {
+    const bool hertz = params(ti, tj).law == ExaDEM::LAW_HERTZ;
     ExaDEM::report_time_scale(lmp, label, "shortest collision time", "t_c",
-                              fmt::format(" (types {} {})", ti, tj), tc,
-                              "contacts are poorly resolved");
+                              hertz ? fmt::format(" (types {} {}, Hertz-Mindlin at impact velocity "
+                                                  "{:.6g}{})", ti, tj, impact,
+                                                  impact_velocity > 0.0 ? "" : ", twice the fastest atom's speed")
+                                    : fmt::format(" (types {} {})", ti, tj),
+                              tc, "contacts are poorly resolved");
+  }
   if (std::isfinite(troll))
     ExaDEM::report_time_scale(lmp, label, "shortest rolling-spring half period", "t_r",
                               fmt::format(" (types {} {})", ri, rj), troll,
@@ -337,23 +376,47 @@ double PairExaDEM::init_one(int i, int j)
 
 
 /* ----------------------------------------------------------------------
-   data files (write_data ... pair ij): coefficients in pair_coeff syntax
+   data files (write_data, pair ii or ij): coefficients in pair_coeff syntax
 ------------------------------------------------------------------------- */
+
+// One coefficient set in pair_coeff syntax (after the types).
+static void write_keywords(FILE *fp, const ContactParams &p)
+{
+  if (p.law == ExaDEM::LAW_HERTZ) {
+    // one material with the pair's E* and G*: G*/E* = (1 - nu) / (2 (2 - nu))
+    const double r = p.gstar / p.estar;
+    const double nu = (1.0 - 4.0 * r) / (1.0 - 2.0 * r);
+    fprintf(fp, " hertz E %.17g nu %.17g mu %.17g", 2.0 * p.estar * (1.0 - nu * nu), nu, p.mu);
+    if (!p.tangential_displacement) fprintf(fp, " tangential incremental");
+  } else {
+    fprintf(fp, " kn %.17g kt %.17g mu %.17g", p.kn, p.kt, p.mu);
+  }
+  if (p.gamman > 0.0)
+    fprintf(fp, " gamman %.17g", p.gamman);
+  else
+    fprintf(fp, " damp %.17g", p.damp_ratio);
+  if (p.fc > 0.0) fprintf(fp, " cohesion %.17g %.17g", p.fc, p.dncut);
+  if (p.kr > 0.0) fprintf(fp, " rolling %.17g %.17g", p.kr, p.mur);
+  if (p.damping_per_pair) fprintf(fp, " damping per_pair");
+  fprintf(fp, "\n");
+}
+
+// write_data's default 'pair ii': the sets of like types (a data file read back needs
+// the unlike pairs' pair_coeff too: there is no mixing)
+void PairExaDEM::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fprintf(fp, "%d", i);
+    write_keywords(fp, params(i, i));
+  }
+}
 
 void PairExaDEM::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      const ContactParams &p = params(i, j);
-      fprintf(fp, "%d %d kn %.17g kt %.17g mu %.17g", i, j, p.kn, p.kt, p.mu);
-      if (p.gamman > 0.0)
-        fprintf(fp, " gamman %.17g", p.gamman);
-      else
-        fprintf(fp, " damp %.17g", p.damp_ratio);
-      if (p.fc > 0.0) fprintf(fp, " cohesion %.17g %.17g", p.fc, p.dncut);
-      if (p.kr > 0.0) fprintf(fp, " rolling %.17g %.17g", p.kr, p.mur);
-      if (p.damping_per_pair) fprintf(fp, " damping per_pair");
-      fprintf(fp, "\n");
+      fprintf(fp, "%d %d", i, j);
+      write_keywords(fp, params(i, j));
     }
 }
 
@@ -367,6 +430,9 @@ void PairExaDEM::write_data_all(FILE *fp)
 static constexpr int COEFF_TABLE_TAG = 0x45584443;    // "CDXE"
 static constexpr int MOST_HISTORY = 4096;
 static constexpr int OLD_RECORD = 9 * sizeof(double);
+static constexpr int LINEAR_RECORD = 9 * sizeof(double) + 8;    // before Hertz-Mindlin
+static_assert(offsetof(ContactParams, estar) == LINEAR_RECORD, "the Hertz-Mindlin members follow "
+              "the linear law's record");
 
 void PairExaDEM::write_restart(FILE *fp)
 {
@@ -394,9 +460,11 @@ void PairExaDEM::read_restart(FILE *fp)
       head[3] = head[0];    // the layout before the tag: the history size first
   }
   MPI_Bcast(head, 4, MPI_INT, 0, world);
-  // records of the layout before 'damping' (9 values) read into the front of the present one
+  // records of the layouts before 'damping' (9 values) and before Hertz-Mindlin (and the
+  // damping flag) read into the front of the present one
   const int record = head[2];
-  if (head[1] != ntypes || (record != (int) sizeof(ContactParams) && record != OLD_RECORD))
+  if (head[1] != ntypes ||
+      (record != (int) sizeof(ContactParams) && record != OLD_RECORD && record != LINEAR_RECORD))
     error->all(FLERR, "{}: the restart file's coefficient table is for {} atom types of {}-byte "
                "records, not {} of {}: the file is damaged or not written by this package",
                label, head[1], head[2], ntypes, sizeof(ContactParams));

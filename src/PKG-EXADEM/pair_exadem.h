@@ -36,6 +36,7 @@ class PairExaDEM : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -59,6 +60,7 @@ class PairExaDEM : public Pair {
   std::vector<int> coeff_given;                  // pair_coeff seen for (i,j)
   std::vector<double> maxrad_dynamic, maxrad_frozen;
   bool with_cohesion, with_rolling;    // some type pair has cohesion / rolling resistance
+  bool with_hertz;                     // some type pair is Hertz-Mindlin
   double max_cohesion_distance;        // largest dncut of the cohesive pairs
   int nhistory;                        // values per contact history
   int restart_nhistory;                // as the restart file read had it (0: none read)
@@ -76,9 +78,13 @@ class PairExaDEM : public Pair {
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }
   // whether the force loop reads the history fix's flat pair list
   virtual bool loops_over_flat_pairs() const { return false; }
+  // whether the style evaluates Hertz-Mindlin coefficient sets
+  virtual bool takes_hertz() const { return true; }
   void check_cohesion_range();
   void report_collision_time();
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
+  double impact_velocity = 0.0;   // 'impact_velocity V': Hertz-Mindlin's time scale for V (0: none)
+  bool hertz_warned = false;      // this run warned of a Hertz-Mindlin contact too deep
   const char *label;    // "pair_style NAME", for messages
 };
 

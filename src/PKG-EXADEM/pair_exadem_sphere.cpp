@@ -15,6 +15,7 @@
 
 #include "exadem_checks.h"
 #include "exadem_coeffs.h"
+#include "exadem_hertz_law.h"
 #include "exadem_sphere_pipeline.h"
 
 #include "atom.h"
@@ -34,6 +35,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstring>
 #include <utility>
 
@@ -70,16 +72,71 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
   if (list->inum == 0) return;    // (an empty rank may have no per-atom arrays)
 
   // A scene pays only for the parts of the law its coefficients use.
+  if (with_hertz) {
+    if (neighbor->ago == 0 && !hertz_warned) check_hertz_overlaps();
+    eval_with<true>();
+  } else {
+    eval_with<false>();
+  }
+}
+
+void PairExaDEMSphere::check_hertz_overlaps()
+{
+  const double *const *x = atom->x;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *type = atom->type, *mask = atom->mask;
+  // the local pair nearest its stability limit: dt over the limit at its overlap
+  struct {
+    double ratio;
+    int rank;
+  } worst = {0.0, comm->me}, all;
+  double found[3] = {0.0, 0.0, 0.0};    // overlap, the two atoms' IDs
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const ContactParams &p = params(type[i], type[j]);
+      if (p.law != ExaDEM::LAW_HERTZ) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      const double dn = radsum - std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (!(dn > 0.0)) continue;
+      const double meff = ExaDEM::effective_mass(rmass[i], rmass[j], mask[i] & freeze_group_bit,
+                                                 mask[j] & freeze_group_bit);
+      const double ratio =
+          dt / ExaDEM::hertz_stable_timestep(p, radius[i] * radius[j] / radsum, meff, dn);
+      if (ratio > worst.ratio) {
+        worst.ratio = ratio;
+        found[0] = dn;
+        found[1] = (double) atom->tag[i];
+        found[2] = (double) atom->tag[j];
+      }
+    }
+  }
+  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (!(all.ratio > 1.0)) return;
+  MPI_Bcast(found, 3, MPI_DOUBLE, all.rank, world);
+  hertz_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "{}: atoms {} and {} overlap by {:.6g}: a Hertz-Mindlin contact this "
+                   "deep is stable only for a timestep up to {:.6g}, not {}: the impacts are "
+                   "faster, or the loads higher, than the timestep report assumed "
+                   "(impact_velocity); lower the timestep", label,
+                   (tagint) found[1], (tagint) found[2], found[0], dt / all.ratio, dt);
+}
+
+template <bool HERTZ> void PairExaDEMSphere::eval_with()
+{
   if (with_cohesion) {
     if (with_rolling)
-      eval<true, true>();
+      eval<true, true, HERTZ>();
     else
-      eval<true, false>();
+      eval<true, false, HERTZ>();
   } else {
     if (with_rolling)
-      eval<false, true>();
+      eval<false, true, HERTZ>();
     else
-      eval<false, false>();
+      eval<false, false, HERTZ>();
   }
 }
 
@@ -154,7 +211,7 @@ template <bool COHESION, int NHIST> struct PoolPairs {
 
 }    // namespace
 
-template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
+template <bool COHESION, bool ROLLING, bool HERTZ> void PairExaDEMSphere::eval()
 {
   FixExaDEMContactHistory *store = fix_history;
   if (neighbor->ncalls != layout_build || layout.pairs() != store->pair_flags.size()) {
@@ -215,7 +272,7 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
   if ((int) candidates.size() < 2 * ExaDEM::SPHERE_CHUNK_CAPACITY)
     candidates.resize(2 * ExaDEM::SPHERE_CHUNK_CAPACITY);
   // (the setup force evaluation must not advance the springs)
-  ExaDEM::SpherePipeline<COHESION, ROLLING, PoolPairs<COHESION, NHIST>, Sink> pipeline(
+  ExaDEM::SpherePipeline<COHESION, ROLLING, HERTZ, PoolPairs<COHESION, NHIST>, Sink> pipeline(
       pairs, sink, atoms, atom->type, ntypes_alloc + 1, dt, !update->setupflag, eflag_either);
   pipeline.run(candidates.data());
 }
@@ -225,12 +282,20 @@ template <bool COHESION, bool ROLLING> void PairExaDEMSphere::eval()
 void PairExaDEMSphere::settings(int narg, char **arg)
 {
   stability_warn = false;
+  impact_velocity = 0.0;
+  const std::string where = "pair_style exadem/sphere";
   for (int iarg = 0; iarg < narg;) {
-    const int used = ExaDEM::parse_stability_keyword(lmp, "pair_style exadem/sphere", narg, arg,
-                                                     iarg, stability_warn);
+    int used = ExaDEM::parse_stability_keyword(lmp, where, narg, arg, iarg, stability_warn);
+    if (!used && strcmp(arg[iarg], "impact_velocity") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword 'impact_velocity' expects a value", where);
+      impact_velocity = ExaDEM::finite_number(lmp, where, "impact_velocity", arg[iarg + 1]);
+      if (!(impact_velocity > 0.0))
+        error->all(FLERR, "{}: impact_velocity must be > 0, got {}", where, arg[iarg + 1]);
+      used = 2;
+    }
     if (!used)
-      error->all(FLERR, "pair_style exadem/sphere: unknown argument '{}'; expected stability "
-                 "check|warn", arg[iarg]);
+      error->all(FLERR, "{}: unknown argument '{}'; expected stability check|warn or "
+                 "impact_velocity V", where, arg[iarg]);
     iarg += used;
   }
   check_atom_style();
@@ -275,8 +340,12 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
   const int *mask = atom->mask;
   const double meff = ExaDEM::effective_mass(atom->rmass[i], atom->rmass[j], mask[i] & freeze_group_bit,
                                      mask[j] & freeze_group_bit);
-  const double fn = dn > 0.0 ? ExaDEM::normal_force(p, dn, dot(dv, n), meff)
-                             : ExaDEM::static_normal_force(p, dn);
+  const double reff = atom->radius[i] * atom->radius[j] / radsum;
+  const bool hertz = p.law == ExaDEM::LAW_HERTZ;
+  const double fn =
+      dn > 0.0 ? ExaDEM::normal_force(hertz ? ExaDEM::hertz_at_overlap(p, reff, dn) : p, dn,
+                                      dot(dv, n), meff)
+               : ExaDEM::static_normal_force(p, dn);
 
   Vec3 ft = {0.0, 0.0, 0.0};
   const int jnum = list->numneigh[i];
@@ -294,7 +363,7 @@ double PairExaDEMSphere::single(int i, int j, int itype, int jtype, double rsq, 
   svector[2] = ft.y;
   svector[3] = ft.z;
   svector[4] = dn;
-  return ExaDEM::elastic_energy(p, dn, ft);
+  return hertz ? ExaDEM::hertz_elastic_energy(p, reff, dn, ft) : ExaDEM::elastic_energy(p, dn, ft);
 }
 
 /* ----------------------------------------------------------------------

@@ -61,7 +61,11 @@ class PairExaDEMSphere : public PairExaDEM {
   bigint layout_build = -1;         // the neighbor list build it was made at
   std::vector<ExaDEM::SphereCandidate> candidates;    // neighbor pairs that may be in contact
 
-  template <bool COHESION, bool ROLLING> void eval();
+  template <bool HERTZ> void eval_with();
+  // At each neighbor build of a scene with Hertz-Mindlin pairs: warns (once per run) when
+  // the deepest overlap makes a contact stiffer than the timestep's stability allows.
+  void check_hertz_overlaps();
+  template <bool COHESION, bool ROLLING, bool HERTZ> void eval();
   void check_atom_style() override;
   int history_size() const override;
   bool loops_over_flat_pairs() const override { return true; }

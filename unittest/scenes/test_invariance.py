@@ -3,7 +3,7 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Invariances of pair exadem/sphere: 1 vs 2 MPI ranks, newton on/off, restart vs
 continuous run (contact history included), against a run that loses the history;
-with the plain law and with cohesion and rolling resistance."""
+with the plain law, with cohesion and rolling resistance, and with Hertz-Mindlin."""
 import numpy as np
 import pytest
 
@@ -22,6 +22,13 @@ pair_style      exadem/sphere
 pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 restitution 0.8 cohesion 30 0.05 rolling 500 0.2
 pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1 cohesion 20 0.08
 pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 gamman 20 rolling 800 0.1
+""",
+    # Hertz-Mindlin: mixed materials, both tangential conventions, cohesion and rolling
+    "hertz": """
+pair_style      exadem/sphere
+pair_coeff      1 1 hertz E 5e5 nu 0.3 mu 0.5 restitution 0.8 cohesion 30 0.05
+pair_coeff      1 2 hertz E 5e5 1e6 nu 0.3 0.25 mu 0.3 damp 0.1
+pair_coeff      2 2 hertz E 1e6 nu 0.25 mu 0.8 restitution 0.5 tangential incremental rolling 800 0.1
 """,
 }
 

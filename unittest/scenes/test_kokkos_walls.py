@@ -99,8 +99,14 @@ MESH_DRUM = DRUM.replace(
     f"fix             w all exadem/wall/mesh file {MESH_FILE} rotate axis 0 0 1 point 5 5 0 omega v_spin")
 assert MESH_DRUM != DRUM
 
-SCENES = {"drum": DRUM, "planes": PLANES, "mesh_drum": MESH_DRUM}
-STYLE = {"drum": "cylinder", "planes": "plane", "mesh_drum": "mesh"}
+# The planes with Hertz-Mindlin walls and pairs (mixed materials on the walls).
+HERTZ_LAW = "hertz E 2e5 nu 0.3 mu 0.5 damp 0.2 rolling 100 0.1 cohesion 2 0.05"
+HERTZ_PLANES = PLANES.replace(f"pair_coeff      1 1 {LAW}", f"pair_coeff      1 1 {HERTZ_LAW}") \
+    .replace(LAW, HERTZ_LAW.replace("E 2e5 nu 0.3", "E 2e5 1e6 nu 0.3 0.2"))
+assert HERTZ_PLANES.count("hertz") == 3
+
+SCENES = {"drum": DRUM, "planes": PLANES, "mesh_drum": MESH_DRUM, "hertz_planes": HERTZ_PLANES}
+STYLE = {"drum": "cylinder", "planes": "plane", "mesh_drum": "mesh", "hertz_planes": "plane"}
 
 THERMO = """
 compute         sa all stress/atom NULL fix
