@@ -53,7 +53,7 @@ template <class DeviceType, class Surface, bool ROLLING, bool VATOM> struct ExaD
       const Vec3 vi = {a.v(i, 0), a.v(i, 1), a.v(i, 2)};
       const Vec3 wi = {a.omega(i, 0), a.omega(i, 1), a.omega(i, 2)};
       ExaDEM::WallContactForce out;
-      ExaDEM::wall_contact(a.law, wall, s, xi, a.radius(i), dn, n, xi, vi, wi, a.rmass(i), a.dt,
+      ExaDEM::wall_contact<true>(a.law, wall, s, xi, a.radius(i), dn, n, xi, vi, wi, a.rmass(i), a.dt,
                            a.update_history, ROLLING, false, h, out);
       a.template apply<VATOM>(i, xi, out, sum);
     }

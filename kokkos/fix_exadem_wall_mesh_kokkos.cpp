@@ -134,7 +134,7 @@ template <class DeviceType, bool ROLLING, bool VATOM> struct ExaDEMWallMeshLoop 
       double *h = &a.history(i, key_of[c] * nh);
       if (!ExaDEM::wall_in_play(a.law, dn, h)) continue;
       ExaDEM::WallContactForce out;
-      ExaDEM::wall_contact(a.law, feature, 0, xi, r, dn, n, xi, vi, wi, a.rmass(i), a.dt,
+      ExaDEM::wall_contact<true>(a.law, feature, 0, xi, r, dn, n, xi, vi, wi, a.rmass(i), a.dt,
                            a.update_history, ROLLING, false, h, out);
       if (h[ExaDEM::WALL_FLAG] != 0.0) {
         h[nh - 3] = found[c].normal.x;

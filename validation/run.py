@@ -26,7 +26,7 @@ import common  # noqa: E402
 
 # Each case is a module of this folder with run(quick, workdir, figures) -> common.CaseResult
 # (figures: the folder for its PNG files, next to the report).
-CASES = ["impacts", "pouring", "drum", "silo", "hopper", "feeding"]
+CASES = ["impacts", "hertz_impacts", "pouring", "drum", "silo", "hopper", "feeding"]
 
 
 def versions():

@@ -97,6 +97,23 @@ EXADEM_INLINE BodyView with_placed_normals(const BodyView &b, Vec3 *normal, int 
 
 enum FeaturePair { VERTEX_VERTEX = 0, VERTEX_EDGE = 1, VERTEX_FACE = 2, EDGE_EDGE = 3 };
 
+// Hertz's effective radius of a feature contact (kind + 4: the vertex is j's) between
+// bodies of Minkowski radii ri, rj, sqrt(R' R'') of the relative principal radii: two
+// balls, ri rj / (ri + rj); a ball on an edge's cylinder, 1 / sqrt((1/rv + 1/re) / rv);
+// a ball on a face (flat), the ball's radius; two edges, crossed cylinders taken at right
+// angles, sqrt(ri rj). Two faces flat on each other meet as vertex-face contacts.
+EXADEM_INLINE double feature_contact_radius(int kind, double ri, double rj)
+{
+  const bool of_i = kind < 4;
+  const double rv = of_i ? ri : rj, ro = of_i ? rj : ri;    // the vertex's body, the other
+  switch (kind % 4) {
+    case VERTEX_VERTEX: return ri * rj / (ri + rj);
+    case VERTEX_EDGE: return 1.0 / std::sqrt((1.0 / rv + 1.0 / ro) / rv);
+    case VERTEX_FACE: return rv;
+    default: return std::sqrt(ri * rj);
+  }
+}
+
 struct FeatureContact {
   bool contact = false;
   double dn = 0.0;                  // overlap
@@ -355,7 +372,7 @@ struct OverFaces {
   int fmax;
 };
 
-EXADEM_INLINE OverFaces over_faces(const BodyView &b, const double *plane, Vec3 p, double reach)
+EXADEM_FORCE_INLINE OverFaces over_faces(const BodyView &b, const double *plane, Vec3 p, double reach)
 {
   OverFaces o = {0ull, 0ull, -1e300, -1};
   if (plane) {    // (at most 64 faces) branch-free: whether p is beyond a plane is not predictable

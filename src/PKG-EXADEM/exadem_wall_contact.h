@@ -52,8 +52,9 @@ EXADEM_INLINE bool wall_in_play(const ContactParams &law, double dn, const doubl
 // The ball of radius r centered at ball, at overlap dn with surface s of wall along
 // its normal n (wall.overlap()), in play (wall_in_play()), on a particle centered at
 // xi with velocity vi, spin wi and mass m. body: the ball sits on a rigid body (a
-// polyhedron's vertex), not at its center.
-template <class Surface>
+// polyhedron's vertex), not at its center. HERTZ: the law may be Hertz-Mindlin (its
+// branches compiled in; a linear law's wall loop goes without them).
+template <bool HERTZ, class Surface>
 EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &wall, int s,
                                      Vec3 ball, double r, double dn, Vec3 n, Vec3 xi, Vec3 vi,
                                      Vec3 wi, double m, double dt, bool update_history,
@@ -61,7 +62,7 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
 {
   const bool in_reach = dn > interaction_overlap(law);
   // Hertz-Mindlin: the wall's radius is infinite, so R* is the ball's
-  const bool hertz = law.law == LAW_HERTZ;
+  const bool hertz = HERTZ && law.law == LAW_HERTZ;
   if (body) vi = vi + cross(wi, ball - xi);    // the ball's center moves with the body
   const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
   out.contact = ball - arm * n;

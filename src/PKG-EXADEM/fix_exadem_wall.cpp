@@ -372,9 +372,12 @@ EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int k
   const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
   ExaDEM::WallContactForce out;
   if (mass == 0.0) mass = atom->rmass[i];
-  ExaDEM::wall_contact(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
-                       update->dt, update_history, law.kr > 0.0,
-                       avec != nullptr, h, out);
+  if (law.law == ExaDEM::LAW_HERTZ)
+    ExaDEM::wall_contact<true>(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
+                               update->dt, update_history, law.kr > 0.0, avec != nullptr, h, out);
+  else
+    ExaDEM::wall_contact<false>(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
+                                update->dt, update_history, law.kr > 0.0, avec != nullptr, h, out);
   if (slot < 0 && h[ExaDEM::WALL_FLAG] != 0.0) {    // a contact began
     slot = pool.open(first_contact[i], key);
     for (int k = 0; k < nhist; k++) pool.values(slot)[k] = fresh[k];

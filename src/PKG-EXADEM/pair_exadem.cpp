@@ -127,9 +127,6 @@ void PairExaDEM::coeff(int narg, char **arg)
 
   const std::string where = fmt::format("pair_coeff {} {}", arg[0], arg[1]);
   const ContactParams p = ExaDEM::parse_contact_keywords(lmp, where, narg - 2, arg + 2);
-  if (p.law == ExaDEM::LAW_HERTZ && !takes_hertz())
-    error->all(FLERR, "{}: {} has no Hertz-Mindlin law yet: give kn and kt (the linear law)",
-               where, label);
 
   int count = 0;
   const int n = ntypes_alloc + 1;

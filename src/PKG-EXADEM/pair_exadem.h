@@ -78,8 +78,6 @@ class PairExaDEM : public Pair {
   virtual const char *history_style() const { return "EXADEM/HISTORY"; }
   // whether the force loop reads the history fix's flat pair list
   virtual bool loops_over_flat_pairs() const { return false; }
-  // whether the style evaluates Hertz-Mindlin coefficient sets
-  virtual bool takes_hertz() const { return true; }
   void check_cohesion_range();
   void report_collision_time();
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns

@@ -302,6 +302,9 @@ void PairExaDEMPolyhedron::evaluate_pairs()
       const bool near = dot(del, del) < radsum * radsum;    // bounding spheres overlap
       if (!near && first < 0) continue;
       const ContactParams &p = params(type[i], type[j]);
+      // Hertz-Mindlin: each feature contact's effective radius from the two Minkowski radii
+      const bool hertz = p.law == ExaDEM::LAW_HERTZ;
+      const double bj_radius = hertz ? view(j).radius : 0.0;
       found.clear();
       if (near) {
         if (!(dot(del, del) > 0.0))
@@ -376,8 +379,12 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         // one step back the overlap was smaller by the approach of the last drift
         const double dn_prev = had ? c.dn : c.dn + dot(vrel, c.n) * dt;
         ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
-        const ExaDEM::ContactForce cf = ExaDEM::contact_step(p, c.n, c.dn, dn_prev, vrel, meff, dt,
-                                                             update_history, had, rec);
+        const double reff = hertz ? ExaDEM::feature_contact_radius(fc.kind, bi.radius, bj_radius) : 0.0;
+        const ExaDEM::ContactForce cf =
+            hertz ? ExaDEM::hertz_contact_step(p, reff, c.n, c.dn, dn_prev, vrel, meff, dt,
+                                               update_history, had, rec)
+                  : ExaDEM::contact_step(p, c.n, c.dn, dn_prev, vrel, meff, dt, update_history, had,
+                                         rec);
         if (update_history) {
           if (slot < 0) {    // (open_slot may move the pool: h is taken after it)
             slot = store->open_slot();
@@ -388,7 +395,9 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         }
         if (slot >= 0) kept.push_back(slot);
         apply(arm_i, arm_j, cf.force);
-        if (eflag_either) evdwl += ExaDEM::elastic_energy(p, c.dn, cf.ft);
+        if (eflag_either)
+          evdwl += hertz ? ExaDEM::hertz_elastic_energy(p, reff, c.dn, cf.ft)
+                         : ExaDEM::elastic_energy(p, c.dn, cf.ft);
         if (i < nlocal) local_counts[count_class(fc.kind)] += (newton_pair || j < nlocal) ? 1.0 : 0.5;
       }
 
@@ -426,7 +435,10 @@ void PairExaDEMPolyhedron::evaluate_pairs()
             const double vn_half = dot(ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j), g.n);
             const double dn_last = g.dn + vn_half * dt;    // before this drift
             if (!(g.dn < 0.0)) continue;
-            settle = ExaDEM::separation_step(p, dn_last, g.dn, vn_half, meff_last, dt, rec);
+            settle = hertz ? ExaDEM::hertz_separation_step(
+                                 p, ExaDEM::feature_contact_radius(kind, bi.radius, bj.radius),
+                                 dn_last, g.dn, vn_half, meff_last, dt, rec)
+                           : ExaDEM::separation_step(p, dn_last, g.dn, vn_half, meff_last, dt, rec);
             if (settle == 0.0) continue;
             ExaDEM::store_record(h + 1, rec);
             h[0] = -h[0];

@@ -58,7 +58,6 @@ class PairExaDEMPolyhedron : public PairExaDEM {
  protected:
   void check_atom_style() override;
   int history_size() const override;
-  bool takes_hertz() const override { return false; }    // (its feature contacts: not yet)
 
  private:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)

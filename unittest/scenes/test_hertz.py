@@ -252,16 +252,86 @@ def test_cube_on_a_hertz_wall_rests_on_its_four_corners():
     assert abs(dn / expected - 1) < 1e-3
 
 
-def test_polyhedron_pairs_refuse_hertz_for_now():
-    msg = error_of("""
+CUBE_ON_SLAB = """
 units lj
 atom_style polyhedron
-region box block -1 1 -1 1 -1 1
-create_box 1 box
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -4 4 -4 4 -2 6
+create_box 2 box
+create_atoms 2 single 0 0 0
+create_atoms 1 single 0 0 {z}
+exadem/shape 1 cube 1.0 radius 0.1 density 1.0
+exadem/shape 2 box 6 6 1 radius 0.1 density 1.0
+exadem/orient all quat 1 0 0 0
+group slab type 2
+group cube type 1
+exadem/orient cube quat {q}
+velocity cube set 0 0 {vz}
 pair_style exadem/polyhedron
-pair_coeff * * hertz E 1e5 nu 0.3 mu 0.5 restitution 0.5
-""")
-    assert "pair_coeff * *: pair exadem/polyhedron has no Hertz-Mindlin law yet" in msg, msg
+pair_coeff * * hertz E {e} nu 0.3 mu 0.5 {damping}
+neighbor 0.2 bin
+fix frz slab freeze
+fix 1 cube nve/polyhedron
+timestep {dt}
+"""
+
+
+def test_cube_corner_on_a_slab_is_a_hertz_impact():
+    """A cube (Minkowski radius 0.1) falling corner down, its body diagonal vertical, onto
+    a frozen slab: one vertex-face contact through its center, R* the vertex's ball
+    radius 0.1, m* the cube's mass: Hertz's contact time and largest overlap."""
+    es, r, v = 1e4, 0.1, 0.5
+    e = 2.0 * es * (1 - 0.3**2)
+    # the rotation taking the diagonal (1, 1, 1)/sqrt(3) onto -z
+    angle = math.acos(-1.0 / math.sqrt(3.0))
+    axis = np.array([-1.0, 1.0, 0.0]) / math.sqrt(2.0)
+    q = [math.cos(angle / 2)] + list(math.sin(angle / 2) * axis)
+    corner = math.sqrt(3.0) / 2 + r    # center to the bottom ball's surface
+    top = 0.5 + r
+    gap = 1e-3
+    lmp = new_lammps()
+    commands(lmp, CUBE_ON_SLAB.format(z=top + corner + gap, q=" ".join(map(repr, q)), vz=-v, e=e,
+                                      damping="restitution 1", dt=2e-4))
+    mass = float(lmp.numpy.extract_atom("rmass")[1])
+    dn_max, tc = analytic(mass, r, es, v)
+    lmp.command(f"timestep {tc / 400}")
+    t, t_in, t_out, deepest, g_prev = 0.0, None, None, 0.0, gap
+    for _ in range(20000):
+        lmp.command("run 1 pre no post no")
+        t += tc / 400
+        g = float(lmp.numpy.extract_atom("x")[1][2]) - top - corner
+        deepest = max(deepest, -g)
+        if t_in is None and g < 0.0:
+            t_in = t - (tc / 400) * g / (g - g_prev)
+        if t_in is not None and g >= 0.0:
+            t_out = t - (tc / 400) * g / (g - g_prev)
+            break
+        g_prev = g
+    w = lmp.numpy.extract_atom("omega")[1].copy()
+    lmp.close()
+    report(f"cube corner on a Hertz slab: contact time {(t_out - t_in) / tc - 1:+.3%}, largest "
+           f"overlap {deepest / dn_max - 1:+.3%}")
+    assert abs((t_out - t_in) / tc - 1) < 0.01
+    assert abs(deepest / dn_max - 1) < 0.01
+    assert np.abs(w).max() < 1e-6    # through the center: no spin
+
+
+def test_cube_face_on_a_slab_rests_on_four_vertex_face_contacts():
+    """Face down on the slab: four vertex-face contacts of R* 0.1 carry m g."""
+    es, r, g = 1e4, 0.1, 1.0
+    lmp = new_lammps()
+    commands(lmp, CUBE_ON_SLAB.format(z=0.5 + r + 0.5 + r + 0.002, q="1 0 0 0", vz=0,
+                                      e=2.0 * es * (1 - 0.3**2), damping="damp 0.5", dt=2e-3))
+    lmp.command(f"fix g cube gravity {g} vector 0 0 -1")
+    lmp.command("run 20000")
+    z = float(lmp.numpy.extract_atom("x")[1][2])
+    mass = float(lmp.numpy.extract_atom("rmass")[1])
+    lmp.close()
+    dn = (0.5 + r) * 2 - z
+    expected = (mass * g / 4 / (4.0 / 3.0 * es * math.sqrt(r))) ** (2.0 / 3.0)
+    assert abs(dn / expected - 1) < 1e-3
 
 
 def test_hertz_coefficients_survive_a_data_file(tmp_path):

@@ -171,9 +171,7 @@ group           grains subtract all floor
 exadem/orient   grains random 991
 velocity        grains create 1.0 4112 loop geom
 pair_style      exadem/polyhedron max_contacts 12 {margin}
-pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5
-pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3
-neighbor        0.2 bin
+{coeffs}neighbor        0.2 bin
 neigh_modify    every 1 delay 0
 fix             frz floor freeze
 fix             1 grains nve/polyhedron
@@ -187,13 +185,22 @@ DUMP = ("dump d all custom {n} final.dump id xu yu zu vx vy vz c_q[1] c_q[2] c_q
 KEYS = ("xu", "yu", "zu", "vx", "vz", "c_q[1]", "c_q[2]", "c_q[4]", "omegax", "omegaz")
 
 
+LINEAR = """pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3
+"""
+# Hertz-Mindlin of about the linear stiffness at the bed's overlaps, two materials
+HERTZ = """pair_coeff      * * hertz E 3e6 nu 0.3 mu 0.5 restitution 0.5
+pair_coeff      1 2 hertz E 3e6 5e6 nu 0.3 0.25 mu 0.4 damp 0.3 tangential incremental
+"""
+
+
 def bed(tmp_path, name, nprocs, newton="off", split=False, tiled=False, margin="",
-        grain2="cube 0.6 radius 0.06 density 2.0"):
+        grain2="cube 0.6 radius 0.06 density 2.0", coeffs=LINEAR):
     work = tmp_path / name
     work.mkdir()
     scene = SCENE.format(newton=newton, comm_style="tiled" if tiled else "brick",
                          balance="fix lb all balance 100 1.0 rcb" if tiled else "", margin=margin,
-                         grain2=grain2)
+                         grain2=grain2, coeffs=coeffs)
     if not split:
         run_lmp(scene + DUMP.format(n=900) + "run 900\n", work, nprocs)
     else:
@@ -218,6 +225,19 @@ def test_bed_ranks_newton_and_restart(tmp_path):
     assert max_diff(one, bed(tmp_path, "newton", 2, newton="on"), KEYS) < 1e-8
     assert max_diff(one, bed(tmp_path, "rcb", 2, tiled=True), KEYS) < 1e-8
     assert max_diff(one, bed(tmp_path, "split", 2, split=True), KEYS) < 1e-8
+
+
+def test_hertz_bed_ranks_newton_and_restart(tmp_path):
+    """The bed with Hertz-Mindlin feature contacts: 1 and 2 ranks, newton on, tiled with
+    RCB and a restart give the same trajectories (the linear law's bed differs: the law
+    is in use)."""
+    one = bed(tmp_path, "one", 1, coeffs=HERTZ)
+    assert one["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(one, bed(tmp_path, "two", 2, coeffs=HERTZ), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "newton", 2, newton="on", coeffs=HERTZ), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "rcb", 2, tiled=True, coeffs=HERTZ), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "split", 2, split=True, coeffs=HERTZ), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "linear", 1), KEYS) > 1e-4    # (the law is in use)
 
 
 def test_bed_with_candidates_kept_or_not(tmp_path):
