@@ -102,16 +102,7 @@ def normal_theory(p, kind, vn):
 
 def oblique_theory(p, kind, vn, vt):
     """Rigid-body impact theory (impacts.oblique_theory), with this law's restitution."""
-    e = normal_theory(p, kind, vn)["e"]
-    sliding = vt > 3.5 * p.mu * (1.0 + e) * vn
-    if sliding:
-        vt_out = vt - p.mu * (1.0 + e) * vn
-        spin = (2.5 if kind == "wall" else 1.25) * p.mu * (1.0 + e) * vn / p.R
-    else:
-        vt_out = 5.0 / 7.0 * vt
-        spin = (5.0 / 7.0 if kind == "wall" else 5.0 / 14.0) * vt / p.R
-    return dict(sliding=sliding, vt_out=vt_out, spin=spin,
-                theta_out=math.degrees(math.atan2(vt_out, e * vn)))
+    return impacts.rigid_impact(p, kind, vn, vt, normal_theory(p, kind, vn)["e"])
 
 
 class Scene(impacts.Scene):
@@ -226,55 +217,34 @@ def oblique_tolerance(p, kind, imp, dt, tc, tension):
     out = {("exadem", "liggghts"): convert(disc("exadem") + disc("liggghts") + safety * pull,
                                            tol["exadem"] + tol["liggghts"])}
     lever = th["dmax"] / (2 * p.R)
-    for code, pulls in (("exadem", 1), ("liggghts", 2)):
-        out[(code, "analytic")] = convert(disc(code) + safety * (pulls * pull + geo), tol[code],
-                                          extra_angle=safety * alpha, extra_spin=safety * lever)
+    if tho["sliding"]:    # (rigid-body theory without tangential compliance: sliding only)
+        for code, pulls in (("exadem", 1), ("liggghts", 2)):
+            out[(code, "analytic")] = convert(disc(code) + safety * (pulls * pull + geo), tol[code],
+                                              extra_angle=safety * alpha, extra_spin=safety * lever)
     return out
 
 
 # ---------------------------------------------------------------- checks
 
-NORMAL_Q = (("e", "restitution", 1.0), ("tc", "contact time (us)", 1e6), ("dmax", "max overlap (um)", 1e6))
-
-
 def normal_checks(p, scene, divs, res):
-    checks = []
-    th = normal_theory(p, scene.kind, scene.impacts[0].vn)
-    for n in divs:
-        dt = scene.tc(p) / n
-        tol = normal_tolerances(p, dt, th["tc"])
-        for key, what, unit in NORMAL_Q:
-            for a, b in (("exadem", "analytic"), ("liggghts", "analytic"), ("exadem", "liggghts")):
-                items = []
-                for i, imp in enumerate(scene.impacts):
-                    ref = th[key] if b == "analytic" else res[(b, n)][i][key]
-                    rel = tol[a] + (tol[b] if b != "analytic" else 0.0)
-                    items.append((imp.label, res[(a, n)][i][key] * unit, ref * unit, rel * abs(ref) * unit))
-                checks.append(impacts._worst(scene.test, f"{what}, e = {p.e:g}", f"{LABEL[a]} vs {LABEL[b]}",
-                                             f"dt = t_c/{n}", items))
-    return checks
+    tc = normal_theory(p, scene.kind, scene.impacts[0].vn)["tc"]
+
+    def tolerances(n):
+        return {code: {key: rel for key in ("e", "tc", "dmax")}
+                for code, rel in normal_tolerances(p, scene.tc(p) / n, tc).items()}
+
+    return impacts.compare_normal(scene, divs, res, lambda imp: normal_theory(p, scene.kind, imp.vn),
+                                  tolerances, suffix=f", e = {p.e:g}")
 
 
 def oblique_checks(p, scene, divs, res):
-    checks = []
-    for n in divs:
-        dt = scene.tc(p) / n
-        groups = {}
-        for i, imp in enumerate(scene.impacts):
-            th = normal_theory(p, scene.kind, imp.vn)
-            tho = oblique_theory(p, scene.kind, imp.vn, imp.vt)
-            tols = oblique_tolerance(p, scene.kind, imp, dt, th["tc"], th["jtension"])
-            for (a, b), tol in tols.items():
-                if b == "analytic" and not tho["sliding"]:
-                    continue    # (rigid-body theory without tangential compliance: not compared)
-                for key, what in (("theta_out", "rebound angle (deg)"), ("spin", "spin (rad/s)")):
-                    ref = tho[key] if b == "analytic" else res[(b, n)][i][key]
-                    groups.setdefault((a, b, key, what), []).append(
-                        (imp.label, res[(a, n)][i][key], ref, tol["theta" if key == "theta_out" else "spin"]))
-        for (a, b, key, what), items in groups.items():
-            where = f"dt = t_c/{n}" + (", sliding" if b == "analytic" else "")
-            checks.append(impacts._worst(scene.test, what, f"{LABEL[a]} vs {LABEL[b]}", where, items))
-    return checks
+    def tolerances(n, i, imp):
+        th = normal_theory(p, scene.kind, imp.vn)
+        return oblique_tolerance(p, scene.kind, imp, scene.tc(p) / n, th["tc"], th["jtension"])
+
+    return impacts.compare_oblique(scene, divs, res,
+                                   lambda imp: oblique_theory(p, scene.kind, imp.vn, imp.vt),
+                                   tolerances)
 
 
 # ---------------------------------------------------------------- report

@@ -95,7 +95,11 @@ def oblique_theory(p, kind, vn, vt):
     Otherwise the contact point stops and the sphere leaves rolling (no tangential
     compliance): vt' = 5/7 vt, w' = 5/7 vt / R (wall) or 5/14 vt / R (two spheres).
     """
-    e = normal_theory(p, kind, vn)["e"]
+    return rigid_impact(p, kind, vn, vt, normal_theory(p, kind, vn)["e"])
+
+
+def rigid_impact(p, kind, vn, vt, e):
+    """oblique_theory() for the restitution e (any law's; shared with hertz_impacts.py)."""
     sliding = vt > 3.5 * p.mu * (1.0 + e) * vn
     if sliding:
         vt_out = vt - p.mu * (1.0 + e) * vn
@@ -388,34 +392,39 @@ def _worst(test, what, label, where, items):
     return common.Check(test, what, v, r, t, label, f"{where}, worst of {len(items)}: {lab}")
 
 
-def normal_checks(p, scene, divs, res):
+def compare_normal(scene, divs, res, theory, tolerances, suffix=""):
+    """The checks of a normal-impact scene: each code against theory(impact) (a dict of e,
+    tc, dmax) and the codes against each other, at each dt = t_c/N; tolerances(N):
+    {code: {quantity: relative tolerance}} (code against code: the sum). Shared with
+    hertz_impacts.py."""
     checks = []
     for n in divs:
-        dt = scene.tc(p) / n
-        tol = normal_tolerances(p, scene.kind, dt)
+        tol = tolerances(n)
         for key, what, unit in NORMAL_Q:
             for a, b in (("exadem", "analytic"), ("liggghts", "analytic"), ("exadem", "liggghts")):
                 items = []
                 for i, imp in enumerate(scene.impacts):
-                    ref = (normal_theory(p, scene.kind, imp.vn)[key] if b == "analytic"
-                           else res[(b, n)][i][key])
+                    ref = theory(imp)[key] if b == "analytic" else res[(b, n)][i][key]
                     rel = tol[a][key] + (tol[b][key] if b != "analytic" else 0.0)
                     items.append((imp.label, res[(a, n)][i][key] * unit, ref * unit,
                                   rel * abs(ref) * unit))
-                checks.append(_worst(scene.test, what, f"{LABEL[a]} vs {LABEL[b]}",
+                checks.append(_worst(scene.test, what + suffix, f"{LABEL[a]} vs {LABEL[b]}",
                                      f"dt = t_c/{n}", items))
     return checks
 
 
-def oblique_checks(p, scene, divs, res):
+def compare_oblique(scene, divs, res, theory, tolerances):
+    """The checks of an oblique-impact scene: rebound angle and spin of each code against
+    theory(impact) (rigid-body impact theory) and of the codes against each other;
+    tolerances(N, i, impact): {(code, code or "analytic"): {"theta": deg, "spin": rad/s}},
+    with "analytic" entries where the theory applies (gross sliding). For two spheres,
+    both turn alike. Shared with hertz_impacts.py."""
     checks = []
     for n in divs:
-        dt = scene.tc(p) / n
         groups = {}
         for i, imp in enumerate(scene.impacts):
-            tho = oblique_theory(p, scene.kind, imp.vn, imp.vt)
-            tols = oblique_tolerances(p, scene.kind, imp, dt, vt_ref=res[("liggghts", n)][i]["vt_out"])
-            for (a, b), tol in tols.items():
+            tho = theory(imp)
+            for (a, b), tol in tolerances(n, i, imp).items():
                 for key, what in (("theta_out", "rebound angle (deg)"), ("spin", "spin (rad/s)")):
                     ref = tho[key] if b == "analytic" else res[(b, n)][i][key]
                     tkey = "theta" if key == "theta_out" else "spin"
@@ -431,6 +440,18 @@ def oblique_checks(p, scene, divs, res):
                 checks.append(_worst(scene.test, "spin of sphere B (rad/s)",
                                      f"{LABEL[code]}: B vs A", f"dt = t_c/{n}", items))
     return checks
+
+
+def normal_checks(p, scene, divs, res):
+    return compare_normal(scene, divs, res, lambda imp: normal_theory(p, scene.kind, imp.vn),
+                          lambda n: normal_tolerances(p, scene.kind, scene.tc(p) / n))
+
+
+def oblique_checks(p, scene, divs, res):
+    return compare_oblique(
+        scene, divs, res, lambda imp: oblique_theory(p, scene.kind, imp.vn, imp.vt),
+        lambda n, i, imp: oblique_tolerances(p, scene.kind, imp, scene.tc(p) / n,
+                                             vt_ref=res[("liggghts", n)][i]["vt_out"]))
 
 
 # ---------------------------------------------------------------- report
