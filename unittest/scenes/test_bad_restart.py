@@ -121,6 +121,12 @@ def sphere_cases():
          "coefficients of types 1 1 are damaged: a value is not a finite number"),
         ("pair kn negative", lambda b: patched(b, pair_table(b) + 20, d8(-1.0)),
          "coefficients of types 1 1 are damaged: kn -1 is not > 0"),
+        # (the record's law and tangential flag, after its 80 bytes of the linear law and
+        # E*, G*: ContactParams' offsets 96 and 100)
+        ("pair law", lambda b: patched(b, pair_table(b) + 20 + 96, i4(7)),
+         "coefficients of types 1 1 are damaged: law 7 is unknown"),
+        ("pair tangential flag", lambda b: patched(b, pair_table(b) + 20 + 100, i4(5)),
+         "coefficients of types 1 1 are damaged: tangential flag 5 is neither 0 nor 1"),
         ("plane", lambda b: patched(b, at(b, d8(20261222.0)) + 8, NAN),
          "fix w exadem/wall/plane: the restart file's record of this wall is damaged (value 1 is nan)"),
         ("insert tag", lambda b: patched(b, at(b, d8(20261218.0)), d8(5.0)),
