@@ -106,7 +106,6 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
   }
   if (key == "hertz") {
     p.law = LAW_HERTZ;
-    p.tangential_displacement = 1;    // (LIGGGHTS's and LAMMPS's mindlin default)
     return 1;
   }
   if (key == "E" || key == "nu") {
@@ -187,6 +186,8 @@ ContactParams finish_contact_keywords(LAMMPS *lmp, const std::string &where, con
   if (missing) error->all(FLERR, "{}: missing keyword {}", where, missing);
 
   if (hertz) {
+    // the spring's displacement kept unless told (LIGGGHTS's and LAMMPS's mindlin default)
+    if (!(spec.given & (1u << TANGENTIAL))) p.tangential_displacement = 1;
     p.estar = hertz_estar(spec.young[0], spec.poisson[0], spec.young[1], spec.poisson[1]);
     p.gstar = hertz_gstar(spec.young[0], spec.poisson[0], spec.young[1], spec.poisson[1]);
     // the restitution's damping ratio, relative to the secant stiffness

@@ -341,7 +341,7 @@ def test_hertz_coefficients_survive_a_data_file(tmp_path):
     from conftest import read_dump, run_lmp, max_diff
     coeffs = """pair_style exadem/sphere
 pair_coeff 1 1 hertz E 5e5 nu 0.3 mu 0.5 restitution 0.8
-pair_coeff 1 2 hertz E 5e5 2e6 nu 0.3 0.2 mu 0.3 damp 0.1 tangential incremental
+pair_coeff 1 2 tangential incremental hertz E 5e5 2e6 nu 0.3 0.2 mu 0.3 damp 0.1
 pair_coeff 2 2 hertz E 2e6 nu 0.2 mu 0.8 restitution 0.5 rolling 800 0.1
 """
     first = f"""units lj
