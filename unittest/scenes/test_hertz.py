@@ -24,6 +24,16 @@ def estar(e1, nu1, e2, nu2):
     return 1.0 / ((1 - nu1**2) / e1 + (1 - nu2**2) / e2)
 
 
+# the box every sphere scene here starts from (SI units, one atom type)
+SI_BOX = """units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -0.03 0.03 -0.03 0.03 -0.03 0.03
+create_box 1 box"""
+
+
 def analytic(meff, reff, es, v):
     """Largest overlap and duration of the undamped Hertz impact (independent of the code)."""
     dn_max = (15.0 * meff * v * v / (16.0 * es * math.sqrt(reff))) ** 0.4
@@ -61,13 +71,7 @@ def impact(coeff, v, steps_per_tc=200, wall=None, radius2=R):
         pair_coeff 1 1 {coeff}
         fix w all exadem/wall/plane point -0.02 0 0 normal 1 0 0 {wall}"""
     commands(lmp, f"""
-        units si
-        atom_style sphere
-        atom_modify map array
-        boundary f f f
-        comm_modify vel yes
-        region box block -0.03 0.03 -0.03 0.03 -0.03 0.03
-        create_box 1 box
+        {SI_BOX}
         {atoms}
         neighbor 0.001 bin
         neigh_modify every 1 delay 0 check no
@@ -152,13 +156,7 @@ def test_resting_sphere_sinks_to_the_hertz_overlap():
     """A sphere settled on a Hertz floor under gravity: 4/3 E* sqrt(R) dn^(3/2) = m g."""
     lmp = new_lammps()
     commands(lmp, f"""
-        units si
-        atom_style sphere
-        atom_modify map array
-        boundary f f f
-        comm_modify vel yes
-        region box block -0.03 0.03 -0.03 0.03 -0.03 0.03
-        create_box 1 box
+        {SI_BOX}
         create_atoms 1 single 0 0 {R + 1e-5}
         set atom 1 diameter {2 * R} density {RHO}
         pair_style exadem/sphere
@@ -393,13 +391,7 @@ def test_a_deeper_overlap_than_the_timestep_allows_is_warned(tmp_path):
     """The report's impact velocity is the user's guess; a contact found deeper at a
     neighbor build than the timestep's stability allows is named (once per run)."""
     from conftest import run_lmp
-    script = f"""units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -0.03 0.03 -0.03 0.03 -0.03 0.03
-create_box 1 box
+    script = f"""{SI_BOX}
 create_atoms 1 single 0 0 0
 create_atoms 1 single DISTANCE 0 0
 set atom * diameter {2 * R} density {RHO}
