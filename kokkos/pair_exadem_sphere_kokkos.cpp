@@ -52,7 +52,7 @@ using ExaDEM::Vec3;
    views).
 ------------------------------------------------------------------------- */
 
-template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool OTHER_LAWS>
 struct ExaDEMSphereLoop {
   typedef DeviceType device_type;
   typedef EV_FLOAT value_type;
@@ -207,7 +207,7 @@ struct ExaDEMSphereLoop {
                         &d.deferred[segment]};
     sink.deferred->clear();
     ExaDEM::SphereCandidate buffers[2 * ExaDEM::SPHERE_CHUNK_CAPACITY];
-    ExaDEM::SpherePipeline<COHESION, ROLLING, HERTZ, SegmentPairs, SegmentSink> pipeline(
+    ExaDEM::SpherePipeline<COHESION, ROLLING, OTHER_LAWS, SegmentPairs, SegmentSink> pipeline(
         pairs, sink, atoms, d.type.data(), d.stride, d.dt, d.update_history,
         EVFLAG && d.eflag_either);
     pipeline.run(buffers);
@@ -308,7 +308,7 @@ struct ExaDEMSphereLoop {
         double *hist = &d.d_history(d.nhist * (first + jj));
         const double meff = ExaDEM::effective_mass(mi, d.rmass(j), frozen_i, frozen_j);
         ExaDEM::SpherePairForce out;
-        const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING, HERTZ>(
+        const int outcome = ExaDEM::sphere_pair<COHESION, ROLLING, OTHER_LAWS>(
             d.coeffs(row + d.type(j)), del, radi, d.radius(j), dv, wi, wj, meff, d.dt,
             d.update_history, EVFLAG && d.eflag_either, d.d_touch(first + jj), hist, out);
         if (outcome == ExaDEM::PAIR_APART) continue;
@@ -397,10 +397,10 @@ static Loop make_loop(const Data &data, const Kept &f, const Kept &torque)
 }
 
 template <class DeviceType>
-template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
+template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool OTHER_LAWS>
 void PairExaDEMSphereKokkos<DeviceType>::run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev)
 {
-  typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING, HERTZ> Loop;
+  typedef ExaDEMSphereLoop<DeviceType, NEIGHFLAG, EVFLAG, COHESION, ROLLING, OTHER_LAWS> Loop;
   // the per-thread copies, where there are some, from the last step's
   // (compiled only for loops that use copies: a GPU build's device loop adds
   // atomically, the host loop without a GPU backend owns atom ranges)
@@ -491,26 +491,26 @@ void PairExaDEMSphereKokkos<DeviceType>::split_pairs(ExaDEMSphereLoopData<Device
 #endif
 
 // One place turns the run-time choices into the loop's template arguments.
-template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool HERTZ, class Pair, class Data>
+template <class DeviceType, int NEIGHFLAG, int EVFLAG, bool OTHER_LAWS, class Pair, class Data>
 static void dispatch_features(Pair *pair, bool cohesion, bool rolling, Data &data, EV_FLOAT &ev)
 {
   if (cohesion) {
     if (rolling)
-      pair->template run_loop<NEIGHFLAG, EVFLAG, true, true, HERTZ>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, true, OTHER_LAWS>(data, ev);
     else
-      pair->template run_loop<NEIGHFLAG, EVFLAG, true, false, HERTZ>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, true, false, OTHER_LAWS>(data, ev);
   } else {
     if (rolling)
-      pair->template run_loop<NEIGHFLAG, EVFLAG, false, true, HERTZ>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, true, OTHER_LAWS>(data, ev);
     else
-      pair->template run_loop<NEIGHFLAG, EVFLAG, false, false, HERTZ>(data, ev);
+      pair->template run_loop<NEIGHFLAG, EVFLAG, false, false, OTHER_LAWS>(data, ev);
   }
 }
 template <class DeviceType, int NEIGHFLAG, int EVFLAG, class Pair, class Data>
-static void dispatch_law(Pair *pair, bool cohesion, bool rolling, bool hertz, Data &data,
+static void dispatch_law(Pair *pair, bool cohesion, bool rolling, bool other_laws, Data &data,
                          EV_FLOAT &ev)
 {
-  if (hertz)
+  if (other_laws)
     dispatch_features<DeviceType, NEIGHFLAG, EVFLAG, true>(pair, cohesion, rolling, data, ev);
   else
     dispatch_features<DeviceType, NEIGHFLAG, EVFLAG, false>(pair, cohesion, rolling, data, ev);
@@ -519,6 +519,8 @@ static void dispatch_law(Pair *pair, bool cohesion, bool rolling, bool hertz, Da
 template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
 {
   ev_init(eflag_in, vflag_in, 0);
+  // (collective: before an empty rank returns)
+  if (with_hertz && neighbor->ago == 0 && !hertz_warned) check_hertz_overlaps();
   if (list->inum == 0) return;
 
   if (eflag_atom) {
@@ -592,14 +594,14 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
   const bool tally = evflag;
   if (neighflag == HALF) {
     if (tally)
-      dispatch_law<DeviceType, HALF, 1>(this, with_cohesion, with_rolling, with_hertz, d, ev);
+      dispatch_law<DeviceType, HALF, 1>(this, with_cohesion, with_rolling, with_other_laws, d, ev);
     else
-      dispatch_law<DeviceType, HALF, 0>(this, with_cohesion, with_rolling, with_hertz, d, ev);
+      dispatch_law<DeviceType, HALF, 0>(this, with_cohesion, with_rolling, with_other_laws, d, ev);
   } else {
     if (tally)
-      dispatch_law<DeviceType, HALFTHREAD, 1>(this, with_cohesion, with_rolling, with_hertz, d, ev);
+      dispatch_law<DeviceType, HALFTHREAD, 1>(this, with_cohesion, with_rolling, with_other_laws, d, ev);
     else
-      dispatch_law<DeviceType, HALFTHREAD, 0>(this, with_cohesion, with_rolling, with_hertz, d, ev);
+      dispatch_law<DeviceType, HALFTHREAD, 0>(this, with_cohesion, with_rolling, with_other_laws, d, ev);
   }
   copymode = 0;
   fix_history_kk->k_firstflag.template modify<DeviceType>();
@@ -622,6 +624,81 @@ template <class DeviceType> void PairExaDEMSphereKokkos<DeviceType>::compute(int
     k_vatom.template modify<DeviceType>();
     k_vatom.template sync<LMPHostType>();
   }
+}
+
+/* ----------------------------------------------------------------------
+   The plain style's search where the atoms are: the worst ratio and its atom i
+   by a reduction over the list, then that atom's row again for its partner.
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+double PairExaDEMSphereKokkos<DeviceType>::deepest_hertz_contact(double found[3])
+{
+  if (list->inum == 0) return 0.0;
+  atomKK->sync(execution_space, X_MASK | RADIUS_MASK | RMASS_MASK | TYPE_MASK | MASK_MASK | TAG_MASK);
+  const auto x = atomKK->k_x.view<DeviceType>();
+  const auto radius = atomKK->k_radius.view<DeviceType>();
+  const auto rmass = atomKK->k_rmass.view<DeviceType>();
+  const auto type = atomKK->k_type.view<DeviceType>();
+  const auto mask = atomKK->k_mask.view<DeviceType>();
+  const auto tag = atomKK->k_tag.view<DeviceType>();
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  const auto d_neighbors = k_list->d_neighbors;
+  const auto d_ilist = k_list->d_ilist;
+  const auto d_numneigh = k_list->d_numneigh;
+  const auto coeffs = d_coeffs;
+  const int stride = ntypes_alloc + 1, freeze_bit = freeze_group_bit;
+  const double step = dt;
+  // dt over the stable timestep of i's pair with its jj-th neighbor (0: no Hertz contact)
+  const auto ratio_of = KOKKOS_LAMBDA(int i, int jj, double &dn)
+  {
+    const int j = d_neighbors(i, jj) & NEIGHMASK;
+    const ExaDEM::ContactParams &p = coeffs(type(i) * stride + type(j));
+    if (p.law != ExaDEM::LAW_HERTZ) return 0.0;
+    const double dx = x(i, 0) - x(j, 0), dy = x(i, 1) - x(j, 1), dz = x(i, 2) - x(j, 2);
+    const double radsum = radius(i) + radius(j);
+    dn = radsum - sqrt(dx * dx + dy * dy + dz * dz);
+    if (!(dn > 0.0)) return 0.0;
+    const double meff = ExaDEM::effective_mass(rmass(i), rmass(j), mask(i) & freeze_bit,
+                                               mask(j) & freeze_bit);
+    return step / ExaDEM::hertz_stable_timestep(p, radius(i) * radius(j) / radsum, meff, dn);
+  };
+  typedef Kokkos::MaxLoc<double, int, DeviceType> Reducer;
+  typename Reducer::value_type worst;
+  Kokkos::parallel_reduce(
+      Kokkos::RangePolicy<DeviceType>(0, list->inum),
+      KOKKOS_LAMBDA(int ii, typename Reducer::value_type &w) {
+        const int i = d_ilist(ii);
+        for (int jj = 0; jj < d_numneigh(i); jj++) {
+          double dn;
+          const double r = ratio_of(i, jj, dn);
+          if (r > w.val) {
+            w.val = r;
+            w.loc = i;
+          }
+        }
+      },
+      Reducer(worst));
+  if (!(worst.val > 0.0)) return 0.0;
+  Kokkos::View<double[3], DeviceType> d_found("exadem/sphere/kk:deepest_hertz");
+  const int i = worst.loc;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(int) {
+        double best = 0.0;
+        for (int jj = 0; jj < d_numneigh(i); jj++) {
+          double dn;
+          const double r = ratio_of(i, jj, dn);
+          if (r > best) {
+            best = r;
+            d_found(0) = dn;
+            d_found(1) = (double) tag(i);
+            d_found(2) = (double) tag(d_neighbors(i, jj) & NEIGHMASK);
+          }
+        }
+      });
+  auto h_found = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_found);
+  for (int k = 0; k < 3; k++) found[k] = h_found(k);
+  return worst.val;
 }
 
 /* ----------------------------------------------------------------------

@@ -100,12 +100,13 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
   int contacts(int groupbit, double **rows) const override;
   double memory_usage() override;
 
-  template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool HERTZ>
+  template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool OTHER_LAWS>
   void run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev);
 
  protected:
   const char *history_style() const override;
   bool loops_over_flat_pairs() const override;
+  double deepest_hertz_contact(double found[3]) override;
 
   int neighflag;
   DAT::tdual_efloat_1d k_eatom;

@@ -31,8 +31,8 @@ using namespace LAMMPS_NS;
 namespace ExaDEM {
 
 static const char *LAW_KEYWORDS = "kn, kt, mu, damp, restitution, gamman, cohesion, rolling, "
-                                  "damping, hertz, E, nu or tangential";
-enum GivenBit { KN, KT, MU, COHESION, ROLLING, DAMPING, HERTZ, YOUNG, POISSON, TANGENTIAL };
+                                  "damping, hertz, E, nu, tangential or exadem_law";
+enum GivenBit { KN, KT, MU, COHESION, ROLLING, DAMPING, HERTZ, YOUNG, POISSON, TANGENTIAL, EXADEM_LAW };
 
 static double value_of(LAMMPS *lmp, const std::string &where, int narg, char **arg, int iarg)
 {
@@ -48,8 +48,8 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
   const std::string key = arg[iarg];
   ContactParams &p = spec.params;
   static const char *keys[] = {"kn", "kt", "mu", "cohesion", "rolling", "damping",
-                               "hertz", "E", "nu", "tangential"};
-  for (int k = 0; k < 10; k++)
+                               "hertz", "E", "nu", "tangential", "exadem_law"};
+  for (int k = 0; k < 11; k++)
     if (key == keys[k]) {
       if (spec.given & (1u << k)) error->all(FLERR, "{}: keyword '{}' given twice", where, key);
       spec.given |= 1u << k;
@@ -108,6 +108,10 @@ int parse_contact_keyword(LAMMPS *lmp, const std::string &where, int narg, char 
     p.law = LAW_HERTZ;
     return 1;
   }
+  if (key == "exadem_law") {
+    p.law = LAW_EXADEM;
+    return 1;
+  }
   if (key == "E" || key == "nu") {
     // one value, or two: the first body's and the second's (a wall's)
     double *values = key == "E" ? spec.young : spec.poisson;
@@ -159,6 +163,9 @@ ContactParams finish_contact_keywords(LAMMPS *lmp, const std::string &where, con
   Error *error = lmp->error;
   ContactParams p = spec.params;
   const bool hertz = spec.given & (1u << HERTZ);
+  if (hertz && (spec.given & (1u << EXADEM_LAW)))
+    error->all(FLERR, "{}: keywords 'hertz' and 'exadem_law' exclude each other: exadem_law is "
+               "ExaDEM's linear spring-dashpot", where);
   // one law per coefficient set: the linear law's stiffnesses or Hertz-Mindlin's materials
   if (hertz && (spec.given & ((1u << KN) | (1u << KT))))
     error->all(FLERR, "{}: keyword '{}' is the linear law's: a 'hertz' coefficient set takes the "
@@ -215,10 +222,11 @@ std::string contact_params_problem(const ContactParams &p)
                         p.dncut, p.kr, p.mur, p.estar,      p.gstar};
   for (double v : all)
     if (!std::isfinite(v)) return "a value is not a finite number";
-  if (p.law != LAW_HOOKE && p.law != LAW_HERTZ) return fmt::format("law {} is unknown", p.law);
+  if (p.law != LAW_HOOKE && p.law != LAW_HERTZ && p.law != LAW_EXADEM)
+    return fmt::format("law {} is unknown", p.law);
   if (p.tangential_displacement != 0 && p.tangential_displacement != 1)
     return fmt::format("tangential flag {} is neither 0 nor 1", p.tangential_displacement);
-  if (p.law == LAW_HOOKE && !(p.kn > 0.0)) return fmt::format("kn {} is not > 0", p.kn);
+  if (p.law != LAW_HERTZ && !(p.kn > 0.0)) return fmt::format("kn {} is not > 0", p.kn);
   if (p.law == LAW_HERTZ && !(p.estar > 0.0 && p.gstar > 0.0))
     return fmt::format("E* {} or G* {} is not > 0", p.estar, p.gstar);
   if (p.kt < 0.0 || p.mu < 0.0 || p.gamman < 0.0 || p.fc < 0.0 || p.kr < 0.0 || p.mur < 0.0)

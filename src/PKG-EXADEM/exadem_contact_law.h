@@ -44,8 +44,9 @@ EXADEM_INLINE Vec3 cross(Vec3 a, Vec3 b)
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-// The contact law of a coefficient set.
-enum ContactLaw { LAW_HOOKE = 0, LAW_HERTZ = 1 };
+// The contact law of a coefficient set: the package's linear spring-dashpot,
+// Hertz-Mindlin (exadem_hertz_law.h), ExaDEM's own linear law (exadem_compat_law.h).
+enum ContactLaw { LAW_HOOKE = 0, LAW_HERTZ = 1, LAW_EXADEM = 2 };
 
 // Coefficients of one type pair (or of a wall).
 struct ContactParams {

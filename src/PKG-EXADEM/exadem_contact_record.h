@@ -26,6 +26,7 @@
 #ifndef LMP_EXADEM_CONTACT_RECORD_H
 #define LMP_EXADEM_CONTACT_RECORD_H
 
+#include "exadem_compat_law.h"
 #include "exadem_contact_law.h"
 #include "exadem_hertz_law.h"
 
@@ -64,6 +65,20 @@ EXADEM_INLINE void mirror_record(const double *source, double *target)
   for (int k = 0; k < RECORD_VALUES; k++) target[k] = record_mirror_sign(k) * source[k];
 }
 
+// The record after a contact force c (stepping), or c replaced by the last step's
+// force from the record (at a setup).
+EXADEM_INLINE void record_step(const ContactParams &p, Vec3 n, double dn, bool update_history,
+                               bool had, ContactRecord &rec, ContactForce &c)
+{
+  if (update_history) {
+    rec = {c.ft, c.vn_half, c.fn - static_normal_force(p, dn)};
+  } else if (had) {
+    c.fn = static_normal_force(p, dn) + rec.fdamp;
+    c.ft = rec.ft;
+    c.force = c.fn * n + c.ft;
+  }
+}
+
 // A contact in overlap (dn > 0) at this step, along n, with relative velocity vrel
 // (half a step behind) and overlap dn_prev one step back (<= 0 at its first step).
 // had: it has a record from the last step (else it overlapped from the start and
@@ -76,13 +91,7 @@ EXADEM_INLINE ContactForce contact_step(const ContactParams &p, Vec3 n, double d
 {
   const double vn_half_last = had ? rec.vn_half : dot(vrel, n);
   ContactForce c = contact_force(p, n, dn, dn_prev, vrel, vn_half_last, meff, dt, rec.ft);
-  if (update_history) {
-    rec = {c.ft, c.vn_half, c.fn - static_normal_force(p, dn)};
-  } else if (had) {
-    c.fn = static_normal_force(p, dn) + rec.fdamp;
-    c.ft = rec.ft;
-    c.force = c.fn * n + c.ft;
-  }
+  record_step(p, n, dn, update_history, had, rec, c);
   return c;
 }
 
@@ -121,14 +130,36 @@ EXADEM_INLINE double hertz_separation_step(const ContactParams &law, double reff
   return separation_step(last, dn_prev, dn, vn_half, meff, dt, rec);
 }
 
-// separation_step() of a contact of either law (HERTZ: the scene has Hertz-Mindlin
-// coefficient sets).
-template <bool HERTZ>
+// contact_step() of a contact of any law, of effective radius reff (Hertz-Mindlin's).
+// OTHER_LAWS: the scene has coefficient sets of a law other than the linear one
+// (without, only the linear law's code is compiled in).
+template <bool OTHER_LAWS>
+EXADEM_INLINE ContactForce law_contact_step(const ContactParams &law, double reff, Vec3 n,
+                                            double dn, double dn_prev, Vec3 vrel, double meff,
+                                            double dt, bool update_history, bool had,
+                                            ContactRecord &rec)
+{
+  if (OTHER_LAWS && law.law == LAW_HERTZ)
+    return hertz_contact_step(law, reff, n, dn, dn_prev, vrel, meff, dt, update_history, had, rec);
+  if (OTHER_LAWS && law.law == LAW_EXADEM) {
+    ContactForce c = compat_contact_force(law, n, dn, vrel, meff, dt, rec.ft);
+    record_step(law, n, dn, update_history, had, rec, c);
+    return c;
+  }
+  return contact_step(law, n, dn, dn_prev, vrel, meff, dt, update_history, had, rec);
+}
+
+// separation_step() of a contact of any law (ExaDEM's settles nothing).
+template <bool OTHER_LAWS>
 EXADEM_INLINE double ending_step(const ContactParams &law, double reff, double dn_prev, double dn,
                                  double vn_half, double meff, double dt, ContactRecord &rec)
 {
-  if (HERTZ && law.law == LAW_HERTZ)
+  if (OTHER_LAWS && law.law == LAW_HERTZ)
     return hertz_separation_step(law, reff, dn_prev, dn, vn_half, meff, dt, rec);
+  if (OTHER_LAWS && law.law == LAW_EXADEM) {
+    rec = {{0.0, 0.0, 0.0}, 0.0, 0.0};
+    return 0.0;
+  }
   return separation_step(law, dn_prev, dn, vn_half, meff, dt, rec);
 }
 
@@ -139,6 +170,14 @@ EXADEM_INLINE double hertz_elastic_energy(const ContactParams &law, double reff,
   if (!(dn > 0.0)) return elastic_energy(law, dn, ft);
   const ContactParams p = hertz_at_overlap(law, reff, dn);
   return elastic_energy(p, dn, ft) - 0.1 * p.kn * dn * dn;
+}
+
+// elastic_energy() of a contact of any law.
+template <bool OTHER_LAWS>
+EXADEM_INLINE double law_elastic_energy(const ContactParams &law, double reff, double dn, Vec3 ft)
+{
+  if (OTHER_LAWS && law.law == LAW_HERTZ) return hertz_elastic_energy(law, reff, dn, ft);
+  return elastic_energy(law, dn, ft);
 }
 
 }    // namespace ExaDEM

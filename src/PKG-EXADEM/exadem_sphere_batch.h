@@ -98,7 +98,7 @@ template <int NHIST> struct SphereContactBatch {
   Vec3 del_of(int k) const { return get3(del, k); }
 
   // The batch's pairs through sphere_contact(), their atoms' data read from a.
-  template <bool ROLLING, bool ENERGY, bool HERTZ> void evaluate(double dt, const SphereAtoms &a);
+  template <bool ROLLING, bool ENERGY, bool OTHER_LAWS> void evaluate(double dt, const SphereAtoms &a);
 
  private:
   static Vec3 get3(const double v[3][B], int k) { return {v[0][k], v[1][k], v[2][k]}; }
@@ -107,7 +107,7 @@ template <int NHIST> struct SphereContactBatch {
 // (internal linkage: each library file that uses it has its own, processor-picked
 // copies)
 namespace {
-template <bool ROLLING, bool ENERGY, bool HERTZ, int NHIST>
+template <bool ROLLING, bool ENERGY, bool OTHER_LAWS, int NHIST>
 EXADEM_VECTOR_CLONES void evaluate_sphere_batch(SphereContactBatch<NHIST> &b, const SphereAtoms &a,
                                                 double dt)
 {
@@ -144,14 +144,14 @@ EXADEM_UNROLL_8
       p.kr = c.kr;
       p.mur = c.mur;
     }
-    if (HERTZ) {
+    if (OTHER_LAWS) {
       p.law = c.law;
       p.estar = c.estar;
       p.gstar = c.gstar;
       p.tangential_displacement = c.tangential_displacement;
     }
     SpherePairForce out;
-    sphere_contact<ROLLING, HERTZ>(p, del, dot(del, del), a.radius[i], a.radius[j], dv, wi, wj, meff, dt,
+    sphere_contact<ROLLING, OTHER_LAWS>(p, del, dot(del, del), a.radius[i], a.radius[j], dv, wi, wj, meff, dt,
                             true, ENERGY, b.touched[k] != 0, h, out);
 EXADEM_UNROLL_8
     for (int m = 0; m < NHIST; m++) b.hist[m][k] = h[m];
@@ -173,10 +173,10 @@ EXADEM_UNROLL_8
 }    // namespace
 
 template <int NHIST>
-template <bool ROLLING, bool ENERGY, bool HERTZ>
+template <bool ROLLING, bool ENERGY, bool OTHER_LAWS>
 inline void SphereContactBatch<NHIST>::evaluate(double dt, const SphereAtoms &a)
 {
-  evaluate_sphere_batch<ROLLING, ENERGY, HERTZ, NHIST>(*this, a, dt);
+  evaluate_sphere_batch<ROLLING, ENERGY, OTHER_LAWS, NHIST>(*this, a, dt);
 }
 
 }    // namespace ExaDEM

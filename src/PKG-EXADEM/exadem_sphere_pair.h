@@ -58,9 +58,9 @@ template <bool ROLLING> EXADEM_FORCE_INLINE void clear_history(double *hist, con
 // A pair in contact, 0 < rsq < (radi + radj)^2 (rsq = |del|^2): the rest of
 // sphere_pair() below, which calls it, and the batches of exadem/sphere's loop.
 // touch: whether the pair has history (hist) from the last step. The caller
-// raises the pair's flag when update_history is set. HERTZ: the scene has
-// Hertz-Mindlin coefficient sets (p.law says whether this pair's is one).
-template <bool ROLLING, bool HERTZ = false>
+// raises the pair's flag when update_history is set. OTHER_LAWS: the scene has
+// coefficient sets of other laws than the linear one (p.law says this pair's).
+template <bool ROLLING, bool OTHER_LAWS = false>
 EXADEM_FORCE_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double rsq, double radi,
                                        double radj, Vec3 dv, Vec3 wi, Vec3 wj, double meff,
                                        double dt, bool update_history, bool energy, bool touch,
@@ -85,11 +85,9 @@ EXADEM_FORCE_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double
   const Vec3 vrel = dv - cross(arm_i * wi + arm_j * wj, n);
 
   const double reff = radi * radj / radsum;
-  const bool hertz = HERTZ && p.law == LAW_HERTZ;
   ContactRecord rec = load_record(hist);
-  const ContactForce c =
-      hertz ? hertz_contact_step(p, reff, n, dn, dn_prev, vrel, meff, dt, update_history, touch, rec)
-            : contact_step(p, n, dn, dn_prev, vrel, meff, dt, update_history, touch, rec);
+  const ContactForce c = law_contact_step<OTHER_LAWS>(p, reff, n, dn, dn_prev, vrel, meff, dt,
+                                                      update_history, touch, rec);
   if (update_history) store_record(hist, rec);
   const bool replay = !update_history && touch;
 
@@ -112,7 +110,7 @@ EXADEM_FORCE_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double
   out.torque_j = ROLLING ? -(arm_j * nxft + mroll) : -(arm_j * nxft);
   out.evdwl = 0.0;
   if (energy) {
-    out.evdwl = hertz ? hertz_elastic_energy(p, reff, dn, c.ft) : elastic_energy(p, dn, c.ft);
+    out.evdwl = law_elastic_energy<OTHER_LAWS>(p, reff, dn, c.ft);
     if (ROLLING) out.evdwl += rolling_energy(p, mroll);
   }
 }
@@ -122,7 +120,7 @@ EXADEM_FORCE_INLINE void sphere_contact(const ContactParams &p, Vec3 del, double
 // hist: its history. update_history is false for a setup evaluation, which
 // replays the last step from the history. Returns PAIR_FORCE with out filled,
 // PAIR_APART (nothing to apply) or PAIR_BAD_DISTANCE (coincident or NaN positions).
-template <bool COHESION, bool ROLLING, bool HERTZ = false>
+template <bool COHESION, bool ROLLING, bool OTHER_LAWS = false>
 EXADEM_FORCE_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double radi, double radj, Vec3 dv,
                               Vec3 wi, Vec3 wj, double meff, double dt, bool update_history,
                               bool energy, int &touch, double *hist, SpherePairForce &out)
@@ -145,7 +143,7 @@ EXADEM_FORCE_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double rad
       const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
       const double r = std::sqrt(rsq);
       ContactRecord rec;
-      fc = ending_step<HERTZ>(p, radi * radj / radsum, dn_prev, radsum - r, dot(dv, (1.0 / r) * del),
+      fc = ending_step<OTHER_LAWS>(p, radi * radj / radsum, dn_prev, radsum - r, dot(dv, (1.0 / r) * del),
                               meff, dt, rec);
       clear_history<ROLLING>(hist, rec);
       // the flag stays up one step after a separation, for a setup to replay it
@@ -169,7 +167,7 @@ EXADEM_FORCE_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double rad
       const Vec3 del_prev = del - dt * dv;
       const double dn_prev = radsum - std::sqrt(dot(del_prev, del_prev));
       ContactRecord rec;
-      fsettle = ending_step<HERTZ>(p, radi * radj / radsum, dn_prev, dn, dot(dv, n), meff, dt, rec);
+      fsettle = ending_step<OTHER_LAWS>(p, radi * radj / radsum, dn_prev, dn, dot(dv, n), meff, dt, rec);
       clear_history<ROLLING>(hist, rec);
       touch = 1;
     }
@@ -178,7 +176,7 @@ EXADEM_FORCE_INLINE int sphere_pair(const ContactParams &p, Vec3 del, double rad
     return PAIR_FORCE;
   }
 
-  sphere_contact<ROLLING, HERTZ>(p, del, rsq, radi, radj, dv, wi, wj, meff, dt, update_history,
+  sphere_contact<ROLLING, OTHER_LAWS>(p, del, rsq, radi, radj, dv, wi, wj, meff, dt, update_history,
                                  energy, touch != 0, hist, out);
   if (update_history) touch = 1;
   return PAIR_FORCE;

@@ -76,8 +76,8 @@ inline int append_sphere_candidates(int count, int q0, AtomI &&atom_i, const int
   return n;
 }
 
-// HERTZ: the scene has Hertz-Mindlin coefficient sets.
-template <bool COHESION, bool ROLLING, bool HERTZ, class Pairs, class Sink> class SpherePipeline {
+// OTHER_LAWS: the scene has coefficient sets of other laws than the linear one.
+template <bool COHESION, bool ROLLING, bool OTHER_LAWS, class Pairs, class Sink> class SpherePipeline {
  public:
   static constexpr int NHIST = ROLLING ? SPHERE_HISTORY_ROLLING : SPHERE_HISTORY;
 
@@ -143,7 +143,7 @@ template <bool COHESION, bool ROLLING, bool HERTZ, class Pairs, class Sink> clas
     int touch = touching != 0;
     double *hist = touch ? pairs.history(q) : fresh;
     SpherePairForce out;
-    const int outcome = sphere_pair<COHESION, ROLLING, HERTZ>(
+    const int outcome = sphere_pair<COHESION, ROLLING, OTHER_LAWS>(
         a.coeffs[coeff], del, radi, radj, at(a.v, i) - at(a.v, j), at(a.omega, i), at(a.omega, j),
         meff, dt, update_history, energy, touch, hist, out);
     if (touch != (touching != 0)) {
@@ -169,9 +169,9 @@ template <bool COHESION, bool ROLLING, bool HERTZ, class Pairs, class Sink> clas
   void flush()
   {
     if (energy)
-      batch.template evaluate<ROLLING, true, HERTZ>(dt, a);
+      batch.template evaluate<ROLLING, true, OTHER_LAWS>(dt, a);
     else
-      batch.template evaluate<ROLLING, false, HERTZ>(dt, a);
+      batch.template evaluate<ROLLING, false, OTHER_LAWS>(dt, a);
     // The batch is in list order: the pairs of one atom i follow each other, and
     // their sums go to i once (not through memory, one pair after the other).
     int i_run = batch.n ? batch.atom_i[0] : -1;

@@ -52,17 +52,16 @@ EXADEM_INLINE bool wall_in_play(const ContactParams &law, double dn, const doubl
 // The ball of radius r centered at ball, at overlap dn with surface s of wall along
 // its normal n (wall.overlap()), in play (wall_in_play()), on a particle centered at
 // xi with velocity vi, spin wi and mass m. body: the ball sits on a rigid body (a
-// polyhedron's vertex), not at its center. HERTZ: the law may be Hertz-Mindlin (its
-// branches compiled in; a linear law's wall loop goes without them).
-template <bool HERTZ, class Surface>
+// polyhedron's vertex), not at its center. OTHER_LAWS: the law may be another than the
+// linear one (their branches compiled in; a linear law's wall loop goes without them).
+template <bool OTHER_LAWS, class Surface>
 EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &wall, int s,
                                      Vec3 ball, double r, double dn, Vec3 n, Vec3 xi, Vec3 vi,
                                      Vec3 wi, double m, double dt, bool update_history,
                                      bool rolling, bool body, double *h, WallContactForce &out)
 {
   const bool in_reach = dn > interaction_overlap(law);
-  // Hertz-Mindlin: the wall's radius is infinite, so R* is the ball's
-  const bool hertz = HERTZ && law.law == LAW_HERTZ;
+  // (Hertz-Mindlin: the wall's radius is infinite, so R* is the ball's)
   if (body) vi = vi + cross(wi, ball - xi);    // the ball's center moves with the body
   const double arm = r - 0.5 * std::fmax(dn, 0.0);    // ball center to contact point, along -n
   out.contact = ball - arm * n;
@@ -81,8 +80,7 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
       Vec3 n_prev;
       const double dn_prev = wall.overlap(ball - dt * vi, r, s, true, n_prev);
       ContactRecord rec;
-      fc = hertz ? hertz_separation_step(law, r, dn_prev, dn, dot(dv, n), m, dt, rec)
-                 : separation_step(law, dn_prev, dn, dot(dv, n), m, dt, rec);
+      fc = ending_step<OTHER_LAWS>(law, r, dn_prev, dn, dot(dv, n), m, dt, rec);
       store_record(h, rec);
       if (rolling)
         for (int k = WALL_HISTORY; k < WALL_HISTORY_ROLLING; k++) h[k] = 0.0;
@@ -102,9 +100,8 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
   const Vec3 vrel = dv - arm * cross(wi, n);
   const bool touched = h[WALL_FLAG] != 0.0;
   ContactRecord rec = load_record(h);
-  const ContactForce c =
-      hertz ? hertz_contact_step(law, r, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec)
-            : contact_step(law, n, dn, dn_prev, vrel, m, dt, update_history, touched, rec);
+  const ContactForce c = law_contact_step<OTHER_LAWS>(law, r, n, dn, dn_prev, vrel, m, dt,
+                                                      update_history, touched, rec);
   if (update_history) {
     store_record(h, rec);
     h[WALL_FLAG] = 1.0;
@@ -113,7 +110,7 @@ EXADEM_FORCE_INLINE void wall_contact(const ContactParams &law, const Surface &w
   out.force = c.force;
   // (fn n passes through a sphere's center, not through a body's)
   out.torque = cross(out.contact - xi, body ? c.force : c.ft);
-  out.energy = hertz ? hertz_elastic_energy(law, r, dn, c.ft) : elastic_energy(law, dn, c.ft);
+  out.energy = law_elastic_energy<OTHER_LAWS>(law, r, dn, c.ft);
   if (rolling) {
     Vec3 couple = {h[WALL_HISTORY], h[WALL_HISTORY + 1], h[WALL_HISTORY + 2]};
     if (!replay) couple = rolling_moment(law, n, wi - wall.omega(), c.fn, r, dt, couple);

@@ -372,7 +372,7 @@ EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int k
   const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
   ExaDEM::WallContactForce out;
   if (mass == 0.0) mass = atom->rmass[i];
-  if (law.law == ExaDEM::LAW_HERTZ)
+  if (law.law != ExaDEM::LAW_HOOKE)
     ExaDEM::wall_contact<true>(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
                                update->dt, update_history, law.kr > 0.0, avec != nullptr, h, out);
   else

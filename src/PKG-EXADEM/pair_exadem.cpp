@@ -47,7 +47,7 @@ using ExaDEM::ContactParams;
 PairExaDEM::PairExaDEM(LAMMPS *lmp) : Pair(lmp)
 {
   single_enable = 0;
-  with_cohesion = with_rolling = with_hertz = false;
+  with_cohesion = with_rolling = with_hertz = with_other_laws = false;
   max_cohesion_distance = 0.0;
   nhistory = 0;
   restart_nhistory = 0;
@@ -159,7 +159,7 @@ void PairExaDEM::init_style()
       if (!coeff_given[i * (ntypes_alloc + 1) + j])
         error->all(FLERR, "{}: missing pair_coeff for atom types {} {}", label, i, j);
 
-  with_cohesion = with_rolling = with_hertz = false;
+  with_cohesion = with_rolling = with_hertz = with_other_laws = false;
   max_cohesion_distance = 0.0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -170,6 +170,7 @@ void PairExaDEM::init_style()
       }
       if (p.kr > 0.0) with_rolling = true;
       if (p.law == ExaDEM::LAW_HERTZ) with_hertz = true;
+      if (p.law != ExaDEM::LAW_HOOKE) with_other_laws = true;
     }
   const int nhist = history_size();
   if (fix_history && nhistory != nhist)    // (nhistory: the size the history fix has)

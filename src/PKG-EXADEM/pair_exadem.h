@@ -61,6 +61,7 @@ class PairExaDEM : public Pair {
   std::vector<double> maxrad_dynamic, maxrad_frozen;
   bool with_cohesion, with_rolling;    // some type pair has cohesion / rolling resistance
   bool with_hertz;                     // some type pair is Hertz-Mindlin
+  bool with_other_laws;                // some type pair's law is not the linear one
   double max_cohesion_distance;        // largest dncut of the cohesive pairs
   int nhistory;                        // values per contact history
   int restart_nhistory;                // as the restart file read had it (0: none read)

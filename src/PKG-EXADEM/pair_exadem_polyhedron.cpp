@@ -380,11 +380,8 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         const double dn_prev = had ? c.dn : c.dn + dot(vrel, c.n) * dt;
         ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
         const double reff = hertz ? ExaDEM::feature_contact_radius(fc.kind, bi.radius, bj_radius) : 0.0;
-        const ExaDEM::ContactForce cf =
-            hertz ? ExaDEM::hertz_contact_step(p, reff, c.n, c.dn, dn_prev, vrel, meff, dt,
-                                               update_history, had, rec)
-                  : ExaDEM::contact_step(p, c.n, c.dn, dn_prev, vrel, meff, dt, update_history, had,
-                                         rec);
+        const ExaDEM::ContactForce cf = ExaDEM::law_contact_step<true>(
+            p, reff, c.n, c.dn, dn_prev, vrel, meff, dt, update_history, had, rec);
         if (update_history) {
           if (slot < 0) {    // (open_slot may move the pool: h is taken after it)
             slot = store->open_slot();
@@ -396,8 +393,7 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         if (slot >= 0) kept.push_back(slot);
         apply(arm_i, arm_j, cf.force);
         if (eflag_either)
-          evdwl += hertz ? ExaDEM::hertz_elastic_energy(p, reff, c.dn, cf.ft)
-                         : ExaDEM::elastic_energy(p, c.dn, cf.ft);
+          evdwl += ExaDEM::law_elastic_energy<true>(p, reff, c.dn, cf.ft);
         if (i < nlocal) local_counts[count_class(fc.kind)] += (newton_pair || j < nlocal) ? 1.0 : 0.5;
       }
 
@@ -435,10 +431,8 @@ void PairExaDEMPolyhedron::evaluate_pairs()
             const double vn_half = dot(ExaDEM::contact_velocity(vi, wi, arm_i, vj, wj, arm_j), g.n);
             const double dn_last = g.dn + vn_half * dt;    // before this drift
             if (!(g.dn < 0.0)) continue;
-            settle = hertz ? ExaDEM::hertz_separation_step(
-                                 p, ExaDEM::feature_contact_radius(kind, bi.radius, bj.radius),
-                                 dn_last, g.dn, vn_half, meff_last, dt, rec)
-                           : ExaDEM::separation_step(p, dn_last, g.dn, vn_half, meff_last, dt, rec);
+            const double reff = hertz ? ExaDEM::feature_contact_radius(kind, bi.radius, bj.radius) : 0.0;
+            settle = ExaDEM::ending_step<true>(p, reff, dn_last, g.dn, vn_half, meff_last, dt, rec);
             if (settle == 0.0) continue;
             ExaDEM::store_record(h + 1, rec);
             h[0] = -h[0];

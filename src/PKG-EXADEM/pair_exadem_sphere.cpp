@@ -69,11 +69,12 @@ PairExaDEMSphere::~PairExaDEMSphere()
 void PairExaDEMSphere::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // (collective: before an empty rank returns)
+  if (with_hertz && neighbor->ago == 0 && !hertz_warned) check_hertz_overlaps();
   if (list->inum == 0) return;    // (an empty rank may have no per-atom arrays)
 
   // A scene pays only for the parts of the law its coefficients use.
-  if (with_hertz) {
-    if (neighbor->ago == 0 && !hertz_warned) check_hertz_overlaps();
+  if (with_other_laws) {
     eval_with<true>();
   } else {
     eval_with<false>();
@@ -82,15 +83,30 @@ void PairExaDEMSphere::compute(int eflag, int vflag)
 
 void PairExaDEMSphere::check_hertz_overlaps()
 {
-  const double *const *x = atom->x;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int *type = atom->type, *mask = atom->mask;
-  // the local pair nearest its stability limit: dt over the limit at its overlap
   struct {
     double ratio;
     int rank;
   } worst = {0.0, comm->me}, all;
   double found[3] = {0.0, 0.0, 0.0};    // overlap, the two atoms' IDs
+  worst.ratio = deepest_hertz_contact(found);
+  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (!(all.ratio > 1.0)) return;
+  MPI_Bcast(found, 3, MPI_DOUBLE, all.rank, world);
+  hertz_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "{}: atoms {} and {} overlap by {:.6g}: a Hertz-Mindlin contact this "
+                   "deep is stable only for a timestep up to {:.6g}, not {}: the impacts are "
+                   "faster, or the loads higher, than the timestep report assumed "
+                   "(impact_velocity); lower the timestep", label,
+                   (tagint) found[1], (tagint) found[2], found[0], dt / all.ratio, dt);
+}
+
+double PairExaDEMSphere::deepest_hertz_contact(double found[3])
+{
+  const double *const *x = atom->x;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *type = atom->type, *mask = atom->mask;
+  double worst = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
@@ -105,38 +121,29 @@ void PairExaDEMSphere::check_hertz_overlaps()
                                                  mask[j] & freeze_group_bit);
       const double ratio =
           dt / ExaDEM::hertz_stable_timestep(p, radius[i] * radius[j] / radsum, meff, dn);
-      if (ratio > worst.ratio) {
-        worst.ratio = ratio;
+      if (ratio > worst) {
+        worst = ratio;
         found[0] = dn;
         found[1] = (double) atom->tag[i];
         found[2] = (double) atom->tag[j];
       }
     }
   }
-  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  if (!(all.ratio > 1.0)) return;
-  MPI_Bcast(found, 3, MPI_DOUBLE, all.rank, world);
-  hertz_warned = true;
-  if (comm->me == 0)
-    error->warning(FLERR, "{}: atoms {} and {} overlap by {:.6g}: a Hertz-Mindlin contact this "
-                   "deep is stable only for a timestep up to {:.6g}, not {}: the impacts are "
-                   "faster, or the loads higher, than the timestep report assumed "
-                   "(impact_velocity); lower the timestep", label,
-                   (tagint) found[1], (tagint) found[2], found[0], dt / all.ratio, dt);
+  return worst;
 }
 
-template <bool HERTZ> void PairExaDEMSphere::eval_with()
+template <bool OTHER_LAWS> void PairExaDEMSphere::eval_with()
 {
   if (with_cohesion) {
     if (with_rolling)
-      eval<true, true, HERTZ>();
+      eval<true, true, OTHER_LAWS>();
     else
-      eval<true, false, HERTZ>();
+      eval<true, false, OTHER_LAWS>();
   } else {
     if (with_rolling)
-      eval<false, true, HERTZ>();
+      eval<false, true, OTHER_LAWS>();
     else
-      eval<false, false, HERTZ>();
+      eval<false, false, OTHER_LAWS>();
   }
 }
 
@@ -211,7 +218,7 @@ template <bool COHESION, int NHIST> struct PoolPairs {
 
 }    // namespace
 
-template <bool COHESION, bool ROLLING, bool HERTZ> void PairExaDEMSphere::eval()
+template <bool COHESION, bool ROLLING, bool OTHER_LAWS> void PairExaDEMSphere::eval()
 {
   FixExaDEMContactHistory *store = fix_history;
   if (neighbor->ncalls != layout_build || layout.pairs() != store->pair_flags.size()) {
@@ -272,7 +279,7 @@ template <bool COHESION, bool ROLLING, bool HERTZ> void PairExaDEMSphere::eval()
   if ((int) candidates.size() < 2 * ExaDEM::SPHERE_CHUNK_CAPACITY)
     candidates.resize(2 * ExaDEM::SPHERE_CHUNK_CAPACITY);
   // (the setup force evaluation must not advance the springs)
-  ExaDEM::SpherePipeline<COHESION, ROLLING, HERTZ, PoolPairs<COHESION, NHIST>, Sink> pipeline(
+  ExaDEM::SpherePipeline<COHESION, ROLLING, OTHER_LAWS, PoolPairs<COHESION, NHIST>, Sink> pipeline(
       pairs, sink, atoms, atom->type, ntypes_alloc + 1, dt, !update->setupflag, eflag_either);
   pipeline.run(candidates.data());
 }

@@ -61,11 +61,14 @@ class PairExaDEMSphere : public PairExaDEM {
   bigint layout_build = -1;         // the neighbor list build it was made at
   std::vector<ExaDEM::SphereCandidate> candidates;    // neighbor pairs that may be in contact
 
-  template <bool HERTZ> void eval_with();
+  template <bool OTHER_LAWS> void eval_with();
   // At each neighbor build of a scene with Hertz-Mindlin pairs: warns (once per run) when
   // the deepest overlap makes a contact stiffer than the timestep's stability allows.
   void check_hertz_overlaps();
-  template <bool COHESION, bool ROLLING, bool HERTZ> void eval();
+  // This rank's Hertz-Mindlin contact nearest its stability limit: returns dt over the
+  // limit at its overlap (0 without one), found its overlap and its atoms' IDs.
+  virtual double deepest_hertz_contact(double found[3]);
+  template <bool COHESION, bool ROLLING, bool OTHER_LAWS> void eval();
   void check_atom_style() override;
   int history_size() const override;
   bool loops_over_flat_pairs() const override { return true; }

@@ -387,12 +387,23 @@ run 200
     assert diff < 1e-9
 
 
-def test_a_deeper_overlap_than_the_timestep_allows_is_warned(tmp_path):
+KOKKOS_ARGS = ("-k", "on", "t", "2", "-sf", "kk", "-pk", "kokkos", "neigh", "half")
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("style", ["plain", pytest.param("kk", marks=pytest.mark.kokkos)])
+def test_a_deeper_overlap_than_the_timestep_allows_is_warned(tmp_path, style, nprocs):
     """The report's impact velocity is the user's guess; a contact found deeper at a
-    neighbor build than the timestep's stability allows is named (once per run)."""
+    neighbor build than the timestep's stability allows is named (once per run), by the
+    plain and the /kk style (which searches where its atoms are); on 2 ranks one of which
+    has no atom (z < 0), the search being collective."""
     from conftest import run_lmp
-    script = f"""{SI_BOX}
+    extra = KOKKOS_ARGS if style == "kk" else ()
+    # atom 2 touches atom 1 shallowly, before the pair tested, 1 and 3, in the list
+    box = SI_BOX.replace("region box", "processors 1 1 2\nregion box") if nprocs == 2 else SI_BOX
+    script = f"""{box}
 create_atoms 1 single 0 0 0
+create_atoms 1 single 0 {-(2 * R - 1e-5)!r} 0
 create_atoms 1 single DISTANCE 0 0
 set atom * diameter {2 * R} density {RHO}
 pair_style exadem/sphere impact_velocity 0.001
@@ -402,9 +413,11 @@ timestep 2e-5
 run 0
 run 0
 """
-    log = run_lmp(script.replace("DISTANCE", repr(2 * R - 2e-3)), tmp_path)
-    warning = "WARNING: pair exadem/sphere: atoms 1 and 2 overlap by 0.002: a Hertz-Mindlin contact"
+    log = run_lmp(script.replace("DISTANCE", repr(2 * R - 2e-3)), tmp_path, nprocs, extra=extra)
+    label = "exadem/sphere/kk" if style == "kk" else "exadem/sphere"
+    warning = f"WARNING: pair {label}: atoms 1 and 3 overlap by 0.002: a Hertz-Mindlin contact"
     assert log.count(warning) == 2, log[-3000:]    # once in each run
     (tmp_path / "shallow").mkdir()
-    log = run_lmp(script.replace("DISTANCE", repr(2 * R - 1e-6)), tmp_path / "shallow")
+    log = run_lmp(script.replace("DISTANCE", repr(2 * R - 1e-6)), tmp_path / "shallow", nprocs,
+                  extra=extra)
     assert "Hertz-Mindlin contact this deep" not in log

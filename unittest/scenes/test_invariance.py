@@ -30,6 +30,13 @@ pair_coeff      1 1 hertz E 5e5 nu 0.3 mu 0.5 restitution 0.8 cohesion 30 0.05
 pair_coeff      1 2 hertz E 5e5 1e6 nu 0.3 0.25 mu 0.3 damp 0.1
 pair_coeff      2 2 hertz E 1e6 nu 0.25 mu 0.8 restitution 0.5 tangential incremental rolling 800 0.1
 """,
+    # ExaDEM's own law on two type pairs, the package's on the third; cohesion, rolling
+    "exadem_law": """
+pair_style      exadem/sphere
+pair_coeff      1 1 kn 2e4 kt 6e3 mu 0.5 damp 0.3 exadem_law cohesion 30 0.05
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.3 damp 0.1
+pair_coeff      2 2 kn 4e4 kt 1e4 mu 0.8 damp 0.2 exadem_law rolling 800 0.1
+""",
 }
 
 # what a continued run sets again

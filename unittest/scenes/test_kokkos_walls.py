@@ -105,8 +105,14 @@ HERTZ_PLANES = PLANES.replace(f"pair_coeff      1 1 {LAW}", f"pair_coeff      1 
     .replace(LAW, HERTZ_LAW.replace("E 2e5 nu 0.3", "E 2e5 1e6 nu 0.3 0.2"))
 assert HERTZ_PLANES.count("hertz") == 3
 
-SCENES = {"drum": DRUM, "planes": PLANES, "mesh_drum": MESH_DRUM, "hertz_planes": HERTZ_PLANES}
-STYLE = {"drum": "cylinder", "planes": "plane", "mesh_drum": "mesh", "hertz_planes": "plane"}
+# The drum with ExaDEM's own law on the pairs and the wall.
+EXADEM_DRUM = DRUM.replace(LAW, LAW + " exadem_law")
+assert EXADEM_DRUM.count("exadem_law") == 2
+
+SCENES = {"drum": DRUM, "planes": PLANES, "mesh_drum": MESH_DRUM, "hertz_planes": HERTZ_PLANES,
+          "exadem_law_drum": EXADEM_DRUM}
+STYLE = {"drum": "cylinder", "planes": "plane", "mesh_drum": "mesh", "hertz_planes": "plane",
+         "exadem_law_drum": "cylinder"}
 
 THERMO = """
 compute         sa all stress/atom NULL fix

@@ -240,6 +240,23 @@ def test_hertz_bed_ranks_newton_and_restart(tmp_path):
     assert max_diff(one, bed(tmp_path, "linear", 1), KEYS) > 1e-4    # (the law is in use)
 
 
+# ExaDEM's own law between the grains, the package's on the floor
+EXADEM_LAW = """pair_coeff      * * kn 2e4 kt 6e3 mu 0.5 damp 0.5 exadem_law
+pair_coeff      1 2 kn 3e4 kt 8e3 mu 0.4 damp 0.3 exadem_law
+pair_coeff      * 3 kn 2e4 kt 6e3 mu 0.5 restitution 0.5
+"""
+
+
+def test_exadem_law_bed_ranks_and_restart(tmp_path):
+    """The bed with ExaDEM's law on the grains' feature contacts: 1 and 2 ranks and a
+    restart give the same trajectories, other than the package's law's."""
+    one = bed(tmp_path, "one", 1, coeffs=EXADEM_LAW)
+    assert one["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(one, bed(tmp_path, "two", 2, newton="on", coeffs=EXADEM_LAW), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "split", 2, split=True, coeffs=EXADEM_LAW), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "linear", 1), KEYS) > 1e-4    # (the law is in use)
+
+
 def test_bed_with_candidates_kept_or_not(tmp_path):
     """Feature pairs kept between steps within a margin of motion (the default: a tenth
     of the skin, 0.02 here) find the contacts that testing every feature pair at every
