@@ -140,6 +140,12 @@ class SphereLaw:
         (LIGGGHTS's acts for whole steps at the ends of a contact): (1 + e) G dt."""
         return (1.0 + self.e) * self.gamman * self.dt
 
+    template_suffix = ""       # the input templates in.<code><suffix> of this law
+
+    def law_values(self):
+        """The law's placeholders of the input templates."""
+        return dict(kn=repr(self.kn), kt=repr(self.kt), gamman=repr(self.gamman))
+
     def tc(self, meff):
         w0 = math.sqrt(self.kn / meff)
         return math.pi / (w0 * math.sqrt(1.0 - (self.gamman / (2.0 * w0)) ** 2))

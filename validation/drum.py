@@ -114,11 +114,12 @@ def steps(p, t):
 def input_script(code, p, sc, omega, gamman=None):
     frames = steps(p, sc.frame)
     measure = frames * int(round(sc.measure / sc.frame))
-    text = (TEMPLATES / f"in.{code}").read_text()
+    text = (TEMPLATES / f"in.{code}{p.template_suffix}").read_text()
+    law = p.law_values()
+    if gamman is not None:
+        law["gamman"] = repr(gamman)
     return string.Template(text).substitute(
-        skin=repr(0.2 * p.d), kn=repr(p.kn), kt=repr(p.kt), mu=repr(p.mu), mu_wall=repr(p.mu_wall),
-        gamman=repr(p.gamman if gamman is None else gamman),
-        g=repr(p.g), dt=repr(p.dt), radius=repr(p.radius), omega=repr(omega),
+        law, skin=repr(0.2 * p.d), mu=repr(p.mu), mu_wall=repr(p.mu_wall), g=repr(p.g), dt=repr(p.dt), radius=repr(p.radius), omega=repr(omega),
         omega_liggghts=repr(omega * p.radius / (p.radius - 0.5 * p.d)),
         settle=steps(p, sc.settle), spinup=steps(p, sc.spinup), measure=measure, frames=frames,
         every=frames * 10)

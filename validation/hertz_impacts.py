@@ -14,10 +14,10 @@ take from it, and for the oblique impacts in gross sliding rigid-body impact the
 depends on the law through the restitution only.
 """
 import dataclasses
-import functools
 import math
 import pathlib
 import string
+import sys
 import tempfile
 import time
 
@@ -25,6 +25,9 @@ import numpy as np
 
 import common
 import impacts
+
+sys.path.insert(0, str(common.REPO / "python"))
+from exadem import hertz  # noqa: E402
 
 TEMPLATES = common.HERE / "impacts"
 CODES = ("exadem", "liggghts")
@@ -57,47 +60,12 @@ class Params:
     @property
     def z(self):
         """The dashpot's damping ratio relative to the secant stiffness (both codes)."""
-        if self.e >= 1.0:
-            return 0.0
-        l = math.log(self.e)
-        return math.sqrt(1.25) * (-l / math.sqrt(l * l + math.pi ** 2))
-
-
-@functools.lru_cache(maxsize=None)
-def dimensionless_impact(z):
-    """s'' = -s^(3/2) - 2 z s^(1/4) s', s(0) = 0, s'(0) = 1 (classical Runge-Kutta, h =
-    2e-5): restitution, duration, largest s, and the impulse of the part where the force
-    pulls (-s^(3/2) - 2 z s^(1/4) s' > 0, the dashpot at the end)."""
-    def acc(s, v):
-        return -s * math.sqrt(s) - 2.0 * z * math.sqrt(math.sqrt(s)) * v if s > 0.0 else 0.0
-    h, s, v, t, smax, pull = 2e-5, 0.0, 1.0, 0.0, 0.0, 0.0
-    while t < 100.0:
-        k1s, k1v = v, acc(s, v)
-        k2s, k2v = v + 0.5 * h * k1v, acc(s + 0.5 * h * k1s, v + 0.5 * h * k1v)
-        k3s, k3v = v + 0.5 * h * k2v, acc(s + 0.5 * h * k2s, v + 0.5 * h * k2v)
-        k4s, k4v = v + h * k3v, acc(s + h * k3s, v + h * k3v)
-        s2 = s + h / 6.0 * (k1s + 2 * k2s + 2 * k3s + k4s)
-        v2 = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        if s2 <= 0.0 and t > 0.0:
-            f = s / (s - s2)
-            return dict(e=-(v + f * (v2 - v)), tau=t + f * h, smax=smax, pull=pull)
-        a = acc(s2, v2)
-        if a > 0.0:
-            pull += a * h
-        s, v, t = s2, v2, t + h
-        smax = max(smax, s)
-    raise RuntimeError(f"the dimensionless Hertz impact with z = {z} does not end")
+        return hertz.damping_ratio(self.e)
 
 
 def normal_theory(p, kind, vn):
-    """Hertz's normal impact with the Tsuji dashpot: units X = (v sqrt(m*/k))^(4/5),
-    T = X / v, k = 4/3 E* sqrt(R*)."""
-    meff, reff = p.meff(kind), p.reff(kind)
-    k = 4.0 / 3.0 * p.estar * math.sqrt(reff)
-    x_unit = (vn * math.sqrt(meff / k)) ** 0.8
-    d = dimensionless_impact(p.z)
-    return dict(e=d["e"], tc=d["tau"] * x_unit / vn, dmax=d["smax"] * x_unit,
-                jtension=d["pull"] * meff * vn)
+    """Hertz's normal impact with the Tsuji dashpot (exadem.hertz)."""
+    return hertz.normal_impact(p.estar, p.reff(kind), p.meff(kind), vn, p.e)
 
 
 def oblique_theory(p, kind, vn, vt):

@@ -120,10 +120,12 @@ def steps_for(p, sc):
 
 
 def input_script(code, p, sc, mu):
-    text = (TEMPLATES / f"in.{code}").read_text()
+    """The input of one run; the template and the law's values come from p (law_values:
+    the linear law here, Hertz-Mindlin in case hertz_bulk)."""
+    text = (TEMPLATES / f"in.{code}{p.template_suffix}").read_text()
     frames, steps, quench = steps_for(p, sc)
     return string.Template(text).substitute(
-        skin=repr(0.2 * p.d), kn=repr(p.kn), kt=repr(p.kt), mu=repr(mu), gamman=repr(p.gamman),
+        p.law_values(), skin=repr(0.2 * p.d), mu=repr(mu),
         g=repr(p.g), dt=repr(p.dt), steps=steps, quench=quench, gammav=repr(p.gamma_quench),
         every=max(1, (steps + quench) // THERMO_POINTS), frames=frames)
 

@@ -4,7 +4,7 @@
 # Distributed under the GNU General Public License, version 2 (see LICENSE).
 """Validation of PKG-EXADEM against LIGGGHTS 3.8 and analytic solutions.
 
-    /usr/bin/python3 validation/run.py [--case impacts|pouring] [--quick] [--keep DIR]
+    /usr/bin/python3 validation/run.py [--case NAME] [--quick] [--keep DIR]
 
 Runs each case in both codes, compares, and writes validation/report.md with the figures
 in validation/figures/. Exit status 1 when a comparison is out of its tolerance.
@@ -26,7 +26,7 @@ import common  # noqa: E402
 
 # Each case is a module of this folder with run(quick, workdir, figures) -> common.CaseResult
 # (figures: the folder for its PNG files, next to the report).
-CASES = ["impacts", "hertz_impacts", "pouring", "drum", "silo", "hopper", "feeding"]
+CASES = ["impacts", "hertz_impacts", "pouring", "drum", "hertz_bulk", "silo", "hopper", "feeding"]
 
 
 def versions():

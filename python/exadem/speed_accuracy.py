@@ -29,6 +29,12 @@ Scenes and errors:
           (exact in velocity Verlet), so it is not rounded to whole steps.
           tc_err_vs_full: the contact time against the full-stiffness material's, the
           error a softer kn makes on purpose.
+  hertz   the same impacts with Hertz-Mindlin (pair_coeff ... hertz E .. nu .. restitution
+          .., the wall of the same material): t_c is that of the impact speed (the
+          pair style's report, impact_velocity), the softening divides E by f, which
+          lengthens t_c by f^(2/5). Against Hertz's impact with the Tsuji dashpot
+          (exadem.hertz: restitution e at every speed, the contact time from the
+          dimensionless impact).
   packet  an undamped multi-contact scene: 64 spheres (diameters 0.9..1.1) in a periodic
           box, mu 0, damp 0, random velocities; relative drift of the total energy
           (kinetic + rotational + pair energy, thermo_modify norm no) over a fixed
@@ -64,6 +70,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -71,8 +78,10 @@ import numpy as np
 if __package__ in (None, ""):          # run as a script: make `exadem` importable
     sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
     from exadem import drum as drumlib
+    from exadem import hertz
 else:
     from . import drum as drumlib
+    from . import hertz
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parents[1]
@@ -139,22 +148,28 @@ def parse_log(log):
 class Setting:
     n: float            # dt = t_c / n
     skin: float         # neighbor skin, in mean particle diameters
-    f: float = 1.0      # kn and kt divided by f
+    f: float = 1.0      # kn and kt divided by f (Hertz-Mindlin: E divided by f)
+    law: str = "linear"     # or "hertz"
+
+    @property
+    def softened(self):
+        return "E" if self.law == "hertz" else "kn"
 
     @property
     def label(self):
         s = f"1/{self.n:g}"
         if self.f != 1:
-            s += f" kn/{self.f:g}"
+            s += f" {self.softened}/{self.f:g}"
         return s
 
     @property
     def long_label(self):
-        return f"dt=t_c/{self.n:g} skin={self.skin:g}d kn/{self.f:g}"
+        return f"dt=t_c/{self.n:g} skin={self.skin:g}d {self.softened}/{self.f:g}"
 
     @property
     def steps_per_tc_full(self):
-        return self.n / math.sqrt(self.f)
+        # t_c grows as f^(1/2) (linear) or f^(2/5) (Hertz: t_c ~ E*^(-2/5))
+        return self.n / self.f ** (0.4 if self.law == "hertz" else 0.5)
 
 
 def _zeta_of_restitution(e):
@@ -169,8 +184,10 @@ def _tc(kn, meff, zeta):
 # ---------------------------------------------------------------------------------------
 # scene 1a: single normal impacts
 
-# lj units, d = 1, density 1 (m = pi/6); overlaps below 1% of d at these speeds
+# lj units, d = 1, density 1 (m = pi/6); overlaps below 1% of d at these speeds (Hertz:
+# 0.8 % for two spheres at 1)
 IMPACT = dict(kn=1.0e4, e_wall=0.7, v_wall=1.0, v_pair=1.0, gap=0.02, phases=8)
+HERTZ_IMPACT = dict(E=1.0e5, nu=0.3)
 
 
 def impact_theory(kn, meff, G):
@@ -179,40 +196,51 @@ def impact_theory(kn, meff, G):
     return dict(tc=tc, e=math.exp(-G * tc / 2.0))
 
 
-def _impact_law(f):
-    """kn, kt, G of the impact scene with the stiffness divided by f: G is chosen for the
-    restitution e_wall of a sphere on the wall, and scaled by 1/sqrt(f) to keep it."""
+def _impact_law(f, law="linear"):
+    """The impact scene's law with the stiffness divided by f: (m, the coefficient keywords
+    of pair_coeff and the wall, theory(m_eff, R*, v) -> dict(tc, e)). The linear law's G is
+    chosen for the restitution e_wall of a sphere on the wall, and scaled by 1/sqrt(f) to
+    keep it; Hertz-Mindlin's restitution is e_wall by construction, at every f and speed."""
     m = math.pi / 6.0
+    e = IMPACT["e_wall"]
+    if law == "hertz":
+        young, nu = HERTZ_IMPACT["E"] / f, HERTZ_IMPACT["nu"]
+        estar = hertz.effective_modulus(young, nu)
+        coeffs = f"hertz E {young!r} nu {nu!r} mu 0.0 restitution {e!r}"
+        return m, coeffs, lambda meff, reff, v: hertz.normal_impact(estar, reff, meff, v, e)
     kn = IMPACT["kn"] / f
-    zeta = _zeta_of_restitution(IMPACT["e_wall"])
-    G = 2.0 * zeta * math.sqrt(kn / m)
-    return m, kn, 2.0 / 7.0 * kn, G
+    G = 2.0 * _zeta_of_restitution(e) * math.sqrt(kn / m)
+    coeffs = f"kn {kn!r} kt {2.0 / 7.0 * kn!r} mu 0.0 gamman {G!r}"
+    return m, coeffs, lambda meff, reff, v: impact_theory(kn, meff, G)
 
 
 def impact_script(s):
-    m, kn, kt, G = _impact_law(s.f)
+    m, coeffs, theory = _impact_law(s.f, s.law)
     P = IMPACT
     # dt from the shortest collision time the pair style sees: two spheres, m_eff = m/2
-    tc_pair = impact_theory(kn, m / 2, G)["tc"]
-    tc_wall = impact_theory(kn, m, G)["tc"]
+    tc_pair = theory(m / 2, 0.25, P["v_pair"])["tc"]
+    tc_wall = theory(m, 0.5, P["v_wall"])["tc"]
     dt = tc_pair / s.n
     nph = P["phases"]
+    # the flight before contact a whole number of steps, so that impact k starts its
+    # contact a fraction (k + 1/2)/nph into a step at every setting
+    gap = {v: round(P["gap"] / (v * dt)) * v * dt for v in (P["v_wall"], P["v_pair"])}
     lines, vel = [], []
     # wall impacts: sphere k starts its contact a fraction k/nph of a step later
     for k in range(nph):
-        z = 0.5 + P["gap"] + (k / nph) * P["v_wall"] * dt
+        z = 0.5 + gap[P["v_wall"]] + ((k + 0.5) / nph) * P["v_wall"] * dt
         lines.append(f"create_atoms 1 single {3.0 * k!r} 0 {z!r} units box")
         vel.append(f"set atom {k + 1} vz {-P['v_wall']!r}")
     # two-sphere impacts at z = 3, approaching at v_pair
     for k in range(nph):
-        g = P["gap"] + (k / nph) * P["v_pair"] * dt
+        g = gap[P["v_pair"]] + ((k + 0.5) / nph) * P["v_pair"] * dt
         xa, xb = 3.0 * k - 0.5 - g / 2, 3.0 * k + 0.5 + g / 2
         i = nph + 2 * k + 1
         lines.append(f"create_atoms 1 single {xa!r} 0 3.0 units box")
         lines.append(f"create_atoms 1 single {xb!r} 0 3.0 units box")
         vel.append(f"set atom {i} vx {P['v_pair'] / 2!r}")
         vel.append(f"set atom {i + 1} vx {-P['v_pair'] / 2!r}")
-    t_end = (P["gap"] + dt) / min(P["v_wall"], P["v_pair"]) + 1.6 * max(tc_wall, tc_pair)
+    t_end = (max(gap.values()) + dt) / min(P["v_wall"], P["v_pair"]) + 1.6 * max(tc_wall, tc_pair)
     steps = int(math.ceil(t_end / dt)) + 5
     nl = "\n"
     script = f"""# single normal impacts: {nph} on the wall, {nph} two-sphere; {s.long_label}
@@ -230,16 +258,16 @@ set             type 1 density 1.0
 group           onwall id 1:{nph}
 neighbor        {s.skin!r} bin
 neigh_modify    every 1 delay 0 check yes
-pair_style      exadem/sphere
-pair_coeff      * * kn {kn!r} kt {kt!r} mu 0.0 gamman {G!r}
-fix             wall onwall exadem/wall/plane point 0 0 0 normal 0 0 1 kn {kn!r} kt {kt!r} mu 0.0 gamman {G!r}
+pair_style      exadem/sphere impact_velocity {P["v_pair"]!r}
+pair_coeff      * * {coeffs}
+fix             wall onwall exadem/wall/plane point 0 0 0 normal 0 0 1 {coeffs}
 fix             nve all nve/sphere
 timestep        {dt!r}
 thermo          {steps}
 run             {steps}
 write_dump      all custom final.txt id x y z vx vy vz modify sort id format float %.17g
 """
-    return script, dict(dt=dt, steps=steps, m=m, kn=kn, G=G, tc_wall=tc_wall, tc_pair=tc_pair)
+    return script, dict(dt=dt, steps=steps, m=m, theory=theory, gap=gap, tc_wall=tc_wall, tc_pair=tc_pair)
 
 
 def _read_final(path):
@@ -259,23 +287,23 @@ def run_impacts(lmp, s, workdir):
     a = _read_final(pathlib.Path(workdir) / "final.txt")
     T = p["steps"] * p["dt"]
     nph, P = IMPACT["phases"], IMPACT
-    m, kn, G = p["m"], p["kn"], p["G"]
-    _, kn_full, _, G_full = _impact_law(1.0)
+    m = p["m"]
+    theory_full = _impact_law(1.0, s.law)[2]
     rows = []
     for kind in ("wall", "pair"):
-        meff = m if kind == "wall" else m / 2
-        th = impact_theory(kn, meff, G)
-        th_full = impact_theory(kn_full, meff, G_full)
+        meff, reff, v = (m, 0.5, P["v_wall"]) if kind == "wall" else (m / 2, 0.25, P["v_pair"])
+        th = p["theory"](meff, reff, v)
+        th_full = theory_full(meff, reff, v)
         e, tc = [], []
         for k in range(nph):
             if kind == "wall":
                 v_in = P["v_wall"]
-                gap0 = P["gap"] + (k / nph) * v_in * p["dt"]
+                gap0 = p["gap"][v_in] + ((k + 0.5) / nph) * v_in * p["dt"]
                 gap, v_out = a["z"][k] - 0.5, a["vz"][k]
             else:
                 i, j = nph + 2 * k, nph + 2 * k + 1
                 v_in = P["v_pair"]
-                gap0 = P["gap"] + (k / nph) * v_in * p["dt"]
+                gap0 = p["gap"][v_in] + ((k + 0.5) / nph) * v_in * p["dt"]
                 gap, v_out = a["x"][j] - a["x"][i] - 1.0, a["vx"][j] - a["vx"][i]
             if not (gap > 0 and v_out > 0):
                 raise RuntimeError(f"{workdir}: impact {kind} {k} has not ended at the end of the run")
@@ -287,7 +315,7 @@ def run_impacts(lmp, s, workdir):
         tc_err = (tc - th["tc"]) / th["tc"]
         worst = lambda x: float(x[np.argmax(np.abs(x))])
         rows.append(dict(
-            scene=f"impact/{kind}", setting=s.label, long_setting=s.long_label, n=s.n,
+            scene=f"{'hertz' if s.law == 'hertz' else 'impact'}/{kind}", setting=s.label, long_setting=s.long_label, n=s.n,
             skin_d=s.skin, kn_factor=s.f, dt=p["dt"], steps_per_tc_full=s.steps_per_tc_full,
             tc_over_dt_own=th["tc"] / p["dt"], printed_tc_over_dt=info["printed_tc_over_dt"],
             e_theory=th["e"], e_mean=float(e.mean()), e_err=worst(e_err),
@@ -588,6 +616,10 @@ def _impact_settings(quick):
     return out
 
 
+def _hertz_settings(quick):
+    return [dataclasses.replace(s, law="hertz") for s in _impact_settings(quick)]
+
+
 def _packet_settings(quick):
     ns = (5, 10, 20, 50) if quick else (5, 10, 20, 50, 100)
     out = [Setting(n, SKIN) for n in ns]
@@ -608,19 +640,21 @@ QUICK_DRUM = dict(settle=0.2, spinup=0.6, prep_n=10, adapt=0.05, window=0.3,
                   snapshots=15)
 
 
-def sweep(lmp, scenes=("impact", "packet", "drum"), quick=False, workroot=None, log=print,
-          keep_dumps=False):
+def sweep(lmp, scenes=("impact", "hertz", "packet", "drum"), quick=False, workroot=None,
+          log=print, keep_dumps=False):
     """Run the sweep; returns (rows, info dict with run times and the drum reference)."""
     workroot = pathlib.Path(workroot)
     rows, info = [], dict(times={})
-    if "impact" in scenes:
+    for scene, settings in (("impact", _impact_settings), ("hertz", _hertz_settings)):
+        if scene not in scenes:
+            continue
         t0 = time.perf_counter()
-        for s in _impact_settings(quick):
-            r = run_impacts(lmp, s, workroot / "impact" / s.long_label.replace("/", "_"))
+        for s in settings(quick):
+            r = run_impacts(lmp, s, workroot / scene / s.long_label.replace("/", "_"))
             rows += r
-            log(f"impact  {s.long_label:32s} e err wall {r[0]['e_err']:+.2e} pair "
+            log(f"{scene:7s} {s.long_label:32s} e err wall {r[0]['e_err']:+.2e} pair "
                 f"{r[1]['e_err']:+.2e}; t_c err wall {r[0]['tc_err']:+.2e} pair {r[1]['tc_err']:+.2e}")
-        info["times"]["impact"] = time.perf_counter() - t0
+        info["times"][scene] = time.perf_counter() - t0
     if "packet" in scenes:
         t0 = time.perf_counter()
         T, nrep = (5.0, 3) if quick else (PACKET["time"], PACKET["replicas"])
@@ -697,6 +731,12 @@ def _fmt(v, spec):
     return format(v, spec)
 
 
+def _impact_rows(rows):
+    return [f"| {r['scene']} | {r['setting']} | {r['steps_per_tc_full']:.3g} | "
+            f"{r['e_theory']:.5f} | {r['e_err']:+.2e} | {r['tc_err']:+.2e} | "
+            f"{r['tc_err_vs_full']:+.3g} |" for r in rows] + [""]
+
+
 def write_tables(rows, info, out, quick, machine_note=None):
     out = pathlib.Path(out)
     with open(out / "speed_accuracy.csv", "w", newline="") as fh:
@@ -715,11 +755,18 @@ def write_tables(rows, info, out, quick, machine_note=None):
                "contact time against the full-stiffness law.", "",
                "| scene | setting | steps per t_c,full | e theory | e err | t_c err | "
                "t_c err vs full |", "|---|---|---|---|---|---|---|"]
-        for r in imp:
-            md.append(f"| {r['scene']} | {r['setting']} | {r['steps_per_tc_full']:.3g} | "
-                      f"{r['e_theory']:.5f} | {r['e_err']:+.2e} | {r['tc_err']:+.2e} | "
-                      f"{r['tc_err_vs_full']:+.3g} |")
-        md.append("")
+        md += _impact_rows(imp)
+    hz = [r for r in rows if r["scene"].startswith("hertz")]
+    if hz:
+        md += ["## Single normal impacts with Hertz-Mindlin (lj units, E = "
+               f"{HERTZ_IMPACT['E']:g}, nu = {HERTZ_IMPACT['nu']:g}, mu 0, restitution "
+               f"{IMPACT['e_wall']:g} asked; worst of 8 phases)", "",
+               "dt = t_c/N with t_c the Hertz collision time of two spheres at the impact "
+               f"speed ({IMPACT['v_pair']:g}); E/f: the modulus divided by f (t_c grows by "
+               "f^(2/5)). Theory: Hertz's impact with the Tsuji dashpot (exadem.hertz).", "",
+               "| scene | setting | steps per t_c,full | e theory | e err | t_c err | "
+               "t_c err vs full |", "|---|---|---|---|---|---|---|"]
+        md += _impact_rows(hz)
     pk = [r for r in rows if r["scene"] == "packet"]
     if pk:
         md += [f"## Undamped packet (64 spheres, periodic, mu 0, damp 0, "
@@ -808,16 +855,17 @@ def plot(rows, path, quick=False, machine_note=None):
     import matplotlib.pyplot as plt
     fig, axs = plt.subplots(2, 3, figsize=(16, 9.5))
     tiny = 1e-12
-    imp = [r for r in rows if r["scene"].startswith("impact")]
-    xl = "steps per collision time of the full-kn law (t_c,full / dt)"
+    imp = [r for r in rows if r["scene"].startswith(("impact", "hertz"))]
+    xl = "steps per collision time of the full-stiffness law (t_c,full / dt)"
     if imp:
         _panel(axs[0, 0], [(r["steps_per_tc_full"], max(abs(r["e_err"]), tiny), r["setting"],
                             r["scene"]) for r in imp], xl, "|relative restitution error|",
-               "single impacts: restitution (worst of 8 phases)", label_groups=(0,))
+               "single impacts (impact: linear, hertz: Hertz-Mindlin): restitution "
+               "(worst of 8 phases)", label_groups=(0,))
         _panel(axs[0, 1], [(r["steps_per_tc_full"], max(abs(r["tc_err"]), tiny), r["setting"],
                             r["scene"] + " (own law)") for r in imp] +
                [(r["steps_per_tc_full"], max(abs(r["tc_err_vs_full"]), tiny), r["setting"],
-                 r["scene"] + " vs full kn") for r in imp if r["kn_factor"] != 1],
+                 r["scene"] + " vs full stiffness") for r in imp if r["kn_factor"] != 1],
                xl, "|relative contact-time error|", "single impacts: contact time",
                label_groups=(0, 2))
     else:
@@ -883,8 +931,8 @@ def main(argv=None):
                                 "tables and a plot of error against cost.")
     p.add_argument("--out", default="speed_accuracy", help="output directory (default ./speed_accuracy)")
     p.add_argument("--quick", action="store_true", help="a reduced sweep (under a minute)")
-    p.add_argument("--scenes", nargs="+", default=["impact", "packet", "drum"],
-                   choices=["impact", "packet", "drum"])
+    p.add_argument("--scenes", nargs="+", default=["impact", "hertz", "packet", "drum"],
+                   choices=["impact", "hertz", "packet", "drum"])
     p.add_argument("--lmp", help="LAMMPS binary (default $EXADEM_BUILD/lmp or <repo>/build/lmp)")
     p.add_argument("--keep", help="keep the run directories (inputs, logs, drum dumps) here")
     p.add_argument("--machine", help="machine description written with the timings")

@@ -93,7 +93,8 @@ def test_outputs(quick):
     out, rows = quick
     for name in ("speed_accuracy.png", "speed_accuracy.csv", "speed_accuracy.md"):
         assert (out / name).stat().st_size > 0
-    assert {r["scene"] for r in rows} == {"impact/wall", "impact/pair", "packet", "drum"}
+    assert {r["scene"] for r in rows} == {"impact/wall", "impact/pair", "hertz/wall", "hertz/pair",
+                                          "packet", "drum"}
     assert "Speed and accuracy" in (out / "speed_accuracy.md").read_text()
 
 
@@ -129,6 +130,28 @@ def test_contact_time(quick, kind):
         assert math.isclose(r["e_err"], ref["e_err"], rel_tol=0.05)
         assert math.isclose(1 + r["tc_err_vs_full"], math.sqrt(r["kn_factor"]), rel_tol=0.01)
         assert r["steps_per_tc_full"] == pytest.approx(20 / math.sqrt(r["kn_factor"]))
+
+
+@pytest.mark.parametrize("kind", ["wall", "pair"])
+def test_hertz_impacts_converge(quick, kind):
+    """Hertz-Mindlin: the errors against Hertz's impact with the Tsuji dashpot fall with dt,
+    to within 1% at t_c/100 (the issue's target at a fine timestep); a softer E at the
+    same dt/t_c has the same relative errors and a contact f^(2/5) times longer."""
+    rows = quick[1]
+    full = _sel(rows, f"hertz/{kind}", kn_factor=1.0)
+    assert [r["n"] for r in full] == [5, 10, 20, 50, 100]
+    for key in ("e_err", "tc_err"):
+        err = [abs(r[key]) for r in full]
+        assert err[-1] < 0.01 and err[-1] < err[0] / 10, (key, err)
+        assert all(b < a for a, b in zip(err[1:], err[2:])), (key, err)   # t_c/10 on
+    assert full[0]["e_theory"] == pytest.approx(0.7, abs=1e-6)
+    ref = next(r for r in full if r["n"] == 20)
+    for r in _sel(rows, f"hertz/{kind}", n=20.0):
+        if r["kn_factor"] == 1:
+            continue
+        assert r["e_err"] == pytest.approx(ref["e_err"], rel=0.05, abs=1e-5)
+        assert 1 + r["tc_err_vs_full"] == pytest.approx(r["kn_factor"] ** 0.4, rel=0.01)
+        assert r["steps_per_tc_full"] == pytest.approx(20 / r["kn_factor"] ** 0.4)
 
 
 def test_energy_drift_falls_with_dt(quick):
