@@ -77,6 +77,17 @@ static inline double swapped_key(double key)
   return key < 0.0 ? -swapped : swapped;
 }
 
+// A feature contact of a law other than the linear one, out of the loop's body: the
+// linear law's scenes keep the loop they had before the other laws.
+__attribute__((noinline)) static ExaDEM::ContactForce
+other_law_step(const ContactParams &p, double reff, const FeatureContact &c, double dn_prev,
+               Vec3 vrel, double meff, double dt, bool update_history, bool had,
+               ExaDEM::ContactRecord &rec)
+{
+  return ExaDEM::law_contact_step<true>(p, reff, c.n, c.dn, dn_prev, vrel, meff, dt,
+                                        update_history, had, rec);
+}
+
 static inline int count_class(int kind)
 {
   static const int cls[7] = {0, 1, 2, 3, 0, 1, 2};
@@ -380,8 +391,10 @@ void PairExaDEMPolyhedron::evaluate_pairs()
         const double dn_prev = had ? c.dn : c.dn + dot(vrel, c.n) * dt;
         ExaDEM::ContactRecord rec = ExaDEM::load_record(h + 1);
         const double reff = hertz ? ExaDEM::feature_contact_radius(fc.kind, bi.radius, bj_radius) : 0.0;
-        const ExaDEM::ContactForce cf = ExaDEM::law_contact_step<true>(
-            p, reff, c.n, c.dn, dn_prev, vrel, meff, dt, update_history, had, rec);
+        const ExaDEM::ContactForce cf =
+            p.law == ExaDEM::LAW_HOOKE
+            ? ExaDEM::contact_step(p, c.n, c.dn, dn_prev, vrel, meff, dt, update_history, had, rec)
+            : other_law_step(p, reff, c, dn_prev, vrel, meff, dt, update_history, had, rec);
         if (update_history) {
           if (slot < 0) {    // (open_slot may move the pool: h is taken after it)
             slot = store->open_slot();
