@@ -26,23 +26,12 @@ import time
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 import benchlib  # noqa: E402
-from instructions import make_restart  # noqa: E402
+from instructions import TURNING, make_restart  # noqa: E402
 
-# (newton off for pairs: the pair style's history under comm_style tiled needs it; all runs alike)
-TURNING = """read_restart    {restart}
-newton          off on
-{comm}
-comm_modify     vel yes
-neighbor        0.001 bin
-neigh_modify    every 1 delay 0
-fix             move all nve/polyhedron
-fix             g all gravity 9.81 vector 0 0 -1
-fix             drum all exadem/wall/cylinder axis y center 0 0 0 radius 0.2 omega 2.2 &
-                caps 0 0.1 kn 1000 kt 285.7 mu 0.7 restitution 0.5
-{balance}
-thermo          500
-run             {steps}
-"""
+# instructions.py's turning drum, with newton off for pairs (the pair style's history
+# under comm_style tiled needs it; all runs alike), the decomposition and the balancing
+TURNING = TURNING.replace("comm_modify", "newton          off on\n{comm}\ncomm_modify", 1) \
+    .replace("thermo ", "{balance}\nthermo ", 1)
 # name: (comm settings, balancing)
 VARIANTS = {
     "brick": ("", ""),

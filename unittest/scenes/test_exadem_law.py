@@ -42,12 +42,9 @@ def clamped_impact(meff, v, zeta=ZETA, kn=KN):
         x, u, t = x2, u2, t + h
 
 
-def wall_impact(law, vn, vt, steps_per_tc):
-    """A sphere of diameter 1 onto a plane wall at normal speed vn and tangential speed vt
-    (no spin): its velocity after the impact, and dt."""
-    tc = math.pi / math.sqrt(KN / M)
-    dt = tc / steps_per_tc
-    gap = 20.37 * vn * dt
+def run_spheres(setup, dt, steps):
+    """Spheres of diameter 1 and density 1 in lj units (setup: their create_atoms, set and
+    velocity commands and the styles), run for steps of dt: their velocities and spins."""
     lmp = new_lammps()
     try:
         commands(lmp, f"""units lj
@@ -55,22 +52,31 @@ def wall_impact(law, vn, vt, steps_per_tc):
         atom_modify map array
         boundary f f f
         comm_modify vel yes
-        region box block -5 5 -5 5 -1 5
+        region box block -5 5 -5 5 -5 5
         create_box 1 box
-        create_atoms 1 single 0 0 {0.5 + gap!r}
+        {setup}
+        fix 1 all nve/sphere
+        timestep {dt!r}
+        run {steps}""")
+        return lmp.numpy.extract_atom("v").copy(), lmp.numpy.extract_atom("omega").copy()
+    finally:
+        lmp.close()
+
+
+def wall_impact(law, vn, vt, steps_per_tc):
+    """A sphere of diameter 1 onto a plane wall at normal speed vn and tangential speed vt
+    (no spin): its velocity and spin after the impact, and dt."""
+    tc = math.pi / math.sqrt(KN / M)
+    dt = tc / steps_per_tc
+    gap = 20.37 * vn * dt
+    v, w = run_spheres(f"""create_atoms 1 single 0 0 {0.5 + gap!r}
         set atom 1 diameter 1.0 density 1.0
         velocity all set {vt!r} 0 {-vn!r}
         pair_style exadem/sphere
         pair_coeff 1 1 kn {KN} kt {KT} mu {MU} damp {ZETA} {law}
-        fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 kn {KN} kt {KT} mu {MU} damp {ZETA} {law}
-        fix 1 all nve/sphere
-        timestep {dt!r}
-        run {int(round((gap / vn + 1.5 * tc) / dt))}""")
-        v = lmp.numpy.extract_atom("v")[0].copy()
-        w = lmp.numpy.extract_atom("omega")[0].copy()
-    finally:
-        lmp.close()
-    return v, w, dt
+        fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 kn {KN} kt {KT} mu {MU} damp {ZETA} {law}""",
+                       dt, int(round((gap / vn + 1.5 * tc) / dt)))
+    return v[0], w[0], dt
 
 
 def test_sliding_wall_impact_matches_the_clamped_dashpot_and_the_spring_cap():
@@ -104,30 +110,15 @@ def test_two_sphere_impact_matches_the_clamped_dashpot():
     tc = math.pi / math.sqrt(KN / (M / 2))
     dt = tc / 400
     gap = 20.37 * dt
-    lmp = new_lammps()
-    try:
-        commands(lmp, f"""units lj
-        atom_style sphere
-        atom_modify map array
-        boundary f f f
-        comm_modify vel yes
-        region box block -5 5 -5 5 -5 5
-        create_box 1 box
-        create_atoms 1 single {-0.5 - gap / 2!r} 0 0
+    v, _ = run_spheres(f"""create_atoms 1 single {-0.5 - gap / 2!r} 0 0
         create_atoms 1 single {0.5 + gap / 2!r} 0 0
         set atom * diameter 1.0 density 1.0
         set atom 1 vx 0.5
         set atom 2 vx -0.5
         pair_style exadem/sphere
-        pair_coeff 1 1 kn {KN} kt {KT} mu {MU} damp {ZETA} exadem_law
-        fix 1 all nve/sphere
-        timestep {dt!r}
-        run {int(round((gap + 1.5 * tc) / dt))}""")
-        v = lmp.numpy.extract_atom("v")
-        e = v[1][0] - v[0][0]
-    finally:
-        lmp.close()
-    assert e == pytest.approx(clamped_impact(M / 2, 1.0)["e"], rel=1e-2)
+        pair_coeff 1 1 kn {KN} kt {KT} mu {MU} damp {ZETA} exadem_law""",
+                       dt, int(round((gap + 1.5 * tc) / dt)))
+    assert v[1][0] - v[0][0] == pytest.approx(clamped_impact(M / 2, 1.0)["e"], rel=1e-2)
 
 
 @pytest.mark.parametrize("coeff, expected", [
