@@ -119,7 +119,8 @@ def input_script(code, p, sc, omega, gamman=None):
     if gamman is not None:
         law["gamman"] = repr(gamman)
     return string.Template(text).substitute(
-        law, skin=repr(0.2 * p.d), mu=repr(p.mu), mu_wall=repr(p.mu_wall), g=repr(p.g), dt=repr(p.dt), radius=repr(p.radius), omega=repr(omega),
+        law, skin=repr(0.2 * p.d), mu=repr(p.mu), mu_wall=repr(p.mu_wall), g=repr(p.g),
+        dt=repr(p.dt), radius=repr(p.radius), omega=repr(omega),
         omega_liggghts=repr(omega * p.radius / (p.radius - 0.5 * p.d)),
         settle=steps(p, sc.settle), spinup=steps(p, sc.spinup), measure=measure, frames=frames,
         every=frames * 10)
