@@ -46,6 +46,21 @@ void FixNVEPolyhedron::init()
 {
   avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
   shapes = FixExaDEMShapes::of(lmp, true);
+  moments_per_mass.assign(3 * (atom->ntypes + 1), 0.0);
+  spherical_top.assign(atom->ntypes + 1, 0);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const ExaDEM::Shape *s = shapes->shape_of_type(t);
+    if (!s) continue;
+    const ExaDEM::Vec3 ipm = s->inertia_per_mass;
+    // (moments computed from a shape's faces may differ in their last digits: their
+    // precession would be below round-off for as many turns)
+    const double lo = MIN(ipm.x, MIN(ipm.y, ipm.z)), hi = MAX(ipm.x, MAX(ipm.y, ipm.z));
+    spherical_top[t] = hi - lo <= 1e-12 * hi;
+    const double mean = (ipm.x + ipm.y + ipm.z) / 3.0;
+    moments_per_mass[3 * t] = spherical_top[t] ? mean : ipm.x;
+    moments_per_mass[3 * t + 1] = spherical_top[t] ? mean : ipm.y;
+    moments_per_mass[3 * t + 2] = spherical_top[t] ? mean : ipm.z;
+  }
   reset_dt();
   // the angular velocity the setup forces see follows the (given) momentum
   update_omega();
@@ -61,11 +76,11 @@ void FixNVEPolyhedron::reset_dt()
 // with the square of the scale)
 void FixNVEPolyhedron::principal_moments(int i, double *moments) const
 {
-  const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
   const double m = atom->rmass[i] * avec->scale[i] * avec->scale[i];
-  moments[0] = m * s->inertia_per_mass.x;
-  moments[1] = m * s->inertia_per_mass.y;
-  moments[2] = m * s->inertia_per_mass.z;
+  const double *ipm = &moments_per_mass[3 * atom->type[i]];
+  moments[0] = m * ipm[0];
+  moments[1] = m * ipm[1];
+  moments[2] = m * ipm[2];
 }
 
 void FixNVEPolyhedron::update_omega()
@@ -74,7 +89,11 @@ void FixNVEPolyhedron::update_omega()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     principal_moments(i, moments);
-    MathExtra::mq_to_omega(atom->angmom[i], avec->quat[i], moments, atom->omega[i]);
+    if (spherical_top[atom->type[i]]) {
+      for (int k = 0; k < 3; k++) atom->omega[i][k] = atom->angmom[i][k] / moments[0];
+    } else {
+      MathExtra::mq_to_omega(atom->angmom[i], avec->quat[i], moments, atom->omega[i]);
+    }
   }
 }
 
@@ -84,7 +103,7 @@ void FixNVEPolyhedron::initial_integrate(int)
   double **angmom = atom->angmom, **torque = atom->torque, **omega = atom->omega;
   double **quat = avec->quat;
   const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
+  const int *mask = atom->mask, *type = atom->type;
   const double dtq = 0.5 * dtv;
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -96,13 +115,32 @@ void FixNVEPolyhedron::initial_integrate(int)
       angmom[i][k] += dtf * torque[i][k];
     }
 
-    // the free rotation over dt: body-frame momentum as the conjugate quaternion
-    // momentum p = 2 q (0, L_body), split into rotations about the principal axes.
-    // The space-frame angular momentum is constant in a free rotation: it is kept
-    // as it is (exactly), only the orientation moves.
+    // The free rotation over dt. The space-frame angular momentum is constant in a
+    // free rotation: it is kept as it is (exactly), only the orientation moves.
+    const double *l = angmom[i];
+    if (l[0] == 0.0 && l[1] == 0.0 && l[2] == 0.0) {
+      omega[i][0] = omega[i][1] = omega[i][2] = 0.0;
+      continue;
+    }
     double moments[3], rot[3][3], lbody[3], p[4];
     principal_moments(i, moments);
     double *q = quat[i];
+    if (spherical_top[type[i]]) {
+      // omega = L / I stays fixed in space: a turn by |omega| dt about it
+      const double w[3] = {l[0] / moments[0], l[1] / moments[0], l[2] / moments[0]};
+      const double wnorm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      const double half = 0.5 * wnorm * dtv;
+      const double along = std::sin(half) / wnorm;
+      const double turn[4] = {std::cos(half), along * w[0], along * w[1], along * w[2]};
+      const double before[4] = {q[0], q[1], q[2], q[3]};
+      MathExtra::quatquat(const_cast<double *>(turn), const_cast<double *>(before), q);
+      MathExtra::qnormalize(q);
+      for (int k = 0; k < 3; k++) omega[i][k] = w[k];
+      continue;
+    }
+    // body-frame momentum as the conjugate quaternion momentum p = 2 q (0, L_body),
+    // split into rotations about the principal axes
+
     MathExtra::quat_to_mat(q, rot);
     MathExtra::transpose_matvec(rot, angmom[i], lbody);
     MathExtra::quatvec(q, lbody, p);

@@ -15,6 +15,9 @@
    116, 8649, 2002) of the free rotor in the body (principal) frame, with unit
    quaternions and the angular momentum kicked by the torque. Second order,
    symplectic, time reversible. The angular velocity follows the momentum.
+   A spherical top (three equal principal moments: cubes, octahedra, spheres)
+   turns about its fixed angular velocity, which is exact in one rotation; a
+   body without angular momentum keeps its orientation.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -27,6 +30,8 @@ FixStyle(nve/polyhedron,FixNVEPolyhedron);
 #define LMP_FIX_NVE_POLYHEDRON_H
 
 #include "fix.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -43,6 +48,9 @@ class FixNVEPolyhedron : public Fix {
   double dtv, dtf;
   class AtomVecPolyhedron *avec;
   class FixExaDEMShapes *shapes;
+  // per type: the shape's principal moments per mass, and whether they are equal
+  std::vector<double> moments_per_mass;
+  std::vector<char> spherical_top;
   void principal_moments(int i, double *moments) const;
   void update_omega();
 };

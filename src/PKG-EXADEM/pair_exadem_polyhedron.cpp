@@ -161,6 +161,7 @@ void PairExaDEMPolyhedron::init_style()
   int minimal = 0;
   core_inradius.assign(atom->ntypes + 1, 0.0);
   core_reach.assign(atom->ntypes + 1, 0.0);
+  type_vertices.assign(atom->ntypes + 1, 0);
   for (int t = 1; t <= atom->ntypes; t++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(t);
     if (s && !(s->radius > 0.0)) minimal = t;
@@ -170,6 +171,7 @@ void PairExaDEMPolyhedron::init_style()
       inner = MIN(inner, dot(s->vertices[s->face(k)[0]], s->face_normals[k]));
     core_inradius[t] = MAX(inner, 0.0);
     if (s) core_reach[t] = s->bounding_radius - s->radius;
+    if (s) type_vertices[t] = s->nvertices();
   }
   margin = feature_margin >= 0.0 ? feature_margin : 0.1 * neighbor->skin;
   cache_build = -1;
@@ -205,32 +207,36 @@ void PairExaDEMPolyhedron::init_style()
 void PairExaDEMPolyhedron::place_bodies()
 {
   const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
   vertex_at.resize(nall + 1);
   vertex_at[0] = 0;
-  for (int i = 0; i < nall; i++)
-    vertex_at[i + 1] = vertex_at[i] + shapes->shape_of_type(atom->type[i])->nvertices();
+  for (int i = 0; i < nall; i++) vertex_at[i + 1] = vertex_at[i] + type_vertices[type[i]];
   space_vertex.resize(vertex_at[nall]);
   rotation.resize(9 * (size_t) nall);
-  double **x = atom->x, **quat = avec->quat;
-  const double *scale = avec->scale;
-  for (int i = 0; i < nall; i++) {
-    const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
-    const double si = scale[i];
-    double rot[3][3];
-    MathExtra::quat_to_mat(quat[i], rot);
-    std::memcpy(&rotation[9 * (size_t) i], rot, sizeof rot);
-    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-    for (int v = 0; v < s->nvertices(); v++) {
-      const Vec3 b = si * s->vertices[v];
-      space_vertex[vertex_at[i] + v] = xi + Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
-                                                 rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
-                                                 rot[2][0] * b.x + rot[2][1] * b.y + rot[2][2] * b.z};
-    }
-  }
+  placed.assign(nall, 0);
 }
 
-ExaDEM::BodyView PairExaDEMPolyhedron::view(int i) const
+// (at its first use in a step: a body without a partner near is never placed)
+void PairExaDEMPolyhedron::place(int i)
 {
+  const ExaDEM::Shape *s = shapes->shape_of_type(atom->type[i]);
+  const double si = avec->scale[i];
+  double rot[3][3];
+  MathExtra::quat_to_mat(avec->quat[i], rot);
+  std::memcpy(&rotation[9 * (size_t) i], rot, sizeof rot);
+  const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  for (int v = 0; v < s->nvertices(); v++) {
+    const Vec3 b = si * s->vertices[v];
+    space_vertex[vertex_at[i] + v] = xi + Vec3{rot[0][0] * b.x + rot[0][1] * b.y + rot[0][2] * b.z,
+                                               rot[1][0] * b.x + rot[1][1] * b.y + rot[1][2] * b.z,
+                                               rot[2][0] * b.x + rot[2][1] * b.y + rot[2][2] * b.z};
+  }
+  placed[i] = 1;
+}
+
+ExaDEM::BodyView PairExaDEMPolyhedron::view(int i)
+{
+  if (!placed[i]) place(i);
   const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
   const double si = avec->scale[i];
   return {space_vertex.data() + vertex_at[i],
@@ -302,6 +308,7 @@ void PairExaDEMPolyhedron::evaluate_pairs()
     const int *jlist = list->firstneigh[i];
     int *touch = fix_history->firstflag[i];    // 0, or 1 + the pair's first slot
     const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    if (list->numneigh[i] == 0) continue;
     const ExaDEM::BodyView bi = view(i);
 
     for (int jj = 0; jj < list->numneigh[i]; jj++) {

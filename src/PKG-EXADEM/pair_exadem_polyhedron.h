@@ -73,10 +73,13 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   class FixExaDEMShapes *shapes;
   class AtomVecPolyhedron *avec;
   // per atom (local and ghost): its vertices in space and its rotation (9, by rows:
-  // the face normals are turned where a test asks for one)
+  // the face normals are turned where a test asks for one), whether they are
+  // placed at this step; per type: the shape's vertices
   std::vector<ExaDEM::Vec3> space_vertex;
   std::vector<int> vertex_at;
   std::vector<double> rotation;
+  std::vector<char> placed;
+  std::vector<int> type_vertices;
   bigint counted_step;
   double local_counts[4];
   // per type: the radius of the ball about the mass center inside the core; pair
@@ -87,9 +90,10 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   bool deep_warned;
 
   void place_bodies();
+  void place(int i);
   void evaluate_pairs();    // (compute()'s loop over the listed pairs)
   void check_deep_contacts();
-  ExaDEM::BodyView view(int i) const;
+  ExaDEM::BodyView view(int i);
 };
 
 }    // namespace LAMMPS_NS

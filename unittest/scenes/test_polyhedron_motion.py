@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import rotation, commands, error_of, max_diff, new_lammps, read_dump, report, run_lmp
+from conftest import REPO, rotation, commands, error_of, max_diff, new_lammps, read_dump, report, run_lmp
 
 
 def one_body(shape, L, dt, quat=(1, 0, 0, 0)):
@@ -69,6 +69,40 @@ def test_symmetric_top_precesses_at_L_over_I1():
     assert abs(rate / expected - 1) < 1e-5
     # the cone angle stays
     assert phi[-1] > 2 * math.pi    # more than one turn
+
+
+def quat_product(a, b):
+    return np.array([a[0] * b[0] - a[1:] @ b[1:],
+                     *(a[0] * b[1:] + b[0] * a[1:] + np.cross(a[1:], b[1:]))])
+
+
+@pytest.mark.parametrize("shape", ["cube 0.8 radius 0.1", "octahedron"])
+def test_spherical_top_turns_about_its_fixed_angular_velocity(shape):
+    """Three equal moments (a cube, ExaDEM's octahedron): omega = L / I stays fixed in
+    space and the body turns about it at |omega|, whatever the timestep: after n steps
+    the orientation is the start turned by |omega| n dt about omega, to round-off."""
+    if shape == "octahedron":
+        shape = f"file {REPO / 'examples' / 'shapes'}/octahedron.shp"
+    L = np.array([0.013, -0.021, 0.034])
+    quat = np.array([0.9, 0.1, 0.3, 0.2]) / np.linalg.norm([0.9, 0.1, 0.3, 0.2])
+    dt, steps = 0.05, 4000
+    lmp = one_body(shape, L, dt, quat)
+    _, w, _ = state(lmp)
+    lmp.command(f"run {steps} pre no post no")
+    q, w_end, L_end = state(lmp)
+    lmp.close()
+    angle = np.linalg.norm(w) * steps * dt
+    turn = np.array([math.cos(angle / 2), *(math.sin(angle / 2) * w / np.linalg.norm(w))])
+    expected = quat_product(turn, quat)
+    expected *= np.sign(expected @ q)
+    report(f"spherical top ({shape}): {angle / (2 * math.pi):.1f} turns at dt = "
+           f"{dt * np.linalg.norm(w):.3f} rad per step, orientation error {np.abs(q - expected).max():.1e}")
+    assert angle > 4 * math.pi
+    assert np.abs(q - expected).max() < 1e-10
+    assert np.abs(w_end - w).max() < 1e-15 and np.abs(L_end - L).max() == 0.0
+    # omega along L with |omega| = |L| / I: I from the shape (a cube's a^3 rounded is not
+    # needed: omega and L parallel is the check)
+    assert np.linalg.norm(np.cross(w, L)) < 1e-14 * np.linalg.norm(w) * np.linalg.norm(L)
 
 
 def asymmetric_run(steps, dt, L, quat=(1, 0, 0, 0), every=100):
