@@ -16,6 +16,7 @@
 #include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 #include "exadem_coeffs.h"
+#include "exadem_compat_features.h"
 #include "exadem_contact_record.h"
 #include "fix_exadem_shapes.h"
 
@@ -95,7 +96,8 @@ static inline int count_class(int kind)
 }
 
 PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
-    PairExaDEM(lmp), max_contacts(16), feature_margin(-1.0), margin(0.0), any_listed(false),
+    PairExaDEM(lmp), max_contacts(16), exadem_features(false), feature_margin(-1.0), margin(0.0),
+    any_listed(false),
     cache_build(-1),
     shapes(nullptr), avec(nullptr), counted_step(-1),
     deep_contacts(0), deep_warned(false)
@@ -110,6 +112,7 @@ void PairExaDEMPolyhedron::settings(int narg, char **arg)
   // every option back to its default: a pair_style line says all that differs from it
   stability_warn = false;
   max_contacts = 16;
+  exadem_features = false;
   feature_margin = -1.0;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (ExaDEM::parse_stability_keyword(lmp, "pair_style exadem/polyhedron", narg, arg, iarg,
@@ -123,9 +126,18 @@ void PairExaDEMPolyhedron::settings(int narg, char **arg)
                    "tests every feature pair at every step), got {}", arg[iarg + 1]);
       continue;
     }
+    if (strcmp(arg[iarg], "features") == 0 && iarg + 1 < narg) {
+      if (strcmp(arg[iarg + 1], "exadem") != 0 && strcmp(arg[iarg + 1], "closest") != 0)
+        error->all(FLERR, "pair_style exadem/polyhedron: features must be 'closest' (each vertex "
+                   "against its closest point of the other core, the default) or 'exadem' (ExaDEM "
+                   "1.2's feature pairs), got '{}'",
+                   arg[iarg + 1]);
+      exadem_features = strcmp(arg[iarg + 1], "exadem") == 0;
+      continue;
+    }
     if (strcmp(arg[iarg], "max_contacts") != 0 || iarg + 1 >= narg)
       error->all(FLERR, "pair_style exadem/polyhedron: unknown argument '{}'; expected max_contacts K,"
-                 " feature_margin D or stability check|warn", arg[iarg]);
+                 " feature_margin D, features closest|exadem or stability check|warn", arg[iarg]);
     max_contacts = (int) ExaDEM::whole_number(lmp, "pair_style exadem/polyhedron", "max_contacts",
                                               arg[iarg + 1]);
     if (max_contacts < 1 || max_contacts > MOST_CONTACTS)
@@ -181,7 +193,8 @@ void PairExaDEMPolyhedron::init_style()
   for (int t = 1; t <= atom->ntypes; t++)
     for (int u = 1; u <= atom->ntypes; u++) {
       const ExaDEM::Shape *s = shapes->shape_of_type(t), *r = shapes->shape_of_type(u);
-      const bool listed = margin > 0.0 && s && r && (s->nvertices() > 1 || r->nvertices() > 1);
+      const bool listed = margin > 0.0 && !exadem_features && s && r &&
+          (s->nvertices() > 1 || r->nvertices() > 1);
       listed_types[t * (atom->ntypes + 1) + u] = listed;
       any_listed = any_listed || listed;
     }
@@ -349,7 +362,9 @@ void PairExaDEMPolyhedron::evaluate_pairs()
             cache.of_pair(cache.first_pair(ii) + jj, i, j, del, [&](auto out) {
               return ExaDEM::feature_candidates(vi_grown, vj_grown, margin, out);
             }, ncand) : nullptr;
-        if (ncand >= 0)
+        if (exadem_features)
+          ExaDEM::compat_feature_contacts(vi_grown, vj_grown, add);
+        else if (ncand >= 0)
           ExaDEM::candidate_contacts(vi_grown, vj_grown, cand, ncand, add);
         else
           ExaDEM::feature_contacts(vi_grown, vj_grown, add);
@@ -546,28 +561,36 @@ void PairExaDEMPolyhedron::convert_history(const double *old, double *values) co
   for (int k = 1; k < SLOT; k++) values[k] = old[k];
 }
 
-// restart: a layout tag and max_contacts, then the coefficients (feature_margin,
-// which changes no result, is not kept). Older files start with max_contacts.
+// restart: a layout tag, max_contacts and the feature rule, then the coefficients
+// (feature_margin, which changes no result, is not kept). Files of December 2026
+// have the first tag and no rule (the default); older ones start with max_contacts.
 static constexpr int POLYHEDRON_SETTINGS_TAG = 0x45584450;    // "PDXE"
+static constexpr int POLYHEDRON_RULE_TAG = 0x45584451;        // "QDXE"
 
 void PairExaDEMPolyhedron::write_restart(FILE *fp)
 {
-  const int head[2] = {POLYHEDRON_SETTINGS_TAG, max_contacts};
-  fwrite(head, sizeof(int), 2, fp);
+  const int head[3] = {POLYHEDRON_RULE_TAG, max_contacts, exadem_features ? 1 : 0};
+  fwrite(head, sizeof(int), 3, fp);
   PairExaDEM::write_restart(fp);
 }
 
 void PairExaDEMPolyhedron::read_restart(FILE *fp)
 {
+  int rule = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
-    if (max_contacts == POLYHEDRON_SETTINGS_TAG)
+    const int tag = max_contacts;
+    if (tag == POLYHEDRON_SETTINGS_TAG || tag == POLYHEDRON_RULE_TAG)
       utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
+    if (tag == POLYHEDRON_RULE_TAG) utils::sfread(FLERR, &rule, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&max_contacts, 1, MPI_INT, 0, world);
-  if (max_contacts < 1 || max_contacts > MOST_CONTACTS)
-    error->all(FLERR, "pair_style exadem/polyhedron: the restart file's max_contacts {} is not in "
-               "[1, {}]: the file is damaged", max_contacts, MOST_CONTACTS);
+  MPI_Bcast(&rule, 1, MPI_INT, 0, world);
+  if (max_contacts < 1 || max_contacts > MOST_CONTACTS || rule < 0 || rule > 1)
+    error->all(FLERR, "pair_style exadem/polyhedron: the restart file's max_contacts {} (in [1, {}]) "
+               "or feature rule {} (0 or 1) is out of range: the file is damaged", max_contacts,
+               MOST_CONTACTS, rule);
+  exadem_features = rule == 1;
   PairExaDEM::read_restart(fp);
 }
 

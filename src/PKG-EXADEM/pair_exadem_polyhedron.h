@@ -16,7 +16,8 @@
    keyed by the feature pair. pair_coeff as exadem/sphere (no rolling
    resistance: shapes resist rolling themselves).
 
-   pair_style exadem/polyhedron [max_contacts K]
+   pair_style exadem/polyhedron [max_contacts K] [feature_margin D]
+                                [features closest|exadem] [stability check|warn]
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS
@@ -62,6 +63,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
  private:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)
+  bool exadem_features;    // ExaDEM 1.2's feature pairs (exadem_compat_features.h)
   // candidate feature pairs kept between steps within this margin of motion
   // (exadem_candidate_cache.h): as given (< 0: a tenth of the neighbor skin), in use
   double feature_margin, margin;

@@ -6,6 +6,7 @@ m g / (4 kn) at its 4 corners, no rotation), sticking and sliding on an incline,
 elastic impacts on an edge and a corner conserving energy, damped ones losing it;
 1 vs 2 MPI ranks and restart; bad input."""
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -257,6 +258,18 @@ def test_exadem_law_bed_ranks_and_restart(tmp_path):
     assert max_diff(one, bed(tmp_path, "linear", 1), KEYS) > 1e-4    # (the law is in use)
 
 
+def test_exadem_features_bed_ranks_and_restart(tmp_path):
+    """The bed with ExaDEM's feature pairs (features exadem): 1 and 2 ranks and a restart
+    (which keeps the rule: the continued run gives no pair_style) give the same
+    trajectories, other than the default rule's."""
+    rule = "max_contacts 32 features exadem"
+    one = bed(tmp_path, "one", 1, margin=rule)
+    assert one["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(one, bed(tmp_path, "two", 2, newton="on", margin=rule), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "split", 2, split=True, margin=rule), KEYS) < 1e-8
+    assert max_diff(one, bed(tmp_path, "closest", 1), KEYS) > 1e-4    # (the rule is in use)
+
+
 def test_bed_with_candidates_kept_or_not(tmp_path):
     """Feature pairs kept between steps within a margin of motion (the default: a tenth
     of the skin, 0.02 here) find the contacts that testing every feature pair at every
@@ -292,6 +305,8 @@ BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_
     ("pair_style exadem/polyhedron max_contacts 0", "max_contacts must be in [1, 256]"),
     ("pair_style exadem/polyhedron feature_margin -0.1", "feature_margin must be >= 0"),
     ("pair_style exadem/polyhedron 3", "unknown argument '3'"),
+    ("pair_style exadem/polyhedron features all", "features must be 'closest'"),
+    ("pair_style exadem/polyhedron features", "unknown argument 'features'"),
 ])
 def test_bad_polyhedron_input_is_named(text, expected):
     msg = error_of(BOX + text + "\n")
@@ -450,3 +465,71 @@ def test_a_rank_without_atoms(tmp_path):
             "compute fc all exadem/feature/counts\nthermo_style custom step c_fc[3] f_w[3]\nthermo 10\n"
             "dump v all exadem/vtk 50 cubes.pvd\ntimestep 1e-3\nrun 100\n", tmp_path, 2)
     assert (tmp_path / "cubes_100.vtp").exists()
+
+
+def octahedron_pairs(n, seed):
+    """n pairs of ExaDEM's octahedron (radius 0.1, bounding radius 0.43), each far from
+    the others, at random orientations and center distances where the rounded shells
+    may overlap: positions and quaternions (w x y z)."""
+    rng = np.random.default_rng(seed)
+    x, q = [], []
+    for k in range(n):
+        origin = np.array([3.0 * (k % 10), 3.0 * (k // 10), 0.0])
+        u = rng.normal(size=3)
+        d = rng.uniform(0.45, 0.85)
+        x += [origin, origin + d * u / np.linalg.norm(u)]
+        for _ in range(2):
+            r = rng.normal(size=4)
+            q.append(r / np.linalg.norm(r))
+    return np.array(x), np.array(q)
+
+
+@pytest.mark.parametrize("rule", ["closest", "exadem"])
+def test_feature_counts_match_an_independent_census(rule):
+    """200 pairs of octahedra at random: the feature contacts the pair style counts by
+    kind, under each rule, equal those of python/exadem/contact_census.py (numpy, its
+    own geometry, closest points found by trying every feature): the default rule each
+    vertex against its closest point of the other core and the edge pairs at a local
+    minimum of their distance, features exadem ExaDEM 1.2's feature pairs. ExaDEM's rule
+    counts more; the census says how many of its contacts are no local minimum of the
+    distance between the two core surfaces."""
+    sys.path.insert(0, str(REPO / "python"))
+    from exadem.contact_census import census
+    from exadem.shapes import read_shp
+
+    shape_file = REPO / "examples" / "shapes" / "octahedron.shp"
+    x, q = octahedron_pairs(200, 2026)
+    lmp = new_lammps()
+    commands(lmp, f"""
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -2 31 -2 61 -3 3
+create_box 1 box
+exadem/shape 1 file {shape_file} density 1.0
+pair_style exadem/polyhedron max_contacts 64 features {rule}
+pair_coeff * * kn 1e4 kt 1e4 mu 0.3 damp 0.5
+compute fc all exadem/feature/counts
+timestep 1e-4
+""")
+    for k, (xk, qk) in enumerate(zip(x, q)):
+        lmp.command(f"create_atoms 1 single {xk[0]:.17g} {xk[1]:.17g} {xk[2]:.17g} units box")
+        lmp.command(f"group one id {k + 1}")
+        lmp.command(f"exadem/orient one quat {qk[0]:.17g} {qk[1]:.17g} {qk[2]:.17g} {qk[3]:.17g}")
+        lmp.command("group one delete")
+    lmp.command("run 0")
+    counts = np.array([lmp.numpy.extract_compute("fc", 0, 1)[k] for k in range(4)])
+    lmp.close()
+    ref = census(x, q, read_shp(shape_file)[0])
+    expected = ref["closest"] if rule == "closest" else ref["exadem"]
+    report(f"features {rule}: pair style {counts.astype(int).tolist()}, census {expected.tolist()} "
+           f"(VV VE VF EE); ExaDEM's not surface minima {ref['spurious'].tolist()}, "
+           f"{ref['pairs']} pairs in contact")
+    assert ref["pairs"] > 100 and expected.sum() > ref["pairs"]
+    assert counts.tolist() == expected.tolist()
+    # every local minimum is a contact under both rules: ExaDEM's adds the pairs that
+    # are none, the vertices' rule the corners of overlapping faces
+    assert (ref["exadem"] - ref["spurious"] == ref["minima"]).all()
+    assert (ref["minima"] <= ref["closest"]).all() and (ref["closest"] <= ref["exadem"]).all()
