@@ -9,7 +9,8 @@ per second (from each code's own clock at every log interval), the feature conta
 kind and the mean kinetic energy per particle.
 
 Usage: bench/exadem_drum/run.py [--steps 150000] [--log 10000] [--rounds 1] [--ranks 2]
-       [--exadem-ranks 1] [--exadem-threads 2] [--example DIR] [--keep DIR]
+       [--exadem-ranks 1] [--exadem-threads 2] [--features closest|exadem] [--example DIR]
+       [--keep DIR]
 
 Phases (steps): free fall 0-40,000 (0.4 s: the lattice falls apart, no contact but
 neighbors), forming bed 40,000-150,000 (the bed lands on the drum and forms), turning
@@ -51,7 +52,7 @@ def package_run(opt, work):
     contacts by kind)."""
     cmd = [str(benchlib.LMP), "-nocite", "-log", "none", "-in", str(HERE / "in.exadem_drum"),
            "-var", "steps", str(opt.steps), "-var", "log", str(opt.log),
-           "-var", "shapes", str(benchlib.REPO / "examples" / "shapes")]
+           "-var", "shapes", str(benchlib.REPO / "examples" / "shapes"), "-var", "features", opt.features]
     if opt.ranks > 1:
         cmd = MPIRUN + ["-np", str(opt.ranks)] + cmd
     proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -166,6 +167,8 @@ def main():
     ap.add_argument("--exadem-ranks", type=int, default=1)
     ap.add_argument("--exadem-threads", type=int, default=2)
     ap.add_argument("--example", default=None)
+    ap.add_argument("--features", default="closest", choices=["closest", "exadem"],
+                    help="the package's feature pairs (pair_style exadem/polyhedron features)")
     ap.add_argument("--keep", default=None, help="keep the runs' outputs in this directory")
     opt = ap.parse_args()
     opt.exadem = os.environ.get("EXADEM_BIN")
@@ -175,7 +178,8 @@ def main():
 
     print(f"bench/exadem_drum: ExaDEM's rotating drum (5520 octahedra), {opt.steps} steps, "
           f"{opt.rounds} round(s); {platform.node()}, {os.cpu_count()} cores")
-    print(f"  package: {benchlib.LMP}, {opt.ranks} MPI rank(s), comm_style tiled + RCB")
+    print(f"  package: {benchlib.LMP}, {opt.ranks} MPI rank(s), comm_style tiled + RCB, "
+          f"features {opt.features}")
     if opt.exadem:
         print(f"  ExaDEM: {opt.exadem}, {opt.exadem_ranks} MPI rank(s) x {opt.exadem_threads} "
               f"OpenMP thread(s), example {example}")
