@@ -173,8 +173,11 @@ def cube_cases():
         j = b.find(b"\n0 1\n", k)
         return patched(b, j, b"\n5 1\n")
     return [
-        ("max_contacts", lambda b: patched(b, at(b, i4(0x45584450)) + 4, i4(0)),
-         "pair_style exadem/polyhedron: the restart file's max_contacts 0 is not in [1, 256]"),
+        ("max_contacts", lambda b: patched(b, at(b, i4(0x45584451)) + 4, i4(0)),
+         "pair_style exadem/polyhedron: the restart file's max_contacts 0 (in [1, 256]) or "
+         "feature rule 0 (0 or 1) is out of range"),
+        ("feature rule", lambda b: patched(b, at(b, i4(0x45584451)) + 8, i4(7)),
+         "max_contacts 8 (in [1, 256]) or feature rule 7 (0 or 1) is out of range"),
         ("shapes length", length, "exadem shapes from the restart file: the record is damaged (its length"),
         ("shapes density", density, "the record is damaged (type 1: shape 0, density 0)"),
         ("shapes index", shape_index, "the record is damaged (type 1 has shape 5 of 1)"),
