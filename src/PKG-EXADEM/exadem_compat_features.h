@@ -58,8 +58,28 @@ EXADEM_INLINE FeatureContact compat_vertex_edge(Vec3 p, double rp, const BodyVie
   return contact_between(p, l.a + (nt / l.uu) * l.u, rp, b.radius);
 }
 
+// Whether point p (ball radius rp) may reach body b: within b's bounding sphere.
+EXADEM_INLINE bool within_bound(Vec3 p, double rp, const BodyView &b)
+{
+  const Vec3 d = p - b.center;
+  return dot(d, d) < (b.bound + rp) * (b.bound + rp);
+}
+
+// Whether edge e of a may reach body b: the segment within b's bounding sphere.
+EXADEM_INLINE bool edge_within_bound(const BodyView &a, int e, const BodyView &b)
+{
+  const EdgeLine l = edge_line(a, e);
+  const Vec3 pc = b.center - l.a;
+  const double nt = dot(pc, l.u);
+  const double t = nt <= 0.0 ? 0.0 : (nt >= l.uu ? 1.0 : nt / l.uu);
+  const Vec3 d = pc - t * l.u;
+  return dot(d, d) < (b.bound + a.radius) * (b.bound + a.radius);
+}
+
 // Every feature contact of bodies i and j by ExaDEM's rule: emit(kind, feature_of_i,
 // feature_of_j, contact) as feature_contacts() does (n from j to i). Returns the count.
+// (Features beyond the other body's bounding sphere are passed over: they reach none
+// of its features.)
 template <class Emit>
 EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, Emit &&emit)
 {
@@ -70,12 +90,12 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
     c.n = -c.n;
     return c;
   };
-  for (int v = 0; v < i.nv; v++)
+  for (int v = 0; v < i.nv; v++) {
+    if (!within_bound(i.vertex[v], i.radius, j)) continue;
     for (int w = 0; w < j.nv; w++) {
       const FeatureContact c = contact_between(i.vertex[v], j.vertex[w], i.radius, j.radius);
       if (c.contact) count++, emit(VERTEX_VERTEX, v, w, c);
     }
-  for (int v = 0; v < i.nv; v++) {
     for (int e = 0; e < j.ne; e++) {
       const FeatureContact c = compat_vertex_edge(i.vertex[v], i.radius, j, e);
       if (c.contact) count++, emit(VERTEX_EDGE, v, e, c);
@@ -86,6 +106,7 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
     }
   }
   for (int w = 0; w < j.nv; w++) {
+    if (!within_bound(j.vertex[w], j.radius, i)) continue;
     for (int e = 0; e < i.ne; e++) {
       const FeatureContact c = compat_vertex_edge(j.vertex[w], j.radius, i, e);
       if (c.contact) count++, emit(VERTEX_EDGE + 4, e, w, flipped(c));
@@ -95,9 +116,17 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
       if (c.contact) count++, emit(VERTEX_FACE + 4, f, w, flipped(c));
     }
   }
+  // j's edges within i's bounding sphere, once (the first 64; beyond, each is tried)
+  constexpr int MAXE = 64;
+  int near_j[MAXE], nj = 0;
+  for (int b = 0; b < j.ne && j.ne <= MAXE; b++)
+    if (edge_within_bound(j, b, i)) near_j[nj++] = b;
+  if (j.ne > MAXE) nj = j.ne;
   for (int a = 0; a < i.ne; a++) {
+    if (!edge_within_bound(i, a, j)) continue;
     const EdgeLine li = edge_line(i, a);
-    for (int b = 0; b < j.ne; b++) {
+    for (int k = 0; k < nj; k++) {
+      const int b = j.ne > MAXE ? k : near_j[k];
       const EdgeLine lj = edge_line(j, b);
       const Vec3 w = li.a - lj.a;
       const double uv = dot(li.u, lj.u), uw = dot(li.u, w), vw = dot(lj.u, w);
