@@ -71,6 +71,6 @@ build() {    # project, extra cmake arguments
 build onika -DONIKA_BUILD_CUDA=OFF
 build exaNBody -Donika_DIR="$PREFIX/onika"
 build exaDEM -DexaNBody_DIR="$PREFIX/exaNBody" -DEXADEM_BUILD_CONTRIBS=OFF
-bin=$(find "$PREFIX/build/exaDEM" -maxdepth 2 -type f -name exaDEM -perm -u+x | head -1)
-[ -n "$bin" ] || { say "no exaDEM binary under $PREFIX/build/exaDEM"; exit 1; }
+bin="$PREFIX/exaDEM/bin/exaDEM"
+[ -x "$bin" ] || { say "no $bin after the install"; exit 1; }
 say "EXADEM_BIN=$bin"

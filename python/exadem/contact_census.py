@@ -194,27 +194,33 @@ def pair_census(ci, cj, reach):
     return minima, closest, exadem, spurious
 
 
+def close_pairs(x, cutoff, period=None, rows=256):
+    """The pairs i < j of points closer than cutoff (the nearest image along the axes
+    where period is > 0; numpy only), in order."""
+    pairs = []
+    for start in range(0, len(x), rows):
+        d = x[start:start + rows, None, :] - x[None, :, :]
+        if period is not None:
+            per = np.asarray(period, float)
+            d -= per * np.round(d / np.where(per > 0, per, 1.0))
+        near = np.argwhere(np.einsum("ijk,ijk->ij", d, d) < cutoff * cutoff)
+        pairs += [(start + a, b) for a, b in near if start + a < b]
+    return pairs
+
+
 def census(positions, quats, shape, box=None, periodic=(False, False, False)):
     """Counts by kind over a snapshot (one shape for all bodies): a dict with 'minima',
     'closest' (vertices' closest points), 'exadem', 'spurious' (ExaDEM's that are no
     surface minimum) and 'pairs'."""
-    from scipy.spatial import cKDTree
-
     x = np.asarray(positions, float)
     bound = np.max(np.linalg.norm(np.asarray(shape.vertices), axis=1)) + shape.radius
     reach = 2.0 * shape.radius
-    lo = np.zeros(3)
+    size = None
     if box is not None and any(periodic):
-        lo = np.asarray(box[0], float)
-        size = np.asarray(box[1], float) - lo
-        boxsize = np.where(periodic, size, 10.0 * (np.ptp(x, axis=0) + 2 * bound + 1.0))
-        tree = cKDTree(x - lo, boxsize=boxsize)
-    else:
-        size = None
-        tree = cKDTree(x)
+        size = np.where(periodic, np.asarray(box[1], float) - np.asarray(box[0], float), 0.0)
     out = {key: np.zeros(4, int) for key in ("minima", "closest", "exadem", "spurious")}
     out["pairs"] = 0
-    for i, j in sorted(tree.query_pairs(2.0 * bound)):
+    for i, j in close_pairs(x, 2.0 * bound, size):
         xj = x[j].copy()
         if size is not None:
             for k in range(3):
