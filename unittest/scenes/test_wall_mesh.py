@@ -429,14 +429,20 @@ def mesh_drum_state(tmp_path, particles, name, nprocs, newton="off", split=False
 
 @pytest.mark.parametrize("particles", PARTICLES)
 def test_mesh_drum_ranks_and_restart(tmp_path, particles):
+    """1 and 2 ranks, newton on, a restart: the same trajectories to round-off, grown by
+    the chaos of the tumbling bed. For the octahedra the 1 vs 2 rank difference, measured,
+    grows from 2e-13 at step 300 and 2e-11 at 900 to 3e-9 at 1200 and 5e-8 at 1500 (the
+    NO_SQUISH rotation of before gave 3e-10 and 3e-9 at 1200 and 1500), hence 1e-6 at
+    1500 steps; a missing share of a force or a history across ranks parts them at once."""
     one, log = mesh_drum_state(tmp_path, particles, "one", 1)
     assert "triangles" in log
     size = 0.25 if particles == "spheres" else 0.5 / math.sqrt(2) + 0.04
     assert np.max(np.hypot(one["xu"], one["zu"])) > 3.0 * math.cos(math.pi / 72) - size - 0.01
     assert one["yu"].min() < -1.5 + size + 0.01 and one["yu"].max() > 1.5 - size - 0.01
-    assert max_diff(one, mesh_drum_state(tmp_path, particles, "two", 2)[0]) < 1e-8
-    assert max_diff(one, mesh_drum_state(tmp_path, particles, "newton", 2, newton="on")[0]) < 1e-8
-    assert max_diff(one, mesh_drum_state(tmp_path, particles, "split", 2, split=True)[0]) < 1e-8
+    tol = 1e-8 if particles == "spheres" else 1e-6
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "two", 2)[0]) < tol
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "newton", 2, newton="on")[0]) < tol
+    assert max_diff(one, mesh_drum_state(tmp_path, particles, "split", 2, split=True)[0]) < tol
     if particles == "spheres":
         assert max_diff(one, mesh_drum_state(tmp_path, particles, "tiled", 2, tiled=True)[0]) < 1e-8
 
