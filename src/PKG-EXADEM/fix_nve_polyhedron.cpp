@@ -131,16 +131,15 @@ void FixNVEPolyhedron::initial_integrate(int)
       const double wnorm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
       const double half = 0.5 * wnorm * dtv;
       const double along = std::sin(half) / wnorm;
-      const double turn[4] = {std::cos(half), along * w[0], along * w[1], along * w[2]};
-      const double before[4] = {q[0], q[1], q[2], q[3]};
-      MathExtra::quatquat(const_cast<double *>(turn), const_cast<double *>(before), q);
+      double turn[4] = {std::cos(half), along * w[0], along * w[1], along * w[2]};
+      double before[4] = {q[0], q[1], q[2], q[3]};
+      MathExtra::quatquat(turn, before, q);
       MathExtra::qnormalize(q);
       for (int k = 0; k < 3; k++) omega[i][k] = w[k];
       continue;
     }
     // body-frame momentum as the conjugate quaternion momentum p = 2 q (0, L_body),
     // split into rotations about the principal axes
-
     MathExtra::quat_to_mat(q, rot);
     MathExtra::transpose_matvec(rot, angmom[i], lbody);
     MathExtra::quatvec(q, lbody, p);
