@@ -21,7 +21,10 @@
    the radii: two vertices; a vertex and an edge; a vertex and a face, on
    either side of its plane; two edges. So where two faces overlap slightly
    tilted it keeps each crossing of their edges (the package the lowest), and
-   near a vertex or an edge also the pairs beside the closest one.
+   near a vertex or an edge also the pairs beside the closest one. The
+   tests are the geometry's own feature functions with their tests of
+   direction left open, but for a vertex and a face, which ExaDEM takes on
+   either side of the face's plane.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_COMPAT_FEATURES_H
@@ -49,14 +52,8 @@ EXADEM_INLINE FeatureContact compat_vertex_face(Vec3 p, double rp, const BodyVie
   return contact_between(p, q, rp, b.radius);
 }
 
-// Vertex p against the interior of edge e of body b.
-EXADEM_INLINE FeatureContact compat_vertex_edge(Vec3 p, double rp, const BodyView &b, int e)
-{
-  const EdgeLine l = edge_line(b, e);
-  const double nt = dot(p - l.a, l.u);
-  if (!(nt > 0.0 && nt < l.uu)) return FeatureContact();
-  return contact_between(p, l.a + (nt / l.uu) * l.u, rp, b.radius);
-}
+// feature_contacts()'s tests of direction, left open: any direction passes
+constexpr double ANY_DIRECTION = 1e300;
 
 // Whether point p (ball radius rp) may reach body b: within b's bounding sphere.
 EXADEM_INLINE bool within_bound(Vec3 p, double rp, const BodyView &b)
@@ -93,11 +90,11 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
   for (int v = 0; v < i.nv; v++) {
     if (!within_bound(i.vertex[v], i.radius, j)) continue;
     for (int w = 0; w < j.nv; w++) {
-      const FeatureContact c = contact_between(i.vertex[v], j.vertex[w], i.radius, j.radius);
+      const FeatureContact c = vertex_vertex(i, v, j, w, ANY_DIRECTION);
       if (c.contact) count++, emit(VERTEX_VERTEX, v, w, c);
     }
     for (int e = 0; e < j.ne; e++) {
-      const FeatureContact c = compat_vertex_edge(i.vertex[v], i.radius, j, e);
+      const FeatureContact c = vertex_edge(i, v, j, e, ANY_DIRECTION);
       if (c.contact) count++, emit(VERTEX_EDGE, v, e, c);
     }
     for (int f = 0; f < j.nf; f++) {
@@ -108,7 +105,7 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
   for (int w = 0; w < j.nv; w++) {
     if (!within_bound(j.vertex[w], j.radius, i)) continue;
     for (int e = 0; e < i.ne; e++) {
-      const FeatureContact c = compat_vertex_edge(j.vertex[w], j.radius, i, e);
+      const FeatureContact c = vertex_edge(j, w, i, e, ANY_DIRECTION);
       if (c.contact) count++, emit(VERTEX_EDGE + 4, e, w, flipped(c));
     }
     for (int f = 0; f < i.nf; f++) {
@@ -127,14 +124,7 @@ EXADEM_INLINE int compat_feature_contacts(const BodyView &i, const BodyView &j, 
     const EdgeLine li = edge_line(i, a);
     for (int k = 0; k < nj; k++) {
       const int b = j.ne > MAXE ? k : near_j[k];
-      const EdgeLine lj = edge_line(j, b);
-      const Vec3 w = li.a - lj.a;
-      const double uv = dot(li.u, lj.u), uw = dot(li.u, w), vw = dot(lj.u, w);
-      const double det = li.uu * lj.uu - uv * uv;
-      if (!(det > 1e-12 * li.uu * lj.uu)) continue;
-      const double s = (uv * vw - lj.uu * uw) / det, t = (li.uu * vw - uv * uw) / det;
-      if (!(s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0)) continue;
-      const FeatureContact c = contact_between(li.a + s * li.u, lj.a + t * lj.u, i.radius, j.radius);
+      const FeatureContact c = edge_edge(i, a, li, j, b, edge_line(j, b), ANY_DIRECTION);
       if (c.contact) count++, emit(EDGE_EDGE, a, b, c);
     }
   }
