@@ -13,6 +13,7 @@
 
 #include "fix_exadem_wall_kokkos.h"
 
+#include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 #include "exadem_kokkos.h"
 #include "exadem_wall_contact.h"
@@ -74,6 +75,12 @@ FixExaDEMWallKokkos<DeviceType, PlainWall>::FixExaDEMWallKokkos(LAMMPS *lmp, int
         : "/kk";
   this->kokkosable = 1;
   this->atomKK = (AtomKokkos *) this->atom;
+  plain_polyhedra = polyhedron_atoms(this->atom) != nullptr;
+  if (plain_polyhedra) {    // (the plain fix's history, all data read and written on the host)
+    this->execution_space = Host;
+    nvalues = 0;
+    return;
+  }
   this->execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
   this->datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | MASK_MASK |
       RMASS_MASK | RADIUS_MASK;
@@ -88,7 +95,7 @@ FixExaDEMWallKokkos<DeviceType, PlainWall>::FixExaDEMWallKokkos(LAMMPS *lmp, int
 template <class DeviceType, class PlainWall>
 FixExaDEMWallKokkos<DeviceType, PlainWall>::~FixExaDEMWallKokkos()
 {
-  if (this->copymode) return;
+  if (this->copymode || plain_polyhedra) return;
   this->memoryKK->destroy_kokkos(k_history, history);
   history = nullptr;
 }
@@ -110,9 +117,6 @@ template <class DeviceType, class PlainWall> void FixExaDEMWallKokkos<DeviceType
 {
   this->atomKK->sync(Host, MASK_MASK | RMASS_MASK);
   PlainWall::init();
-  if (this->avec)
-    this->error->all(FLERR, "{} is for spheres (atom_style sphere/kk); polyhedra use the plain"
-                     " style", this->where);
 }
 
 template <class DeviceType, class PlainWall> void FixExaDEMWallKokkos<DeviceType, PlainWall>::setup(int vflag)
@@ -126,6 +130,12 @@ template <class DeviceType, class PlainWall> void FixExaDEMWallKokkos<DeviceType
 template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_force(int vflag)
 {
+  if (plain_polyhedra) {
+    this->atomKK->sync(Host, this->datamask_read);
+    PlainWall::post_force(vflag);
+    this->atomKK->modified(Host, this->datamask_modify);
+    return;
+  }
   this->v_init(vflag);
   this->reduced = 0;
   this->move_to(this->update->ntimestep);
@@ -202,6 +212,7 @@ ExaDEMWallSums FixExaDEMWallSurfaceKokkos<DeviceType, PlainWall>::contact_sums(b
 template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::grow_arrays(int nmax)
 {
+  if (plain_polyhedra) return PlainWall::grow_arrays(nmax);
   k_history.sync_host();
   this->memoryKK->grow_kokkos(k_history, history, nmax, nvalues, "exadem/wall:history");
   k_history.modify_host();
@@ -211,6 +222,7 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::grow_arrays(int nmax)
 template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_keys(int n)
 {
+  if (plain_polyhedra) return PlainWall::set_keys(n);
   ExaDEM::error_one(this->lmp, FLERR, "{}: contacts at {} balls per atom are those of polyhedra "
                     "(this style has {}); polyhedra use the plain style", this->where,
                     n / this->nsurfaces(), 1);
@@ -219,6 +231,7 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_keys(int n)
 template <class DeviceType, class PlainWall>
 const double *FixExaDEMWallKokkos<DeviceType, PlainWall>::stored_contact(int i, int key) const
 {
+  if (plain_polyhedra) return PlainWall::stored_contact(i, key);
   const double *h = &history[i][key * this->nhist];
   return h[ExaDEM::WALL_FLAG] != 0.0 ? h : nullptr;    // (a row without the flag is zeros)
 }
@@ -226,6 +239,7 @@ const double *FixExaDEMWallKokkos<DeviceType, PlainWall>::stored_contact(int i, 
 template <class DeviceType, class PlainWall>
 double *FixExaDEMWallKokkos<DeviceType, PlainWall>::new_contact(int i, int key)
 {
+  if (plain_polyhedra) return PlainWall::new_contact(i, key);
   double *h = &history[i][key * this->nhist];
   for (int k = 0; k < this->nhist; k++) h[k] = 0.0;
   return h;
@@ -234,6 +248,7 @@ double *FixExaDEMWallKokkos<DeviceType, PlainWall>::new_contact(int i, int key)
 template <class DeviceType, class PlainWall>
 bool FixExaDEMWallKokkos<DeviceType, PlainWall>::has_contacts(int i) const
 {
+  if (plain_polyhedra) return PlainWall::has_contacts(i);
   for (int key = 0; key < this->nsurfaces(); key++)
     if (stored_contact(i, key)) return true;
   return false;
@@ -242,12 +257,14 @@ bool FixExaDEMWallKokkos<DeviceType, PlainWall>::has_contacts(int i) const
 template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::clear_contacts(int i)
 {
+  if (plain_polyhedra) return PlainWall::clear_contacts(i);
   for (int k = 0; k < nvalues; k++) history[i][k] = 0.0;
 }
 
 template <class DeviceType, class PlainWall>
-void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int)
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int delflag)
 {
+  if (plain_polyhedra) return PlainWall::copy_arrays(i, j, delflag);
   k_history.sync_host();
   for (int k = 0; k < nvalues; k++) history[j][k] = history[i][k];
   k_history.modify_host();
@@ -256,6 +273,7 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::copy_arrays(int i, int j, int)
 template <class DeviceType, class PlainWall>
 void FixExaDEMWallKokkos<DeviceType, PlainWall>::set_arrays(int i)
 {
+  if (plain_polyhedra) return PlainWall::set_arrays(i);
   k_history.sync_host();
   clear_contacts(i);
   k_history.modify_host();
@@ -278,6 +296,7 @@ int FixExaDEMWallKokkos<DeviceType, PlainWall>::maxsize_restart()
 template <class DeviceType, class PlainWall>
 double FixExaDEMWallKokkos<DeviceType, PlainWall>::memory_usage()
 {
+  if (plain_polyhedra) return PlainWall::memory_usage();
   return (double) this->atom->nmax * nvalues * sizeof(double);
 }
 

@@ -18,6 +18,9 @@
    wall load and virial come back in one reduction. The loop is the subclass's
    (contact_sums()): FixExaDEMWallSurfaceKokkos hands the wall's surface
    (exadem_wall_surfaces.h) to the device by value each step.
+
+   On polyhedra (atom_style polyhedron/kk) the fix is the plain one, on the
+   host: its contacts at the vertex balls keep the plain fix's history.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_EXADEM_WALL_KOKKOS_H
@@ -125,6 +128,8 @@ template <class DeviceType, class PlainWall> class FixExaDEMWallKokkos : public 
   virtual ExaDEMWallSums contact_sums(bool vatom_asked) = 0;
   ExaDEMWallLoopData<DeviceType> loop_data() const;
 
+  // polyhedra: every call goes to the plain fix, on the host
+  bool plain_polyhedra;
   DAT::tdual_float_2d k_history;
   double **history = nullptr;    // its host side
   int nvalues;                   // per atom

@@ -288,6 +288,7 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
     }
     cache.account(n, quat.data(), type.data(), core_radius.data());
     const long long listed_before = cache.listed;
+    std::vector<FeatureCandidate> scratch;
     for (int ii = 0; ii < n; ii++) {
       const int i = ilist[ii];
       for (int jj = 0; jj < numneigh[i]; jj++) {
@@ -300,7 +301,7 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
         const FeatureCandidate *cand =
             cache.of_pair(cache.first_pair(ii) + jj, i, j, body[i].x - body[j].x, [&](auto out) {
               return feature_candidates(vi, vj, margin, out);
-            }, count);
+            }, count, scratch);
         std::vector<Found> found;
         const auto add = [&](int kind, int fi, int fj, const FeatureContact &c) {
           found.push_back({kind, fi, fj, c});
@@ -323,7 +324,7 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
   }
   std::printf("[ measured ] %lld pair evaluations (%lld touching): %lld lists made, %lld carried "
               "over list builds, %lld squeezes, %lld tested in full, %lld differ\n", evaluations,
-              touching, cache.listed, cache.carried, cache.squeezed, in_full, differ);
+              touching, cache.listed.load(), cache.carried, cache.squeezed, in_full, differ);
   EXPECT_GT(touching, 2000);
   EXPECT_EQ(differ, 0);
   EXPECT_GT(cache.carried, 500);                 // lists outlive the builds

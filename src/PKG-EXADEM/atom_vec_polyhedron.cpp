@@ -26,32 +26,24 @@
 
 using namespace LAMMPS_NS;
 
-AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp), quat(nullptr), scale(nullptr)
+// The orientation and the scale are not LAMMPS's own per-atom arrays (in this
+// version): registered, reusing the entries a previous polyhedron style left.
+void PolyhedronAtoms::declare_arrays(Atom *atom)
+{
+  atom->radius_flag = atom->rmass_flag = atom->omega_flag = atom->angmom_flag = 1;
+  atom->torque_flag = 1;
+  ExaDEM::register_peratom(atom, "quat", &quat, 4);
+  ExaDEM::register_peratom(atom, "scale", &scale, 0);
+}
+
+AtomVecPolyhedron::AtomVecPolyhedron(LAMMPS *lmp) : AtomVec(lmp)
 {
   mass_type = PER_ATOM;
   molecular = Atom::ATOMIC;
-  atom->radius_flag = atom->rmass_flag = atom->omega_flag = atom->angmom_flag = 1;
-  atom->torque_flag = 1;
-
-  // The orientation and the scale are not LAMMPS's own per-atom arrays (in this
-  // version): register them, reusing the entries a previous polyhedron style left.
-  ExaDEM::register_peratom(atom, "quat", &quat, 4);
-  ExaDEM::register_peratom(atom, "scale", &scale, 0);
-
-  // ghosts carry the orientation every step (contacts depend on it)
-  using ExaDEM::set_fields;
-  set_fields(fields_grow, "radius rmass omega angmom torque quat scale");
-  set_fields(fields_copy, "radius rmass omega angmom quat scale");
-  set_fields(fields_comm, "quat");
-  set_fields(fields_comm_vel, "quat omega angmom");
-  set_fields(fields_reverse, "torque");
-  set_fields(fields_border, "radius rmass quat scale");
-  set_fields(fields_border_vel, "radius rmass quat scale omega angmom");
-  set_fields(fields_exchange, "radius rmass omega angmom quat scale");
-  set_fields(fields_restart, "radius rmass omega angmom quat scale");
-  set_fields(fields_create, "radius rmass omega angmom quat scale");
-  set_fields(fields_data_atom, "id type rmass x quat scale");
-  set_fields(fields_data_vel, "id v angmom");
+  declare_arrays(atom);
+  PolyhedronAtoms::set_fields(fields_grow, fields_copy, fields_comm, fields_comm_vel, fields_reverse,
+                              fields_border, fields_border_vel, fields_exchange, fields_restart,
+                              fields_create, fields_data_atom, fields_data_vel);
 }
 
 void AtomVecPolyhedron::process_args(int narg, char **arg)
@@ -60,14 +52,20 @@ void AtomVecPolyhedron::process_args(int narg, char **arg)
   setup_fields();
 }
 
+void AtomVecPolyhedron::init()
+{
+  AtomVec::init();
+  check_shapes(lmp);
+}
+
 /* ----------------------------------------------------------------------
    every atom's type must have a shape; the bounding radius follows it (after
    read_data or read_restart, and when a type's shape was changed)
 ------------------------------------------------------------------------- */
 
-void AtomVecPolyhedron::init()
+void PolyhedronAtoms::check_shapes(LAMMPS *lmp)
 {
-  AtomVec::init();
+  Atom *atom = lmp->atom;
   FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, true);
   int missing = 0;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -75,21 +73,13 @@ void AtomVecPolyhedron::init()
     if (!s)
       missing = atom->type[i];
     else
-      radius[i] = scale[i] * s->bounding_radius;
+      atom->radius[i] = scale[i] * s->bounding_radius;
   }
   int any = 0;
-  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(&missing, &any, 1, MPI_INT, MPI_MAX, lmp->world);
   if (any)
-    error->all(FLERR, "atom_style polyhedron: atom type {} has no shape; give it one with "
-               "exadem/shape", any);
-}
-
-void AtomVecPolyhedron::grow_pointers()
-{
-  radius = atom->radius;
-  rmass = atom->rmass;
-  omega = atom->omega;
-  angmom = atom->angmom;
+    lmp->error->all(FLERR, "atom_style polyhedron: atom type {} has no shape; give it one with "
+                    "exadem/shape", any);
 }
 
 /* ----------------------------------------------------------------------
@@ -97,20 +87,22 @@ void AtomVecPolyhedron::grow_pointers()
    when it has one
 ------------------------------------------------------------------------- */
 
-void AtomVecPolyhedron::create_atom_post(int ilocal)
+void PolyhedronAtoms::new_atom(LAMMPS *lmp, int ilocal)
 {
   quat[ilocal][0] = 1.0;
   quat[ilocal][1] = quat[ilocal][2] = quat[ilocal][3] = 0.0;
-  radius[ilocal] = 0.5;
-  rmass[ilocal] = 1.0;
+  lmp->atom->radius[ilocal] = 0.5;
+  lmp->atom->rmass[ilocal] = 1.0;
   scale[ilocal] = 1.0;
   FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, false);
-  if (shapes) shapes->set_atom(ilocal, shapes->density_of_type(atom->type[ilocal]));
+  if (shapes) shapes->set_atom(ilocal, shapes->density_of_type(lmp->atom->type[ilocal]));
 }
 
 // a data file's orientation, normalized; its mass and scale must be positive
-void AtomVecPolyhedron::data_atom_post(int ilocal)
+void PolyhedronAtoms::check_data_atom(LAMMPS *lmp, int ilocal)
 {
+  Atom *atom = lmp->atom;
+  const double *rmass = atom->rmass;
   if (!(rmass[ilocal] > 0.0) || !std::isfinite(rmass[ilocal]))
     ExaDEM::error_one(lmp, FLERR, "read_data Atoms for atom_style polyhedron: atom {} has mass {} "
                       "(expected a finite number > 0)", atom->tag[ilocal], rmass[ilocal]);
@@ -131,8 +123,8 @@ void AtomVecPolyhedron::data_atom_post(int ilocal)
     ExaDEM::error_one(lmp, FLERR, "read_data Atoms for atom_style polyhedron: atom {} has a zero "
                       "quaternion", atom->tag[ilocal]);
   for (int k = 0; k < 4; k++) q[k] /= len;
-  radius[ilocal] = 0.5;    // set from the shape at init
-  omega[ilocal][0] = omega[ilocal][1] = omega[ilocal][2] = 0.0;
+  atom->radius[ilocal] = 0.5;    // set from the shape at init
+  atom->omega[ilocal][0] = atom->omega[ilocal][1] = atom->omega[ilocal][2] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -140,7 +132,7 @@ void AtomVecPolyhedron::data_atom_post(int ilocal)
    order shapes were defined, from 1), scale
 ------------------------------------------------------------------------- */
 
-int AtomVecPolyhedron::property_atom(ExaDEM::PropertyName name)
+int PolyhedronAtoms::property_index(ExaDEM::PropertyName name)
 {
   static const char *names[] = {"qw", "qi", "qj", "qk", "shape", "scale"};
   for (int k = 0; k < 6; k++)
@@ -148,8 +140,9 @@ int AtomVecPolyhedron::property_atom(ExaDEM::PropertyName name)
   return -1;
 }
 
-void AtomVecPolyhedron::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+void PolyhedronAtoms::pack_property(LAMMPS *lmp, int index, double *buf, int nvalues, int groupbit)
 {
+  Atom *atom = lmp->atom;
   const int *mask = atom->mask;
   FixExaDEMShapes *shapes = FixExaDEMShapes::of(lmp, false);
   for (int i = 0, n = 0; i < atom->nlocal; i++, n += nvalues) {

@@ -56,7 +56,7 @@ DumpExaDEMVTK::DumpExaDEMVTK(LAMMPS *lmp, int narg, char **arg) :
 
 void DumpExaDEMVTK::init_style()
 {
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  avec = polyhedron_atoms(atom);
   if (!avec) error->all(FLERR, "dump {} exadem/vtk requires atom_style polyhedron", id);
   shapes = FixExaDEMShapes::of(lmp, true);
   meshes.clear();

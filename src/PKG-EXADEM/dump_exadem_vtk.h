@@ -54,7 +54,7 @@ class DumpExaDEMVTK : public Dump {
   int resolution;
   std::unique_ptr<ExaDEM::VtkSeries> files;    // FILE.pvd and its snapshots (rank 0)
   std::vector<ExaDEM::SurfaceMesh> meshes;     // per shape, body frame
-  class AtomVecPolyhedron *avec;
+  class PolyhedronAtoms *avec;
   class FixExaDEMShapes *shapes;
 
   void write_snapshot(const std::string &path, const std::vector<double> &all, int n);

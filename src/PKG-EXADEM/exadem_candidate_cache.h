@@ -55,7 +55,9 @@
 #include "exadem_feature_candidates.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 #include <cstring>
 #include <vector>
 
@@ -145,29 +147,35 @@ class CandidateCache {
   void account(int nall, double **quat, const int *type, const double *core_radius,
                const double *scale = nullptr)
   {
-    for (int i = 0; i < nall; i++) {
-      const double reach = core_radius[type[i]] * (scale ? scale[i] : 1.0);
-      const double *q = quat[i];
-      float *q0i = &q0[4 * (size_t) i];
-      double minus = 0.0, plus = 0.0;
-      for (int k = 0; k < 4; k++) {
-        minus += (q[k] - q0i[k]) * (q[k] - q0i[k]);
-        plus += (q[k] + q0i[k]) * (q[k] + q0i[k]);
-      }
-      turned[i] = 2.0 * reach * std::sqrt(minus < plus ? minus : plus);
-      if (turned[i] > 0.25 * margin) {
-        const double before = turned[i];
-        for (int k = 0; k < 4; k++) q0i[k] = (float) q[k];
-        turned[i] = 2.0 * reach * distance_to(q, q0i);    // (the floats' rounding)
-        spent[i] += before + turned[i];    // (the old q0 to the new one, at most)
-      }
+    for (int i = 0; i < nall; i++) account_atom(i, quat, type, core_radius, scale);
+  }
+  // (atom i's part of it: threads may take different atoms at once)
+  void account_atom(int i, double **quat, const int *type, const double *core_radius,
+                    const double *scale)
+  {
+    const double reach = core_radius[type[i]] * (scale ? scale[i] : 1.0);
+    const double *q = quat[i];
+    float *q0i = &q0[4 * (size_t) i];
+    double minus = 0.0, plus = 0.0;
+    for (int k = 0; k < 4; k++) {
+      minus += (q[k] - q0i[k]) * (q[k] - q0i[k]);
+      plus += (q[k] + q0i[k]) * (q[k] + q0i[k]);
+    }
+    turned[i] = 2.0 * reach * std::sqrt(minus < plus ? minus : plus);
+    if (turned[i] > 0.25 * margin) {
+      const double before = turned[i];
+      for (int k = 0; k < 4; k++) q0i[k] = (float) q[k];
+      turned[i] = 2.0 * reach * distance_to(q, q0i);    // (the floats' rounding)
+      spent[i] += before + turned[i];    // (the old q0 to the new one, at most)
     }
   }
 
   // pair p's candidates (count of them; -1: the pair is to be tested in full), listed
-  // again by list_pair(out) when they no longer hold. sep: x_i - x_j.
+  // again by list_pair(out), into scratch, when they no longer hold. sep: x_i - x_j.
+  // Threads may ask for different pairs at once (after reserve_for_threads()).
   template <class List>
-  const FeatureCandidate *of_pair(int p, int i, int j, Vec3 sep, List &&list_pair, int &count)
+  const FeatureCandidate *of_pair(int p, int i, int j, Vec3 sep, List &&list_pair, int &count,
+                                  std::vector<FeatureCandidate> &scratch)
   {
     const double turn = turned[i] + turned[j];
     int at = place[p];
@@ -184,6 +192,7 @@ class CandidateCache {
       // in the list's old place if it has room, else at the end (the old place is
       // left to the next squeeze)
       if (at < 0 || (int) scratch.size() > h.room) {
+        std::lock_guard<std::mutex> taking(taker);
         at = place[p] = take(HEADER + (int) scratch.size());
         h.room = (unsigned short) scratch.size();
       }
@@ -212,10 +221,16 @@ class CandidateCache {
                   pairs_last.capacity() + npairs_last.capacity() +
                   place.capacity() + place_last.capacity()) * sizeof(int) +
         (double) by_tag.capacity() * sizeof(TagAt) +
-        (double) (blocks.size() * (size_t) BLOCK + scratch.capacity()) * sizeof(FeatureCandidate);
+        (double) (blocks.size() * (size_t) BLOCK) * sizeof(FeatureCandidate) +
+        (double) blocks.capacity() * sizeof(blocks[0]);
   }
 
-  long long listed = 0, carried = 0;    // pair lists made, carried over a neighbor list build
+  // Room for every block a list can lie in (an int addresses its words), so that
+  // blocks taken by one thread never move those another reads.
+  void reserve_for_threads() { blocks.reserve(((size_t) 1 << 31) >> BLOCK_BITS); }
+
+  std::atomic<long long> listed{0};    // pair lists made
+  long long carried = 0;    // pair lists made, carried over a neighbor list build
   long long squeezed = 0;               // compactions
   size_t squeeze_slack = 1 << 16;       // words beyond an eighth unused before one (a block)
 
@@ -249,7 +264,7 @@ class CandidateCache {
   std::vector<int> place;    // per pair: its list (block << BLOCK_BITS | offset; -1: none)
   std::vector<std::vector<FeatureCandidate>> blocks;
   size_t used = 0;           // words taken: blocks before the last one whole, and its start
-  std::vector<FeatureCandidate> scratch;
+  std::mutex taker;          // (of used and blocks, while threads list pairs)
   // the last build's arrays, while the new ones are made
   std::vector<float> q0_last;
   std::vector<double> spent_last;

@@ -31,7 +31,7 @@ using namespace LAMMPS_NS;
 void ExaDEMOrientCommand::command(int narg, char **arg)
 {
   if (!domain->box_exist) error->all(FLERR, "exadem/orient: no atoms yet (define the box first)");
-  auto *avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  auto *avec = polyhedron_atoms(atom);
   if (!avec) error->all(FLERR, "exadem/orient: requires atom_style polyhedron, not {}", atom->atom_style);
   if (narg < 2) error->all(FLERR, "exadem/orient: expected GROUP (random SEED | quat W X Y Z)");
   const int igroup = group->find(arg[0]);

@@ -13,6 +13,7 @@
 
 #include "exadem_shape_command.h"
 
+#include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 
 #include "exadem_shape_io.h"
@@ -33,7 +34,7 @@ static const char *SOURCES = "file, sphere, tetrahedron, cube, octahedron, dodec
 void ExaDEMShapeCommand::command(int narg, char **arg)
 {
   if (!domain->box_exist) error->all(FLERR, "exadem/shape: define the box (and atom types) first");
-  if (!atom->style_match("polyhedron"))
+  if (!polyhedron_atoms(atom))
     error->all(FLERR, "exadem/shape: requires atom_style polyhedron, not {}", atom->atom_style);
   if (narg < 2) error->all(FLERR, "exadem/shape: expected TYPES and a shape ({})", SOURCES);
   int ilo, ihi;

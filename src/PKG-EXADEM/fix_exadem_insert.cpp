@@ -76,7 +76,7 @@ FixExaDEMInsert::FixExaDEMInsert(LAMMPS *lmp, int narg, char **arg) :
   if (nevery < 1) error->all(FLERR, "{}: N (steps between insertions) must be >= 1, got {}", where, arg[3]);
   if (nmax < 1) error->all(FLERR, "{}: M (particles per insertion) must be >= 1, got {}", where, arg[4]);
 
-  polyhedra = atom->style_match("polyhedron") != nullptr;
+  polyhedra = polyhedron_atoms(atom) != nullptr;
   if (!polyhedra && !(atom->radius_flag && atom->rmass_flag && atom->omega_flag))
     error->all(FLERR, "{}: requires atom_style sphere or polyhedron, not {}", where, atom->atom_style);
 #ifdef EXADEM_SPHERES_ONLY
@@ -256,7 +256,7 @@ void FixExaDEMInsert::post_constructor()
 {
 #ifndef EXADEM_SPHERES_ONLY
   if (polyhedra) {
-    avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+    avec = polyhedron_atoms(atom);
     shapes = FixExaDEMShapes::of(lmp, true);
     for (int t : types)
       if (!shapes->shape_of_type(t))

@@ -80,7 +80,7 @@ class FixExaDEMInsert : public Fix {
   double scale_a, scale_b;    // min max, or mean sd
   double velocity[3];
   bool polyhedra;               // atom_style polyhedron
-  class AtomVecPolyhedron *avec;
+  class PolyhedronAtoms *avec;
   class FixExaDEMShapes *shapes;
   std::vector<class FixExaDEMWall *> walls;    // (at each insertion) the exadem walls
 

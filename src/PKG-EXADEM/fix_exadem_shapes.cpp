@@ -71,7 +71,7 @@ const ExaDEM::Shape *FixExaDEMShapes::shape_of_type(int t) const
 
 double FixExaDEMShapes::atom_scale(int i) const
 {
-  auto *avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  auto *avec = polyhedron_atoms(atom);
   return avec && avec->scale ? avec->scale[i] : 1.0;
 }
 

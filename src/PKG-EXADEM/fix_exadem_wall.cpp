@@ -44,7 +44,7 @@ FixExaDEMWall::FixExaDEMWall(LAMMPS *lmp, int narg, char **arg) :
     avec(nullptr), energy_all(0.0), registered(false), first_contact(nullptr), shapes(nullptr)
 {
   where = fmt::format("fix {} {}", id, style);
-  if (!atom->style_match("polyhedron")) ExaDEM::require_sphere_atoms(lmp, where);
+  if (!polyhedron_atoms(atom)) ExaDEM::require_sphere_atoms(lmp, where);
 
   scalar_flag = 1;
   vector_flag = 1;
@@ -98,7 +98,7 @@ void FixExaDEMWall::init()
 {
   int most = 1;
 #ifndef EXADEM_SPHERES_ONLY
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  avec = polyhedron_atoms(atom);
   shapes = avec ? FixExaDEMShapes::of(lmp, true) : nullptr;
   if (shapes)
     for (const ExaDEM::Shape &sh : shapes->all()) most = MAX(most, keyed_features(sh));

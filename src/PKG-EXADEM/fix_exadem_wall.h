@@ -134,7 +134,7 @@ class FixExaDEMWall : public Fix {
 
   double energy, wall_load[6];
   int reduced;
-  class AtomVecPolyhedron *avec;      // polyhedra: contacts at the vertex balls
+  class PolyhedronAtoms *avec;      // polyhedra: contacts at the vertex balls
 
  private:
   ExaDEM::ContactSpec spec;

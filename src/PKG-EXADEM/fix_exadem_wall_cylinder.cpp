@@ -13,6 +13,7 @@
 
 #include "fix_exadem_wall_cylinder.h"
 
+#include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 
 #include "atom.h"
@@ -96,7 +97,7 @@ void FixExaDEMWallCylinder::init()
 {
   FixExaDEMWall::init();
   // a convex post can touch a polyhedron inside an edge or face, not only at its vertices
-  if (!inside && atom->style_match("polyhedron"))
+  if (!inside && polyhedron_atoms(atom))
     error->all(FLERR, "{}: outside (a post) is for spheres; polyhedra need inside (a drum)", where);
   omega_ivar = -1;
   if (omega_var.empty()) return;

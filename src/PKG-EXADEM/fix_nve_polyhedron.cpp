@@ -31,7 +31,7 @@ FixNVEPolyhedron::FixNVEPolyhedron(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), avec(nullptr), shapes(nullptr)
 {
   if (narg != 3) error->all(FLERR, "fix {} nve/polyhedron takes no arguments, got '{}'", id, arg[3]);
-  if (!atom->style_match("polyhedron"))
+  if (!polyhedron_atoms(atom))
     error->all(FLERR, "fix {} nve/polyhedron requires atom_style polyhedron, not {}", id,
                atom->atom_style);
   time_integrate = 1;
@@ -44,7 +44,7 @@ int FixNVEPolyhedron::setmask()
 
 void FixNVEPolyhedron::init()
 {
-  avec = dynamic_cast<AtomVecPolyhedron *>(atom->style_match("polyhedron"));
+  avec = polyhedron_atoms(atom);
   shapes = FixExaDEMShapes::of(lmp, true);
   moments_per_mass.assign(3 * (atom->ntypes + 1), 0.0);
   spherical_top.assign(atom->ntypes + 1, 0);
@@ -85,88 +85,92 @@ void FixNVEPolyhedron::principal_moments(int i, double *moments) const
 
 void FixNVEPolyhedron::update_omega()
 {
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) omega_of(i);
+}
+
+// omega from the angular momentum and the orientation
+void FixNVEPolyhedron::omega_of(int i)
+{
   double moments[3];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    principal_moments(i, moments);
-    if (spherical_top[atom->type[i]]) {
-      for (int k = 0; k < 3; k++) atom->omega[i][k] = atom->angmom[i][k] / moments[0];
-    } else {
-      MathExtra::mq_to_omega(atom->angmom[i], avec->quat[i], moments, atom->omega[i]);
-    }
+  principal_moments(i, moments);
+  if (spherical_top[atom->type[i]]) {
+    for (int k = 0; k < 3; k++) atom->omega[i][k] = atom->angmom[i][k] / moments[0];
+  } else {
+    MathExtra::mq_to_omega(atom->angmom[i], avec->quat[i], moments, atom->omega[i]);
   }
 }
 
 void FixNVEPolyhedron::initial_integrate(int)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  double **angmom = atom->angmom, **torque = atom->torque, **omega = atom->omega;
-  double **quat = avec->quat;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask, *type = atom->type;
-  const double dtq = 0.5 * dtv;
-
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) {
-      v[i][k] += dtfm * f[i][k];
-      x[i][k] += dtv * v[i][k];
-      angmom[i][k] += dtf * torque[i][k];
-    }
-
-    // The free rotation over dt. The space-frame angular momentum is constant in a
-    // free rotation: it is kept as it is (exactly), only the orientation moves.
-    const double *l = angmom[i];
-    if (l[0] == 0.0 && l[1] == 0.0 && l[2] == 0.0) {
-      omega[i][0] = omega[i][1] = omega[i][2] = 0.0;
-      continue;
-    }
-    double moments[3], rot[3][3], lbody[3], p[4];
-    principal_moments(i, moments);
-    double *q = quat[i];
-    if (spherical_top[type[i]]) {
-      // omega = L / I stays fixed in space: a turn by |omega| dt about it
-      const double w[3] = {l[0] / moments[0], l[1] / moments[0], l[2] / moments[0]};
-      const double wnorm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-      const double half = 0.5 * wnorm * dtv;
-      const double along = std::sin(half) / wnorm;
-      double turn[4] = {std::cos(half), along * w[0], along * w[1], along * w[2]};
-      double before[4] = {q[0], q[1], q[2], q[3]};
-      MathExtra::quatquat(turn, before, q);
-      MathExtra::qnormalize(q);
-      for (int k = 0; k < 3; k++) omega[i][k] = w[k];
-      continue;
-    }
-    // body-frame momentum as the conjugate quaternion momentum p = 2 q (0, L_body),
-    // split into rotations about the principal axes
-    MathExtra::quat_to_mat(q, rot);
-    MathExtra::transpose_matvec(rot, angmom[i], lbody);
-    MathExtra::quatvec(q, lbody, p);
-    for (int k = 0; k < 4; k++) p[k] *= 2.0;
-    MathExtra::no_squish_rotate(3, p, q, moments, dtq);
-    MathExtra::no_squish_rotate(2, p, q, moments, dtq);
-    MathExtra::no_squish_rotate(1, p, q, moments, dtv);
-    MathExtra::no_squish_rotate(2, p, q, moments, dtq);
-    MathExtra::no_squish_rotate(3, p, q, moments, dtq);
-    MathExtra::qnormalize(q);
-    MathExtra::mq_to_omega(angmom[i], q, moments, omega[i]);
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) initial_step(i);
 }
 
 void FixNVEPolyhedron::final_integrate()
 {
-  double **v = atom->v, **f = atom->f;
-  double **angmom = atom->angmom, **torque = atom->torque;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    for (int k = 0; k < 3; k++) {
-      v[i][k] += dtfm * f[i][k];
-      angmom[i][k] += dtf * torque[i][k];
-    }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) final_step(i);
+}
+
+// the first half kick, the drift, the turn
+void FixNVEPolyhedron::initial_step(int i)
+{
+  double *x = atom->x[i], *v = atom->v[i], *f = atom->f[i];
+  double *l = atom->angmom[i], *torque = atom->torque[i], *omega = atom->omega[i];
+  const double dtq = 0.5 * dtv;
+  const double dtfm = dtf / atom->rmass[i];
+  for (int k = 0; k < 3; k++) {
+    v[k] += dtfm * f[k];
+    x[k] += dtv * v[k];
+    l[k] += dtf * torque[k];
   }
-  update_omega();
+
+  // The free rotation over dt. The space-frame angular momentum is constant in a
+  // free rotation: it is kept as it is (exactly), only the orientation moves.
+  if (l[0] == 0.0 && l[1] == 0.0 && l[2] == 0.0) {
+    omega[0] = omega[1] = omega[2] = 0.0;
+    return;
+  }
+  double moments[3], rot[3][3], lbody[3], p[4];
+  principal_moments(i, moments);
+  double *q = avec->quat[i];
+  if (spherical_top[atom->type[i]]) {
+    // omega = L / I stays fixed in space: a turn by |omega| dt about it
+    const double w[3] = {l[0] / moments[0], l[1] / moments[0], l[2] / moments[0]};
+    const double wnorm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double half = 0.5 * wnorm * dtv;
+    const double along = std::sin(half) / wnorm;
+    double turn[4] = {std::cos(half), along * w[0], along * w[1], along * w[2]};
+    double before[4] = {q[0], q[1], q[2], q[3]};
+    MathExtra::quatquat(turn, before, q);
+    MathExtra::qnormalize(q);
+    for (int k = 0; k < 3; k++) omega[k] = w[k];
+    return;
+  }
+  // body-frame momentum as the conjugate quaternion momentum p = 2 q (0, L_body),
+  // split into rotations about the principal axes
+  MathExtra::quat_to_mat(q, rot);
+  MathExtra::transpose_matvec(rot, l, lbody);
+  MathExtra::quatvec(q, lbody, p);
+  for (int k = 0; k < 4; k++) p[k] *= 2.0;
+  MathExtra::no_squish_rotate(3, p, q, moments, dtq);
+  MathExtra::no_squish_rotate(2, p, q, moments, dtq);
+  MathExtra::no_squish_rotate(1, p, q, moments, dtv);
+  MathExtra::no_squish_rotate(2, p, q, moments, dtq);
+  MathExtra::no_squish_rotate(3, p, q, moments, dtq);
+  MathExtra::qnormalize(q);
+  MathExtra::mq_to_omega(l, q, moments, omega);
+}
+
+// the second half kick
+void FixNVEPolyhedron::final_step(int i)
+{
+  double *v = atom->v[i], *f = atom->f[i], *l = atom->angmom[i], *torque = atom->torque[i];
+  const double dtfm = dtf / atom->rmass[i];
+  for (int k = 0; k < 3; k++) {
+    v[k] += dtfm * f[k];
+    l[k] += dtf * torque[k];
+  }
+  omega_of(i);
 }

@@ -44,15 +44,19 @@ class FixNVEPolyhedron : public Fix {
   void final_integrate() override;
   void reset_dt() override;
 
- private:
+ protected:
   double dtv, dtf;
-  class AtomVecPolyhedron *avec;
+  class PolyhedronAtoms *avec;
   class FixExaDEMShapes *shapes;
   // per type: the shape's principal moments per mass, and whether they are equal
   std::vector<double> moments_per_mass;
   std::vector<char> spherical_top;
   void principal_moments(int i, double *moments) const;
   void update_omega();
+  // one atom's share of the steps (each writes atom i's data only)
+  void initial_step(int i);
+  void final_step(int i);
+  void omega_of(int i);
 };
 
 }    // namespace LAMMPS_NS

@@ -60,7 +60,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   void check_atom_style() override;
   int history_size() const override;
 
- private:
+ protected:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)
   int max_contacts;    // feature contacts one pair may have (a bound checked each step)
   bool exadem_features;    // ExaDEM 1.2's feature pairs (exadem_compat_features.h)
@@ -73,7 +73,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   bigint cache_build;             // the neighbor list build the cache was opened at
   std::vector<double> core_reach;    // per type: the distance of the farthest vertex
   class FixExaDEMShapes *shapes;
-  class AtomVecPolyhedron *avec;
+  class PolyhedronAtoms *avec;
   // per atom (local and ghost): its vertices in space and its rotation (9, by rows:
   // the face normals are turned where a test asks for one), whether they are
   // placed at this step; per type: the shape's vertices
@@ -91,9 +91,29 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   bigint deep_contacts;
   bool deep_warned;
 
+  // A feature contact found, and what the pairs of one listed atom use for
+  // themselves (each thread of the /kk style has its own)
+  struct Found {
+    int kind, fi, fj;
+    ExaDEM::FeatureContact c;
+  };
+  struct PairScratch {
+    std::vector<Found> found;
+    std::vector<int> kept;    // the slots of one pair's contacts after this step
+    std::vector<ExaDEM::FeatureCandidate> candidates;
+  };
+  PairScratch scratch;
+  struct DirectSink;
+
   void place_bodies();
   void place(int i);
-  void evaluate_pairs();    // (compute()'s loop over the listed pairs)
+  void prepare_pairs();
+  virtual void account_motion();    // (each atom's turn since its lists were made)
+  virtual void evaluate_pairs();    // (compute()'s loop over the listed pairs)
+  // the pairs of the atom listed at ii (pair_exadem_polyhedron_pairs.h)
+  template <class Sink> void evaluate_atom(int ii, PairScratch &scratch, Sink &sink);
+  [[noreturn]] void coincident_error(tagint i, tagint j);
+  [[noreturn]] void too_many_error(tagint i, tagint j, int n);
   void check_deep_contacts();
   ExaDEM::BodyView view(int i);
 };

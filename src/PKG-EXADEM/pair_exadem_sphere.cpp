@@ -13,6 +13,7 @@
 
 #include "pair_exadem_sphere.h"
 
+#include "atom_vec_polyhedron.h"
 #include "exadem_checks.h"
 #include "exadem_coeffs.h"
 #include "exadem_hertz_law.h"
@@ -317,7 +318,7 @@ int PairExaDEMSphere::history_size() const
 
 void PairExaDEMSphere::check_atom_style()
 {
-  if (atom->style_match("polyhedron"))
+  if (polyhedron_atoms(atom))
     error->all(FLERR, "pair exadem/sphere: for atom_style polyhedron use pair_style exadem/polyhedron");
   ExaDEM::require_sphere_atoms(lmp, "pair exadem/sphere");
 }
