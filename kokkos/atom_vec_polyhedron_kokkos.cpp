@@ -167,6 +167,7 @@ int AtomVecPolyhedronKokkos::pack_border_kokkos(int, DAT::tdual_int_2d, DAT::tdu
                                                 int, int *, ExecutionSpace)
 {
   no_kokkos_comm("ghost atoms");
+  return 0;
 }
 
 void AtomVecPolyhedronKokkos::unpack_border_kokkos(const int &, const int &,
@@ -180,10 +181,12 @@ int AtomVecPolyhedronKokkos::pack_exchange_kokkos(const int &, DAT::tdual_xfloat
                                                   ExecutionSpace, int, X_FLOAT, X_FLOAT)
 {
   no_kokkos_comm("migration");
+  return 0;
 }
 
 int AtomVecPolyhedronKokkos::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &, int, int, int, X_FLOAT,
                                                     X_FLOAT, ExecutionSpace)
 {
   no_kokkos_comm("migration");
+  return 0;
 }

@@ -88,7 +88,7 @@ class AtomVecPolyhedronKokkos : public AtomVecKokkos, public PolyhedronAtoms {
                              ExecutionSpace) override;
 
  private:
-  [[noreturn]] void no_kokkos_comm(const char *what);
+  void no_kokkos_comm(const char *what);
 };
 
 }    // namespace LAMMPS_NS

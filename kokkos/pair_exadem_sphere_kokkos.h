@@ -102,11 +102,12 @@ template <class DeviceType> class PairExaDEMSphereKokkos : public PairExaDEMSphe
 
   template <int NEIGHFLAG, int EVFLAG, bool COHESION, bool ROLLING, bool OTHER_LAWS>
   void run_loop(ExaDEMSphereLoopData<DeviceType> &data, EV_FLOAT &ev);
+  // (public: a CUDA device lambda's enclosing function cannot be protected)
+  double deepest_hertz_contact(double found[3]) override;
 
  protected:
   const char *history_style() const override;
   bool loops_over_flat_pairs() const override;
-  double deepest_hertz_contact(double found[3]) override;
 
   int neighflag;
   DAT::tdual_efloat_1d k_eatom;

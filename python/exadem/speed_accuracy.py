@@ -5,7 +5,7 @@
 and a softer normal stiffness cost in accuracy, and what they save in run time.
 
     cd python && /usr/bin/python3 -m exadem.speed_accuracy [--quick] [--out DIR]
-        [--scenes impact packet drum] [--lmp PATH] [--keep DIR]
+        [--scenes impact hertz polyhedra packet drum] [--lmp PATH] [--keep DIR]
 
 (or python3 python/exadem/speed_accuracy.py ...). LAMMPS with PKG-EXADEM: --lmp, else
 $EXADEM_BUILD/lmp, else <repo>/build/lmp. The runs are serial, one at a time.
@@ -35,6 +35,10 @@ Scenes and errors:
           lengthens t_c by f^(2/5). Against Hertz's impact with the Tsuji dashpot
           (exadem.hertz: restitution e at every speed, the contact time from the
           dimensionless impact).
+  polyhedra  a cube and an octahedron landing on a plane wall face, edge and corner
+          first (exadem.polyhedron_impacts), 8 phases each, mu 0, gamman: n vertex
+          balls in parallel (4/3 face, 2 edge, 1 corner), against the oscillator
+          m x'' = -n kn x - n m G x'; dt = t_c / N with t_c one ball's.
   packet  an undamped multi-contact scene: 64 spheres (diameters 0.9..1.1) in a periodic
           box, mu 0, damp 0, random velocities; relative drift of the total energy
           (kinetic + rotational + pair energy, thermo_modify norm no) over a fixed
@@ -79,9 +83,11 @@ if __package__ in (None, ""):          # run as a script: make `exadem` importab
     sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
     from exadem import drum as drumlib
     from exadem import hertz
+    from exadem import polyhedron_impacts
 else:
     from . import drum as drumlib
     from . import hertz
+    from . import polyhedron_impacts
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parents[1]
@@ -640,7 +646,7 @@ QUICK_DRUM = dict(settle=0.2, spinup=0.6, prep_n=10, adapt=0.05, window=0.3,
                   snapshots=15)
 
 
-def sweep(lmp, scenes=("impact", "hertz", "packet", "drum"), quick=False, workroot=None,
+def sweep(lmp, scenes=("impact", "hertz", "polyhedra", "packet", "drum"), quick=False, workroot=None,
           log=print, keep_dumps=False):
     """Run the sweep; returns (rows, info dict with run times and the drum reference)."""
     workroot = pathlib.Path(workroot)
@@ -655,6 +661,15 @@ def sweep(lmp, scenes=("impact", "hertz", "packet", "drum"), quick=False, workro
             log(f"{scene:7s} {s.long_label:32s} e err wall {r[0]['e_err']:+.2e} pair "
                 f"{r[1]['e_err']:+.2e}; t_c err wall {r[0]['tc_err']:+.2e} pair {r[1]['tc_err']:+.2e}")
         info["times"][scene] = time.perf_counter() - t0
+    if "polyhedra" in scenes:
+        t0 = time.perf_counter()
+        for s in polyhedron_impacts.settings(Setting, SKIN, quick):
+            r = polyhedron_impacts.run(lmp, s, workroot / "polyhedra" / s.long_label.replace("/", "_"),
+                                       run_lmp, parse_log, _read_final)
+            rows += r
+            log(f"polyhedra {s.long_label:30s} e err " + ", ".join(
+                f"{x['scene'].split('/')[1]} {x['e_err']:+.1e}" for x in r))
+        info["times"]["polyhedra"] = time.perf_counter() - t0
     if "packet" in scenes:
         t0 = time.perf_counter()
         T, nrep = (5.0, 3) if quick else (PACKET["time"], PACKET["replicas"])
@@ -708,7 +723,7 @@ def front(points):
 COLUMNS = ["scene", "setting", "long_setting", "n", "skin_d", "kn_factor", "dt",
            "steps_per_tc_full", "tc_over_dt_own", "printed_tc_over_dt", "e_theory", "e_mean",
            "e_err", "e_err_mean", "tc_theory", "tc_mean", "tc_err", "tc_err_mean",
-           "tc_err_vs_full", "sim_time", "replicas", "drift_rms", "drift", "fluct", "angle", "angle_std", "angle_sem", "snapshots",
+           "tc_err_vs_full", "balls", "spin", "sim_time", "replicas", "drift_rms", "drift", "fluct", "angle", "angle_std", "angle_sem", "snapshots",
            "angle_ref", "angle_err", "angle_err_sem", "bed_follow", "ovmax", "atoms", "steps", "loop_s", "wall_s",
            "particle_steps_per_s", "phys_per_wall", "neigh_builds", "dangerous"]
 
@@ -744,7 +759,7 @@ def write_tables(rows, info, out, quick, machine_note=None):
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in COLUMNS})
-    md = [f"# Speed and accuracy of exadem/sphere ({'quick' if quick else 'full'} sweep)", "",
+    md = [f"# Speed and accuracy of exadem/sphere and of polyhedra ({'quick' if quick else 'full'} sweep)", "",
           f"Machine: {machine_note or _machine()}. Timings from this machine only "
           f"(loop times from LAMMPS's `Loop time`; wall times include start-up).", ""]
     imp = [r for r in rows if r["scene"].startswith("impact")]
@@ -767,6 +782,20 @@ def write_tables(rows, info, out, quick, machine_note=None):
                "| scene | setting | steps per t_c,full | e theory | e err | t_c err | "
                "t_c err vs full |", "|---|---|---|---|---|---|---|"]
         md += _impact_rows(hz)
+    po = [r for r in rows if r["scene"].startswith("polyhedra")]
+    if po:
+        md += ["## Polyhedra landing on a plane wall (lj units, edge 1, Minkowski radius "
+               f"{polyhedron_impacts.RADIUS:g}, mass 1, mu 0, gamman; worst of "
+               f"{polyhedron_impacts.PHASES} phases)", "",
+               "dt = t_c/N with t_c the collision time of one vertex ball; a face or an edge "
+               "lands on n balls at once, whose collision time is shorter: t_c,n/dt says "
+               "how many steps it has. Theory: n parallel spring-dashpots. spin: the largest "
+               "angular velocity after the impact (0 by symmetry).", "",
+               "| landing | setting | balls | t_c,n / dt | e theory | e err | t_c err | spin |",
+               "|---|---|---|---|---|---|---|---|"]
+        md += [f"| {r['scene'].split('/')[1]} | {r['setting']} | {r['balls']} | "
+               f"{r['tc_over_dt_own']:.3g} | {r['e_theory']:.4f} | {r['e_err']:+.2e} | "
+               f"{r['tc_err']:+.2e} | {r['spin']:.0e} |" for r in po] + [""]
     pk = [r for r in rows if r["scene"] == "packet"]
     if pk:
         md += [f"## Undamped packet (64 spheres, periodic, mu 0, damp 0, "
@@ -931,8 +960,8 @@ def main(argv=None):
                                 "tables and a plot of error against cost.")
     p.add_argument("--out", default="speed_accuracy", help="output directory (default ./speed_accuracy)")
     p.add_argument("--quick", action="store_true", help="a reduced sweep (under a minute)")
-    p.add_argument("--scenes", nargs="+", default=["impact", "hertz", "packet", "drum"],
-                   choices=["impact", "hertz", "packet", "drum"])
+    p.add_argument("--scenes", nargs="+", default=["impact", "hertz", "polyhedra", "packet", "drum"],
+                   choices=["impact", "hertz", "polyhedra", "packet", "drum"])
     p.add_argument("--lmp", help="LAMMPS binary (default $EXADEM_BUILD/lmp or <repo>/build/lmp)")
     p.add_argument("--keep", help="keep the run directories (inputs, logs, drum dumps) here")
     p.add_argument("--machine", help="machine description written with the timings")
@@ -951,6 +980,8 @@ def main(argv=None):
     tt = info["times"].pop("total")
     write_tables(rows, info, out, opt.quick, opt.machine)
     plot(rows, out / "speed_accuracy.png", opt.quick, opt.machine)
+    if any(r["scene"].startswith("polyhedra") for r in rows):
+        polyhedron_impacts.plot(rows, out / "polyhedra.png", opt.machine or _machine())
     print(f"total {tt:.1f} s; wrote {out / 'speed_accuracy.png'}, "
           f"{out / 'speed_accuracy.csv'}, {out / 'speed_accuracy.md'}")
     return rows, info

@@ -93,8 +93,11 @@ def test_outputs(quick):
     out, rows = quick
     for name in ("speed_accuracy.png", "speed_accuracy.csv", "speed_accuracy.md"):
         assert (out / name).stat().st_size > 0
+    landings = {f"polyhedra/{shape} {landing}" for shape in ("cube", "octahedron")
+                for landing in ("face", "edge", "corner")}
     assert {r["scene"] for r in rows} == {"impact/wall", "impact/pair", "hertz/wall", "hertz/pair",
-                                          "packet", "drum"}
+                                          "packet", "drum"} | landings
+    assert (out / "polyhedra.png").stat().st_size > 0
     assert "Speed and accuracy" in (out / "speed_accuracy.md").read_text()
 
 
@@ -113,6 +116,44 @@ def test_restitution_second_order(quick, kind):
     for r in rows:
         if r["n"] >= 20:
             assert abs(r["e_err"]) < 0.5 * (math.pi / r["n"]) ** 2
+
+
+def test_polyhedron_theory():
+    """n balls in parallel: the single oscillator of n kn and n G."""
+    from exadem import polyhedron_impacts as PI
+    for n in (1, 2, 3, 4):
+        th, ref = PI.theory(1e4, 30.0, n, 1.3), SA.impact_theory(n * 1e4, 1.3, n * 30.0)
+        assert math.isclose(th["tc"], ref["tc"], rel_tol=1e-14)
+        assert math.isclose(th["e"], ref["e"], rel_tol=1e-14)
+
+
+def test_polyhedron_landings(quick):
+    """A cube and an octahedron landing face, edge and corner first: the errors fall with dt
+    and are within 1% (restitution) and 0.2% (contact time) at t_c/50; no spin (the balls'
+    forces pass through the mass center); one ball and two balls give the same impact
+    whatever the shape (both have mass 1); more balls at once, a shorter and more damped
+    contact, err more at one N."""
+    rows = quick[1]
+    for shape in ("cube", "octahedron"):
+        for landing in ("face", "edge", "corner"):
+            rs = _sel(rows, f"polyhedra/{shape} {landing}", kn_factor=1.0)
+            assert [r["n"] for r in rs] == [5, 10, 20, 50]
+            err = [abs(r["e_err"]) for r in rs]
+            assert all(a > b for a, b in zip(err, err[1:])), (shape, landing, err)
+            assert err[-1] < 0.01 and abs(rs[-1]["tc_err"]) < 0.002, (shape, landing)
+            assert max(r["spin"] for r in rs) < 1e-10
+    for landing in ("corner", "edge"):
+        for a, b in zip(_sel(rows, f"polyhedra/cube {landing}"), _sel(rows, f"polyhedra/octahedron {landing}")):
+            assert math.isclose(a["e_mean"], b["e_mean"], rel_tol=1e-6)
+    for n in (10.0, 20.0, 50.0):
+        face, edge, corner = (abs(_sel(rows, f"polyhedra/cube {k}", n=n, kn_factor=1.0)[0]["e_err"])
+                              for k in ("face", "edge", "corner"))
+        assert face > edge > corner
+    # a softer law at the same N: the same errors, a contact sqrt(f) times longer
+    ref = _sel(rows, "polyhedra/cube face", n=20.0, kn_factor=1.0)[0]
+    soft = _sel(rows, "polyhedra/cube face", n=20.0, kn_factor=10.0)[0]
+    assert math.isclose(soft["e_err"], ref["e_err"], rel_tol=1e-6)
+    assert math.isclose(1 + soft["tc_err_vs_full"], math.sqrt(10.0) * (1 + ref["tc_err"]), rel_tol=1e-6)
 
 
 @pytest.mark.parametrize("kind", ["wall", "pair"])

@@ -261,6 +261,16 @@ void report_time_scale(LAMMPS *lmp, const std::string &who, const std::string &w
                         symbol, t / 10.0, what, symbol, t, advice);
 }
 
+void warn_unstable_face(LAMMPS *lmp, const std::string &who, const std::string &what,
+                        double stable_dt)
+{
+  const double dt = lmp->update->dt;
+  if (!(dt > stable_dt) || lmp->comm->me != 0) return;
+  lmp->error->warning(FLERR, "{}: timestep {:.6g} is beyond the stability limit {:.6g} of {}: "
+                      "bodies resting flat would gain energy at every step and blow the run up; "
+                      "lower the timestep unless flat faces never meet", who, dt, stable_dt, what);
+}
+
 void check_stable_timestep(LAMMPS *lmp, const std::string &who, const std::string &what,
                            double stable_dt, bool warn_only)
 {

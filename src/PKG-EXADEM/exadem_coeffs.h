@@ -71,6 +71,10 @@ void report_time_scale(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std
 
 // Stops (or, with warn_only, warns) when the timestep is beyond the stability limit
 // stable_dt of the contacts ('what' says which), where the integration blows up.
+// A warning when the timestep is beyond the stability limit of k contacts at once (a
+// face lying flat): a configuration a run may or may not meet, so not refused.
+void warn_unstable_face(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &what,
+                        double stable_dt);
 void check_stable_timestep(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &what,
                            double stable_dt, bool warn_only);
 

@@ -122,6 +122,22 @@ EXADEM_INLINE double collision_time(const ContactParams &p, double meff)
   return M_PI / std::sqrt(wdsq);
 }
 
+// The law of k equal contacts of one pair acting at once along one normal, as a single
+// contact (a face lying flat on a face or a wall touches at its k corners): k times the
+// springs and, with damping per_contact, k times the dashpot (with per_pair each contact
+// takes m_eff / k, and the dashpot of the whole is the one contact's).
+EXADEM_INLINE ContactParams parallel_contacts(const ContactParams &p, int k)
+{
+  ContactParams q = p;
+  q.kn *= k;
+  q.kt *= k;
+  if (!p.damping_per_pair) {
+    q.gamman *= k;
+    q.damp_ratio *= std::sqrt((double) k);
+  }
+  return q;
+}
+
 // Largest timestep the integration of a contact is stable at. Velocity Verlet on a
 // spring of angular frequency w is stable for w dt < 2; the stiffest mode is the
 // normal spring (kn / m_eff) or the tangential one, whose effective mass for solid

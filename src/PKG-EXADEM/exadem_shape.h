@@ -70,6 +70,13 @@ struct Shape {
   int nedges() const { return (int) edges.size() / 2; }
   int nfaces() const { return face_offsets.empty() ? 0 : (int) face_offsets.size() - 1; }
   int face_size(int k) const { return face_offsets[k + 1] - face_offsets[k]; }
+  // the most vertices of one face (0 without faces)
+  int largest_face() const
+  {
+    int most = 0;
+    for (int k = 0; k < nfaces(); k++) most = face_size(k) > most ? face_size(k) : most;
+    return most;
+  }
   const int *face(int k) const { return face_vertices.data() + face_offsets[k]; }
   void add_face(const std::vector<int> &ids);
 };

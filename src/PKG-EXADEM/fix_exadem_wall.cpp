@@ -150,6 +150,22 @@ void FixExaDEMWall::report_collision_time()
   }
   ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", detail, tc,
                             "contacts are poorly resolved");
+  // a polyhedron lying flat on the wall touches it at the k corners of a face
+  int k = 1;
+#ifndef EXADEM_SPHERES_ONLY
+  if (shapes && law.law != ExaDEM::LAW_HERTZ)
+    for (const ExaDEM::Shape &sh : shapes->all()) k = MAX(k, sh.largest_face());
+#endif
+  if (k > 1) {
+    const ExaDEM::ContactParams pk = ExaDEM::parallel_contacts(law, k);
+    double tk = ExaDEM::collision_time(pk, least[0]);
+    if (!std::isfinite(tk)) tk = M_PI * std::sqrt(least[0] / pk.kn);
+    ExaDEM::report_time_scale(lmp, where, "collision time of a face lying flat on the wall", "t_c",
+                              fmt::format(" ({} corner contacts at once)", k), tk,
+                              "flat landings are poorly resolved");
+    ExaDEM::warn_unstable_face(lmp, where, fmt::format("a face lying flat on the wall ({} corner "
+                               "contacts at once)", k), ExaDEM::stable_timestep(pk, least[0]));
+  }
   ExaDEM::check_stable_timestep(lmp, where, "the contacts with the wall", stable, stability_warn);
 }
 

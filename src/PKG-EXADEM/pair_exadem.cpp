@@ -296,6 +296,8 @@ void PairExaDEM::report_collision_time()
   // spring, pi sqrt(I_eff / kr): the timestep must resolve both
   double tc = INFINITY, troll = INFINITY, stable = INFINITY;
   int ti = 0, tj = 0, ri = 0, rj = 0;
+  double tface = INFINITY, stable_face = INFINITY;    // (polyhedra: faces lying flat)
+  int fi = 0, fj = 0, fk = 0;
   auto reduced = [](double a, double b) { return a * b / (a + b); };
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -318,6 +320,20 @@ void PairExaDEM::report_collision_time()
         // period still sets the integration limit.
         if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
         stable = MIN(stable, ExaDEM::stable_timestep(p, meff));
+        // a face lying flat: its k corner contacts act as one k times as stiff
+        const int k = contacts_at_once(i, j);
+        if (k > 1) {
+          const ContactParams pk = ExaDEM::parallel_contacts(p, k);
+          double tk = ExaDEM::collision_time(pk, meff);
+          if (!std::isfinite(tk)) tk = M_PI * std::sqrt(meff / pk.kn);
+          if (tk < tface) {
+            tface = tk;
+            fi = i;
+            fj = j;
+            fk = k;
+          }
+          stable_face = MIN(stable_face, ExaDEM::stable_timestep(pk, meff));
+        }
       }
       if (t < tc) {
         tc = t;
@@ -346,6 +362,10 @@ void PairExaDEM::report_collision_time()
                                     : fmt::format(" (types {} {})", ti, tj),
                               tc, "contacts are poorly resolved");
   }
+  if (std::isfinite(tface))
+    ExaDEM::report_time_scale(lmp, label, "shortest collision time of a face lying flat", "t_c",
+                              fmt::format(" (types {} {}, {} corner contacts at once)", fi, fj, fk),
+                              tface, "flat landings are poorly resolved");
   if (std::isfinite(troll))
     ExaDEM::report_time_scale(lmp, label, "shortest rolling-spring half period", "t_r",
                               fmt::format(" (types {} {})", ri, rj), troll,
@@ -358,6 +378,9 @@ void PairExaDEM::report_collision_time()
     ExaDEM::check_stable_timestep(lmp, label, "the contacts (normal and tangential springs, dashpot)",
                                   stable, stability_warn);
   }
+  if (std::isfinite(stable_face))
+    ExaDEM::warn_unstable_face(lmp, label, fmt::format("a face lying flat (types {} {}, {} corner "
+                               "contacts at once)", fi, fj, fk), stable_face);
 }
 
 

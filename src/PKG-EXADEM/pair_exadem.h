@@ -81,6 +81,9 @@ class PairExaDEM : public Pair {
   virtual bool loops_over_flat_pairs() const { return false; }
   void check_cohesion_range();
   void report_collision_time();
+  // the most contacts a pair of these types may have at once along one normal (a
+  // polyhedron's face lying flat); 1 for spheres
+  virtual int contacts_at_once(int /*itype*/, int /*jtype*/) { return 1; }
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   double impact_velocity = 0.0;   // 'impact_velocity V': Hertz-Mindlin's time scale for V (0: none)
   bool hertz_warned = false;      // this run warned of a Hertz-Mindlin contact too deep

@@ -123,6 +123,17 @@ int PairExaDEMPolyhedron::history_size() const
   return SLOT;
 }
 
+// Two faces lying on each other touch at the corners of one over the other (a cube's
+// face on a cube's: 4 contacts at any turn about their normal), up to max_contacts; a
+// faceless shape (sphere, segment) touches a face at one point.
+int PairExaDEMPolyhedron::contacts_at_once(int itype, int jtype)
+{
+  FixExaDEMShapes *known = FixExaDEMShapes::of(lmp, true);
+  const ExaDEM::Shape *a = known->shape_of_type(itype), *b = known->shape_of_type(jtype);
+  const int ka = a ? a->largest_face() : 0, kb = b ? b->largest_face() : 0;
+  return ka > 1 && kb > 1 ? MIN(MAX(ka, kb), max_contacts) : 1;
+}
+
 void PairExaDEMPolyhedron::init_style()
 {
   deep_warned = false;    // (a warning per run)

@@ -59,6 +59,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
  protected:
   void check_atom_style() override;
   int history_size() const override;
+  int contacts_at_once(int itype, int jtype) override;
 
  protected:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)
