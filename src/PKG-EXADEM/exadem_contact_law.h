@@ -138,6 +138,18 @@ EXADEM_INLINE ContactParams parallel_contacts(const ContactParams &p, int k)
   return q;
 }
 
+// The law whose normal spring is k, the stiffest mode of the springs of several
+// contacts with their tangential ones counted in (no tangential spring left), with the
+// dashpot of p.
+EXADEM_INLINE ContactParams stiffest_mode(const ContactParams &p, double k)
+{
+  ContactParams q = p;
+  q.damp_ratio *= std::sqrt(p.kn / k);    // (the same coefficient c)
+  q.kn = k;
+  q.kt = 0.0;
+  return q;
+}
+
 // Largest timestep the integration of a contact is stable at. Velocity Verlet on a
 // spring of angular frequency w is stable for w dt < 2; the stiffest mode is the
 // normal spring (kn / m_eff) or the tangential one, whose effective mass for solid

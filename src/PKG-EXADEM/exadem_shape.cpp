@@ -625,3 +625,45 @@ Shape sphere_shape(double radius)
 }
 
 }    // namespace ExaDEM
+
+namespace ExaDEM {
+
+// Per unit mass and per unit kn, the springs at the contact points of the face's corner
+// balls (the vertex less the radius along the normal) act on the body's translation and
+// rotation (principal axes): the normal one, kn, through g = (n, p x n), the two
+// tangential ones, kt, likewise; the mass matrix is diag(1, 1, 1, I/m). The stiffest
+// mode is the largest eigenvalue of D^-1/2 K D^-1/2.
+double Shape::flat_face_factor(double kt_over_kn) const
+{
+  typedef Eigen::Matrix<double, 6, 1> Vector6;
+  typedef Eigen::Matrix<double, 6, 6> Matrix6;
+  double most = 1.0;
+  for (int f = 0; f < nfaces(); f++) {
+    const Vec3 n = face_normals[f];
+    // two tangents
+    const Vec3 other = std::fabs(n.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
+    Vec3 t1 = cross(n, other);
+    t1 = (1.0 / std::sqrt(dot(t1, t1))) * t1;
+    const Vec3 t2 = cross(n, t1);
+    Matrix6 stiffness = Matrix6::Zero();
+    for (int c = 0; c < face_size(f); c++) {
+      const Vec3 p = vertices[face(f)[c]] + radius * n;
+      const Vec3 dirs[3] = {n, t1, t2};
+      for (int d = 0; d < 3; d++) {
+        const Vec3 lever = cross(p, dirs[d]);
+        Vector6 g;
+        g << dirs[d].x, dirs[d].y, dirs[d].z, lever.x, lever.y, lever.z;
+        stiffness += (d == 0 ? 1.0 : kt_over_kn) * g * g.transpose();
+      }
+    }
+    Vector6 scale;
+    scale << 1.0, 1.0, 1.0, 1.0 / std::sqrt(inertia_per_mass.x), 1.0 / std::sqrt(inertia_per_mass.y),
+        1.0 / std::sqrt(inertia_per_mass.z);
+    const Matrix6 a = scale.asDiagonal() * stiffness * scale.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Matrix6> eig(a, Eigen::EigenvaluesOnly);
+    most = std::max(most, eig.eigenvalues()(5));
+  }
+  return most;
+}
+
+}    // namespace ExaDEM

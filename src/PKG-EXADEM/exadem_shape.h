@@ -70,6 +70,12 @@ struct Shape {
   int nedges() const { return (int) edges.size() / 2; }
   int nfaces() const { return face_offsets.empty() ? 0 : (int) face_offsets.size() - 1; }
   int face_size(int k) const { return face_offsets[k + 1] - face_offsets[k]; }
+  // The stiffest free mode of the body lying flat on a face against a fixed plane, a
+  // normal spring kn and tangential springs kt at each corner ball's contact point:
+  // omega^2 = factor * kn / m, the largest over the faces (translation and rotation
+  // coupled: k for the normal translation of a face of k corners, more as the body
+  // rocks on them). 1 without faces.
+  double flat_face_factor(double kt_over_kn) const;
   // the most vertices of one face (0 without faces)
   int largest_face() const
   {

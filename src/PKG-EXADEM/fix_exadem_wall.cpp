@@ -151,10 +151,15 @@ void FixExaDEMWall::report_collision_time()
   ExaDEM::report_time_scale(lmp, where, "collision time with the wall", "t_c", detail, tc,
                             "contacts are poorly resolved");
   // a polyhedron lying flat on the wall touches it at the k corners of a face
+  // (and rocks on them: the stiffest mode of the springs at its corners)
   int k = 1;
+  double stiffest = 1.0;
 #ifndef EXADEM_SPHERES_ONLY
   if (shapes && law.law != ExaDEM::LAW_HERTZ)
-    for (const ExaDEM::Shape &sh : shapes->all()) k = MAX(k, sh.largest_face());
+    for (const ExaDEM::Shape &sh : shapes->all()) {
+      k = MAX(k, sh.largest_face());
+      stiffest = MAX(stiffest, sh.flat_face_factor(law.kt / law.kn));
+    }
 #endif
   if (k > 1) {
     const ExaDEM::ContactParams pk = ExaDEM::parallel_contacts(law, k);
@@ -163,8 +168,10 @@ void FixExaDEMWall::report_collision_time()
     ExaDEM::report_time_scale(lmp, where, "collision time of a face lying flat on the wall", "t_c",
                               fmt::format(" ({} corner contacts at once)", k), tk,
                               "flat landings are poorly resolved");
+    const ExaDEM::ContactParams rocking = ExaDEM::stiffest_mode(pk, stiffest * law.kn);
     ExaDEM::warn_unstable_face(lmp, where, fmt::format("a face lying flat on the wall ({} corner "
-                               "contacts at once)", k), ExaDEM::stable_timestep(pk, least[0]));
+                               "contacts at once, its stiffest mode {:.3g} kn/m)", k, stiffest),
+                               ExaDEM::stable_timestep(rocking, least[0]));
   }
   ExaDEM::check_stable_timestep(lmp, where, "the contacts with the wall", stable, stability_warn);
 }

@@ -297,7 +297,7 @@ void PairExaDEM::report_collision_time()
   double tc = INFINITY, troll = INFINITY, stable = INFINITY;
   int ti = 0, tj = 0, ri = 0, rj = 0;
   double tface = INFINITY, stable_face = INFINITY;    // (polyhedra: faces lying flat)
-  int fi = 0, fj = 0, fk = 0;
+  int fi = 0, fj = 0, fk = 0, si = 0, sj = 0, sk = 0;
   auto reduced = [](double a, double b) { return a * b / (a + b); };
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -332,7 +332,16 @@ void PairExaDEM::report_collision_time()
             fj = j;
             fk = k;
           }
-          stable_face = MIN(stable_face, ExaDEM::stable_timestep(pk, meff));
+          // (the bodies rock on the face's corners too)
+          const ContactParams rocking = ExaDEM::stiffest_mode(
+              pk, p.kn * flat_face_factor(i, j, least[3 * i], least[3 * j], p.kt / p.kn));
+          const double limit = ExaDEM::stable_timestep(rocking, meff);
+          if (limit < stable_face) {
+            stable_face = limit;
+            si = i;
+            sj = j;
+            sk = k;
+          }
         }
       }
       if (t < tc) {
@@ -379,8 +388,8 @@ void PairExaDEM::report_collision_time()
                                   stable, stability_warn);
   }
   if (std::isfinite(stable_face))
-    ExaDEM::warn_unstable_face(lmp, label, fmt::format("a face lying flat (types {} {}, {} corner "
-                               "contacts at once)", fi, fj, fk), stable_face);
+    ExaDEM::warn_unstable_face(lmp, label, fmt::format("a face lying flat on a face (types {} {}, "
+                               "{} corner contacts at once, rocking on them)", si, sj, sk), stable_face);
 }
 
 

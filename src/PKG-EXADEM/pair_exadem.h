@@ -84,6 +84,13 @@ class PairExaDEM : public Pair {
   // the most contacts a pair of these types may have at once along one normal (a
   // polyhedron's face lying flat); 1 for spheres
   virtual int contacts_at_once(int /*itype*/, int /*jtype*/) { return 1; }
+  // the stiffest free mode of two such bodies, of the lightest masses mi and mj, lying
+  // face on face: omega^2 = factor * kn / m_eff
+  virtual double flat_face_factor(int /*itype*/, int /*jtype*/, double /*mi*/, double /*mj*/,
+                                  double /*kt_over_kn*/)
+  {
+    return 1.0;
+  }
   bool stability_warn = false;    // 'stability warn': a timestep beyond the limit only warns
   double impact_velocity = 0.0;   // 'impact_velocity V': Hertz-Mindlin's time scale for V (0: none)
   bool hertz_warned = false;      // this run warned of a Hertz-Mindlin contact too deep

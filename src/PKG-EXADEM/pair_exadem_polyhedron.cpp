@@ -134,6 +134,18 @@ int PairExaDEMPolyhedron::contacts_at_once(int itype, int jtype)
   return ka > 1 && kb > 1 ? MIN(MAX(ka, kb), max_contacts) : 1;
 }
 
+// Each body rocks on the other's face as on a fixed one: omega^2 at most kn (F_i / m_i +
+// F_j / m_j), the factor on kn / m_eff.
+double PairExaDEMPolyhedron::flat_face_factor(int itype, int jtype, double mi, double mj,
+                                               double kt_over_kn)
+{
+  FixExaDEMShapes *known = FixExaDEMShapes::of(lmp, true);
+  const ExaDEM::Shape *a = known->shape_of_type(itype), *b = known->shape_of_type(jtype);
+  const double fa = a ? a->flat_face_factor(kt_over_kn) : 1.0;
+  const double fb = b ? b->flat_face_factor(kt_over_kn) : 1.0;
+  return mi * mj / (mi + mj) * (fa / mi + fb / mj);
+}
+
 void PairExaDEMPolyhedron::init_style()
 {
   deep_warned = false;    // (a warning per run)

@@ -60,6 +60,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   void check_atom_style() override;
   int history_size() const override;
   int contacts_at_once(int itype, int jtype) override;
+  double flat_face_factor(int itype, int jtype, double mi, double mj, double kt_over_kn) override;
 
  protected:
   static constexpr int MOST_CONTACTS = 256;    // bound on max_contacts (history per pair grows with it)

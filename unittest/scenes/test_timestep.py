@@ -103,3 +103,69 @@ def test_the_stated_accuracy(tmp_path, n):
 def test_bad_stability_keyword_is_named():
     msg = error_of(WALL.format(z0=R, dt=1e-3, stability="stability maybe"))
     assert msg is not None and "keyword 'stability' expects check or warn, got 'maybe'" in msg, msg
+
+
+# A cube resting flat on a wall, tilted by 1e-6 rad: its four corner contacts act at once
+# and it rocks on them.
+CUBE = """
+units lj
+atom_style polyhedron
+atom_modify map array
+boundary p p f
+comm_modify vel yes
+region box block -3 3 -3 3 -1 5
+create_box 1 box
+exadem/shape 1 cube 1.0 radius 0.05 density 1.0
+create_atoms 1 single 0 0 {z0}
+exadem/orient all quat 1 5e-7 0 0
+pair_style exadem/polyhedron
+pair_coeff * * kn 1e4 kt 2e3 mu 0.5 damp 0
+fix 1 all nve/polyhedron
+fix g all gravity 1.0 vector 0 0 -1
+fix wall all exadem/wall/plane point 0 0 0 normal 0 0 1 kn 1e4 kt 2e3 mu 0.5 damp 0
+timestep {dt}
+"""
+
+
+def face_limit(tmp_path):
+    """The stability limit the wall states for a face lying flat (asked at a timestep
+    beyond it), and the single contact's."""
+    log = run_lmp(CUBE.format(z0=0.55, dt=0.012) + "run 0\n", tmp_path)
+    import re
+    face = re.search(r"fix wall exadem/wall/plane: timestep 0.012 is beyond the stability limit (\S+) of a face "
+                     r"lying flat on the wall \(4 corner contacts at once, its stiffest mode (\S+) kn/m\)", log)
+    assert face, log
+    assert "collision time of a face lying flat on the wall" in log and "4 corner contacts" in log
+    return float(face.group(1)), float(face.group(2))
+
+
+def rocking(dt, steps=4000):
+    """The largest angular speed of the resting cube over the run: below 1e-4 rad/s while
+    the rocking keeps its start's size, growing to about 1 (corners lifting off, the cube
+    chattering on the wall) when it is unstable."""
+    lmp = new_lammps()
+    commands(lmp, CUBE.format(z0=0.55 - 1.324 / 4e4, dt=dt))
+    worst = 0.0
+    for _ in range(steps // 20):
+        lmp.command("run 20 pre no post no")
+        w = lmp.extract_atom("omega")[0]
+        worst = max(worst, math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2))
+        if not worst < 1e3:
+            break
+    lmp.close()
+    return worst
+
+
+def test_a_face_lying_flat_is_stable_where_the_wall_says(tmp_path):
+    """The corners of a face touching at once, their normal and tangential springs, rock
+    the body faster than one contact oscillates: the wall warns (a run may never lay a
+    face flat: no error) at the limit of that stiffest mode, and the integration holds
+    just below it and turns unstable just above it (measured: 5e-5 rad/s at 0.98 of the
+    limit, 0.1 to 1.8 at 1.02), both far below the one contact's limit."""
+    limit, stiffest = face_limit(tmp_path)
+    mass = 1.324085543677524    # (the rounded cube of edge 1, radius 0.05: exadem.shapes)
+    assert 4.0 < stiffest < 8.0, stiffest    # beyond the 4 corners' translation alone
+    single = 2.0 / math.sqrt(1e4 / mass)
+    assert limit < 0.5 * single
+    assert rocking(0.97 * limit) < 1e-3
+    assert rocking(1.03 * limit) > 0.1
