@@ -51,7 +51,7 @@ void AtomVecPolyhedronKokkos::process_args(int narg, char **arg)
 void AtomVecPolyhedronKokkos::init()
 {
   AtomVecKokkos::init();
-  if (strcmp(atom->atom_style, "polyhedron") != 0) {
+  if (atom->avec == this && strcmp(atom->atom_style, "polyhedron") != 0) {
     delete[] atom->atom_style;
     atom->atom_style = utils::strdup("polyhedron");
   }

@@ -174,8 +174,10 @@ void PairExaDEMPolyhedronKokkos::account_motion()
 void PairExaDEMPolyhedronKokkos::settle_threads()
 {
   for (ThreadSink &s : sinks) {
-    if (s.error == 1) coincident_error(s.error_i, s.error_j);
-    if (s.error == 2) too_many_error(s.error_i, s.error_j, s.error_n);
+    const int error = s.error;
+    s.error = 0;    // (a caller that catches the error may go on with this style)
+    if (error == 1) coincident_error(s.error_i, s.error_j);
+    if (error == 2) too_many_error(s.error_i, s.error_j, s.error_n);
   }
   const int nall = atom->nlocal + atom->nghost;
   double **f = atom->f, **torque = atom->torque;

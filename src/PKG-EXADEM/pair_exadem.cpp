@@ -320,7 +320,7 @@ void PairExaDEM::report_collision_time()
         // period still sets the integration limit.
         if (!std::isfinite(t)) t = M_PI * std::sqrt(meff / p.kn);
         stable = MIN(stable, ExaDEM::stable_timestep(p, meff));
-        // a face lying flat: its k corner contacts act as one k times as stiff
+        // a face lying flat on a face: its k contacts act as one k times as stiff
         const int k = contacts_at_once(i, j);
         if (k > 1) {
           const ContactParams pk = ExaDEM::parallel_contacts(p, k);
@@ -373,7 +373,7 @@ void PairExaDEM::report_collision_time()
   }
   if (std::isfinite(tface))
     ExaDEM::report_time_scale(lmp, label, "shortest collision time of a face lying flat", "t_c",
-                              fmt::format(" (types {} {}, {} corner contacts at once)", fi, fj, fk),
+                              fmt::format(" (types {} {}, {} contacts at once)", fi, fj, fk),
                               tface, "flat landings are poorly resolved");
   if (std::isfinite(troll))
     ExaDEM::report_time_scale(lmp, label, "shortest rolling-spring half period", "t_r",
@@ -389,7 +389,7 @@ void PairExaDEM::report_collision_time()
   }
   if (std::isfinite(stable_face))
     ExaDEM::warn_unstable_face(lmp, label, fmt::format("a face lying flat on a face (types {} {}, "
-                               "{} corner contacts at once, rocking on them)", si, sj, sk), stable_face);
+                               "{} contacts at once, rocking on them)", si, sj, sk), stable_face);
 }
 
 

@@ -123,26 +123,29 @@ int PairExaDEMPolyhedron::history_size() const
   return SLOT;
 }
 
-// Two faces lying on each other touch at the corners of one over the other (a cube's
-// face on a cube's: 4 contacts at any turn about their normal), up to max_contacts; a
-// faceless shape (sphere, segment) touches a face at one point.
+// Two faces lying on each other touch at the corners of either over the other and at
+// the crossings of their edges: up to ka + kb contacts (two cubes' faces: 8, aligned or
+// turned by 30 degrees), and at most max_contacts; a faceless shape (sphere, segment)
+// touches a face at one point.
 int PairExaDEMPolyhedron::contacts_at_once(int itype, int jtype)
 {
   FixExaDEMShapes *known = FixExaDEMShapes::of(lmp, true);
   const ExaDEM::Shape *a = known->shape_of_type(itype), *b = known->shape_of_type(jtype);
   const int ka = a ? a->largest_face() : 0, kb = b ? b->largest_face() : 0;
-  return ka > 1 && kb > 1 ? MIN(MAX(ka, kb), max_contacts) : 1;
+  return ka > 1 && kb > 1 ? MIN(ka + kb, max_contacts) : 1;
 }
 
-// Each body rocks on the other's face as on a fixed one: omega^2 at most kn (F_i / m_i +
+// Each body rocks on the other's face as on a fixed one, its corners' springs counted
+// as many times as the contacts at once outnumber them: omega^2 at most kn (F_i / m_i +
 // F_j / m_j), the factor on kn / m_eff.
 double PairExaDEMPolyhedron::flat_face_factor(int itype, int jtype, double mi, double mj,
                                                double kt_over_kn)
 {
   FixExaDEMShapes *known = FixExaDEMShapes::of(lmp, true);
   const ExaDEM::Shape *a = known->shape_of_type(itype), *b = known->shape_of_type(jtype);
-  const double fa = a ? a->flat_face_factor(kt_over_kn) : 1.0;
-  const double fb = b ? b->flat_face_factor(kt_over_kn) : 1.0;
+  const int k = contacts_at_once(itype, jtype);
+  const double fa = a ? a->flat_face_factor(kt_over_kn) * k / MAX(a->largest_face(), 1) : 1.0;
+  const double fb = b ? b->flat_face_factor(kt_over_kn) * k / MAX(b->largest_face(), 1) : 1.0;
   return mi * mj / (mi + mj) * (fa / mi + fb / mj);
 }
 
