@@ -170,11 +170,13 @@ def test_threaded_loop_errors(tmp_path):
     assert "pair exadem/polyhedron: atoms" in line and "at the same or a NaN position" in line, line
 
 
-def test_kokkos_style_without_kokkos(tmp_path):
-    text = SCENE.format(newton="off").replace("pair_style      exadem/polyhedron",
-                                              "pair_style      exadem/polyhedron/kk") + "run 0\n"
+@pytest.mark.parametrize("plain,kk", [("pair_style      exadem/polyhedron", "pair_style exadem/polyhedron/kk"),
+                                      ("atom_style      polyhedron", "atom_style polyhedron/kk"),
+                                      ("fix             move all nve/polyhedron", "fix nve/polyhedron/kk")])
+def test_kokkos_style_without_kokkos(tmp_path, plain, kk):
+    text = (SCENE.format(newton="off") + RUN + "run 0\n").replace(plain, plain + "/kk")
     line = lmp_error(text, tmp_path)
-    assert "pair_style exadem/polyhedron/kk needs the KOKKOS package enabled (command-line -k on)" in line
+    assert f"{kk} needs the KOKKOS package enabled (command-line -k on)" in line, line
 
 
 POUR = """

@@ -136,6 +136,9 @@ def face_limit(tmp_path):
                      r"lying flat on the wall \(4 corner contacts at once, its stiffest mode (\S+) kn/m\)", log)
     assert face, log
     assert "collision time of a face lying flat on the wall" in log and "4 corner contacts" in log
+    # two cubes' faces: the corners of either over the other, 8 contacts at once
+    assert "pair exadem/polyhedron: shortest collision time of a face lying flat" in log
+    assert "(types 1 1, 8 contacts at once)" in log, log
     return float(face.group(1)), float(face.group(2))
 
 
