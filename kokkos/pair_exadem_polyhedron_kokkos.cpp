@@ -43,7 +43,7 @@ struct PairExaDEMPolyhedronKokkos::ThreadSink {
   };
   std::vector<Chain> chains;
   std::vector<int> freed;
-  double counts[4] = {0.0, 0.0, 0.0, 0.0};
+  double counts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   bigint deep = 0;
   int error = 0;    // 1: coincident atoms, 2: too many contacts
   tagint error_i = 0, error_j = 0;
@@ -203,7 +203,7 @@ void PairExaDEMPolyhedronKokkos::settle_threads()
       s.link(*c.touch, c.kept);
     }
     for (int slot : s.freed) fix_history->close_slot(slot);
-    for (int k = 0; k < 4; k++) local_counts[k] += s.counts[k];
+    for (int k = 0; k < 5; k++) local_counts[k] += s.counts[k];
     deep_contacts += s.deep;
     s.chains.clear();
     s.freed.clear();

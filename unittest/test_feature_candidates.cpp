@@ -105,59 +105,8 @@ double turn_bound(const Quat &q0, const Quat &q, double r)
   return 2.0 * r * std::sqrt(std::min(minus, plus));
 }
 
-// Random pairs near contact, listed at one pose and tested at another: motions whose
-// bound is within the margin find the full test's contacts exactly; motions of four
-// margins miss some (the margin is what makes the list hold).
-void moved_pairs(double motion_in_margins, int &compared, int &differ, int &new_contacts)
-{
-  const std::vector<Shape> shapes = test_shapes();
-  std::mt19937 rng(20261216);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const double margin = 0.05;
-  compared = differ = new_contacts = 0;
-  for (int trial = 0; compared < 3000 && trial < 100000; trial++) {
-    const Shape &a = shapes[trial % shapes.size()];
-    const Shape &b = shapes[(trial / shapes.size()) % shapes.size()];
-    auto small = [](const Shape &s) {
-      return s.nvertices() <= MAX_CANDIDATE_FEATURES && s.nedges() <= MAX_CANDIDATE_FEATURES &&
-          s.nfaces() <= MAX_CANDIDATE_FEATURES;
-    };
-    if (!small(a) || !small(b)) continue;
-    Vec3 u = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
-    u = (1.0 / std::sqrt(dot(u, u))) * u;
-    const Quat qi = random_quat(rng), qj = random_quat(rng);
-    const Vec3 xj = ((a.bounding_radius + b.bounding_radius) * (0.45 + 0.55 * uni(rng))) * u;
-    const Placed i0(a, {0, 0, 0}, qi), j0(b, xj, qj);
-    const std::vector<FeatureCandidate> cand = candidates_of(i0.view(), j0.view(), margin);
-    // a motion: j shifted, both turned, scaled down until its bound is at most the
-    // motion asked for (at a random fraction of it)
-    const Vec3 shift = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
-    const Turn ti = random_turn(rng, 1.0), tj = random_turn(rng, 1.0);
-    const double ri = a.bounding_radius - a.radius, rj = b.bounding_radius - b.radius;
-    const double target = motion_in_margins * margin * uni(rng);
-    auto bound = [&](double f) {
-      return f * std::sqrt(dot(shift, shift)) + turn_bound(qi, multiply(ti.q(f), qi), ri) +
-          turn_bound(qj, multiply(tj.q(f), qj), rj);
-    };
-    double f = 1.0;
-    while (bound(f) > target) f *= 0.95;
-    const Quat si = ti.q(f), sj = tj.q(f);
-    const Placed i1(a, {0, 0, 0}, multiply(si, qi)), j1(b, xj + f * shift, multiply(sj, qj));
-    const std::vector<Found> full = full_test(i1.view(), j1.view());
-    if (full.empty()) continue;
-    compared++;
-    const std::vector<Found> before = full_test(i0.view(), j0.view());
-    for (const Found &c : full)
-      if (std::none_of(before.begin(), before.end(), [&](const Found &o) {
-            return o.kind == c.kind && o.fi == c.fi && o.fj == c.fj;
-          }))
-        new_contacts++;
-    if (!same_contacts(full, among(i1.view(), j1.view(), cand))) differ++;
-  }
-}
-
-// A prism over a regular n-gon: 2n vertices, more than a list takes for n > 32 (its
-// pairs are tested in full)
+// A prism over a regular n-gon: 2n vertices, more than a one-word list names for
+// n > 32 (its pairs' lists take two words per candidate)
 Shape prism(int n, double radius)
 {
   Shape s;
@@ -185,24 +134,74 @@ Shape prism(int n, double radius)
   return s;
 }
 
+// Random pairs near contact, listed at one pose and tested at another: motions whose
+// bound is within the margin find the full test's contacts exactly; motions of four
+// margins miss some (the margin is what makes the list hold). With a prism of 72
+// vertices and 108 edges among the shapes: its pairs' lists take two words a candidate.
+void moved_pairs(double motion_in_margins, int &compared, int &differ, int &new_contacts, int &wide)
+{
+  std::vector<Shape> shapes = test_shapes();
+  shapes.push_back(prism(36, 0.06));
+  std::mt19937 rng(20261216);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const double margin = 0.05;
+  compared = differ = new_contacts = wide = 0;
+  for (int trial = 0; compared < 3000 && trial < 100000; trial++) {
+    const Shape &a = shapes[trial % shapes.size()];
+    const Shape &b = shapes[(trial / shapes.size()) % shapes.size()];
+    Vec3 u = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
+    u = (1.0 / std::sqrt(dot(u, u))) * u;
+    const Quat qi = random_quat(rng), qj = random_quat(rng);
+    const Vec3 xj = ((a.bounding_radius + b.bounding_radius) * (0.45 + 0.55 * uni(rng))) * u;
+    const Placed i0(a, {0, 0, 0}, qi), j0(b, xj, qj);
+    const std::vector<FeatureCandidate> cand = candidates_of(i0.view(), j0.view(), margin);
+    // a motion: j shifted, both turned, scaled down until its bound is at most the
+    // motion asked for (at a random fraction of it)
+    const Vec3 shift = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
+    const Turn ti = random_turn(rng, 1.0), tj = random_turn(rng, 1.0);
+    const double ri = a.bounding_radius - a.radius, rj = b.bounding_radius - b.radius;
+    const double target = motion_in_margins * margin * uni(rng);
+    auto bound = [&](double f) {
+      return f * std::sqrt(dot(shift, shift)) + turn_bound(qi, multiply(ti.q(f), qi), ri) +
+          turn_bound(qj, multiply(tj.q(f), qj), rj);
+    };
+    double f = 1.0;
+    while (bound(f) > target) f *= 0.95;
+    const Quat si = ti.q(f), sj = tj.q(f);
+    const Placed i1(a, {0, 0, 0}, multiply(si, qi)), j1(b, xj + f * shift, multiply(sj, qj));
+    const std::vector<Found> full = full_test(i1.view(), j1.view());
+    if (full.empty()) continue;
+    compared++;
+    wide += wide_candidates(i1.view(), j1.view());
+    const std::vector<Found> before = full_test(i0.view(), j0.view());
+    for (const Found &c : full)
+      if (std::none_of(before.begin(), before.end(), [&](const Found &o) {
+            return o.kind == c.kind && o.fi == c.fi && o.fj == c.fj;
+          }))
+        new_contacts++;
+    if (!same_contacts(full, among(i1.view(), j1.view(), cand))) differ++;
+  }
+}
+
 }    // namespace
 
 TEST(FeatureCandidates, FindTheFullTestsContactsWithinTheMargin)
 {
-  int compared, differ, fresh;
-  moved_pairs(1.0, compared, differ, fresh);
-  std::printf("[ measured ] within the margin: %d touching pairs, %d contacts new since the "
-              "listing, %d pairs differ; the same contacts' values within %.1e\n", compared, fresh,
-              differ, worst_value);
+  int compared, differ, fresh, wide;
+  moved_pairs(1.0, compared, differ, fresh, wide);
+  std::printf("[ measured ] within the margin: %d touching pairs (%d with the prism's two-word "
+              "lists), %d contacts new since the listing, %d pairs differ; the same contacts' "
+              "values within %.1e\n", compared, wide, fresh, differ, worst_value);
   EXPECT_EQ(compared, 3000);
+  EXPECT_GT(wide, 300);
   EXPECT_GT(fresh, 100);    // the motions make contacts the listing pose did not have
   EXPECT_EQ(differ, 0);
 }
 
 TEST(FeatureCandidates, MissContactsBeyondTheMargin)
 {
-  int compared, differ, fresh;
-  moved_pairs(4.0, compared, differ, fresh);
+  int compared, differ, fresh, wide;
+  moved_pairs(4.0, compared, differ, fresh, wide);
   std::printf("[ measured ] within four margins: %d touching pairs, %d differ\n", compared, differ);
   EXPECT_EQ(compared, 3000);
   EXPECT_GT(differ, 20);
@@ -249,7 +248,7 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
   std::vector<int *> firstneigh;
   std::vector<double> quat_values(4 * n);
   std::vector<double *> quat(n);
-  long long evaluations = 0, touching = 0, differ = 0, relisted_steps = 0, in_full = 0;
+  long long evaluations = 0, touching = 0, differ = 0, relisted_steps = 0, in_full = 0, wide = 0;
   std::iota(atom_at.begin(), atom_at.end(), 0);
   for (int step = 0; step < 240; step++) {
     std::vector<Placed> body;
@@ -307,12 +306,13 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
           found.push_back({kind, fi, fj, c});
         };
         const bool big = vi.nv > MAX_CANDIDATE_FEATURES || vj.nv > MAX_CANDIDATE_FEATURES;
-        if (big != (count < 0)) differ++;    // (the big ones tested in full, they alone)
+        if (big != wide_candidates(vi, vj)) differ++;    // (the prism's pairs list two words a candidate)
         if (count >= 0)
           candidate_contacts(vi, vj, cand, count, add);
         else
           feature_contacts(vi, vj, add);
-        if (big && count < 0) in_full++;
+        in_full += count < 0;
+        wide += big && !found.empty();
         const std::vector<Found> full = full_test(vi, vj);
         evaluations++;
         if (!full.empty()) touching++;
@@ -323,13 +323,15 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
     for (int a = 0; a < n; a++) q[a] = multiply(spin[a], q[a]);
   }
   std::printf("[ measured ] %lld pair evaluations (%lld touching): %lld lists made, %lld carried "
-              "over list builds, %lld squeezes, %lld tested in full, %lld differ\n", evaluations,
-              touching, cache.listed.load(), cache.carried, cache.squeezed, in_full, differ);
+              "over list builds, %lld squeezes, %lld tested in full, %lld touching pairs with the "
+              "prism, %lld differ\n", evaluations, touching, cache.listed.load(), cache.carried,
+              cache.squeezed, in_full, wide, differ);
   EXPECT_GT(touching, 2000);
   EXPECT_EQ(differ, 0);
   EXPECT_GT(cache.carried, 500);                 // lists outlive the builds
   EXPECT_LT(cache.listed, evaluations / 3);     // and most steps reuse them
   EXPECT_GT(relisted_steps, 100);               // (the motions do call for new ones)
   EXPECT_GT(cache.squeezed, 5);
-  EXPECT_GT(in_full, 100);    // (pairs with the prism)
+  EXPECT_EQ(in_full, 0);    // (the prism's pairs listed too)
+  EXPECT_GT(wide, 100);
 }

@@ -211,7 +211,8 @@ def close_pairs(x, cutoff, period=None, rows=256):
 def census(positions, quats, shape, box=None, periodic=(False, False, False)):
     """Counts by kind over a snapshot (one shape for all bodies): a dict with 'minima',
     'closest' (vertices' closest points), 'exadem', 'spurious' (ExaDEM's that are no
-    surface minimum) and 'pairs'."""
+    surface minimum), 'pairs' (in contact by any rule) and 'pairs_closest', 'pairs_exadem'
+    (with a contact by that rule)."""
     x = np.asarray(positions, float)
     bound = np.max(np.linalg.norm(np.asarray(shape.vertices), axis=1)) + shape.radius
     reach = 2.0 * shape.radius
@@ -219,7 +220,7 @@ def census(positions, quats, shape, box=None, periodic=(False, False, False)):
     if box is not None and any(periodic):
         size = np.where(periodic, np.asarray(box[1], float) - np.asarray(box[0], float), 0.0)
     out = {key: np.zeros(4, int) for key in ("minima", "closest", "exadem", "spurious")}
-    out["pairs"] = 0
+    out["pairs"] = out["pairs_closest"] = out["pairs_exadem"] = 0
     for i, j in close_pairs(x, 2.0 * bound, size):
         xj = x[j].copy()
         if size is not None:
@@ -231,6 +232,8 @@ def census(positions, quats, shape, box=None, periodic=(False, False, False)):
         for key, v in (("minima", m), ("closest", c), ("exadem", e), ("spurious", s)):
             out[key] += v
         out["pairs"] += any(m) or any(c) or any(e)
+        out["pairs_closest"] += any(c)
+        out["pairs_exadem"] += any(e)
     return out
 
 

@@ -5,7 +5,8 @@
 and a softer normal stiffness cost in accuracy, and what they save in run time.
 
     cd python && /usr/bin/python3 -m exadem.speed_accuracy [--quick] [--out DIR]
-        [--scenes impact hertz polyhedra packet drum] [--lmp PATH] [--keep DIR]
+        [--scenes impact hertz polyhedra packet drum polydrum polybed] [--lmp PATH]
+        [--keep DIR] [--knobs KNOB ...]
 
 (or python3 python/exadem/speed_accuracy.py ...). LAMMPS with PKG-EXADEM: --lmp, else
 $EXADEM_BUILD/lmp, else <repo>/build/lmp. The runs are serial, one at a time.
@@ -53,6 +54,12 @@ Scenes and errors:
           of the finest setting (t_c/100, full kn)|, measured with exadem.drum, with the
           standard error of the mean from 5 block means (the snapshots are correlated).
           Also: the largest overlap, and how far the bed turns with the drum.
+  polydrum, polybed  bulk scenes of polyhedra (exadem.polyhedron_bulk): an octahedra
+          drum (angle of repose, flowing-layer depth, torque) and a poured bed (packing
+          fraction, coordination), swept over dt, the Minkowski radius, feature_margin
+          and the shape resolution, and spheres of the same volume with and without
+          rolling resistance; --knobs runs some knobs only, the others' rows kept from
+          the polyhedron_bulk.csv already in --out.
 Cost: particle-steps per second (atoms x steps / LAMMPS's "Loop time"), physical time
 simulated per wall-clock second, and steps per collision time of the full-stiffness
 material (t_c,full / dt = N / sqrt(f), machine independent).
@@ -60,7 +67,9 @@ material (t_c,full / dt = N / sqrt(f), machine independent).
 Output in --out (default ./speed_accuracy): speed_accuracy.png (error against cost, one
 panel per scene and error kind, points labelled by setting, the front of the settings no
 other beats in both drawn as a line), speed_accuracy.csv (every measured value) and
-speed_accuracy.md (the tables). Timings depend on the machine; the tables say which.
+speed_accuracy.md (the tables); polyhedra.png for the polyhedron landings;
+polyhedron_bulk.png, .csv and .md for the bulk scenes of polyhedra (each set written when
+its scenes ran). Timings depend on the machine; the tables say which.
 """
 import argparse
 import csv
@@ -84,10 +93,12 @@ if __package__ in (None, ""):          # run as a script: make `exadem` importab
     from exadem import drum as drumlib
     from exadem import hertz
     from exadem import polyhedron_impacts
+    from exadem import polyhedron_bulk
 else:
     from . import drum as drumlib
     from . import hertz
     from . import polyhedron_impacts
+    from . import polyhedron_bulk
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parents[1]
@@ -613,6 +624,7 @@ run             {n_win}
 # the sweeps
 
 SKIN = 0.2        # default skin, in diameters
+SCENES = ["impact", "hertz", "polyhedra", "packet", "drum", "polydrum", "polybed"]
 
 
 def _impact_settings(quick):
@@ -960,8 +972,10 @@ def main(argv=None):
                                 "tables and a plot of error against cost.")
     p.add_argument("--out", default="speed_accuracy", help="output directory (default ./speed_accuracy)")
     p.add_argument("--quick", action="store_true", help="a reduced sweep (under a minute)")
-    p.add_argument("--scenes", nargs="+", default=["impact", "hertz", "polyhedra", "packet", "drum"],
-                   choices=["impact", "hertz", "polyhedra", "packet", "drum"])
+    p.add_argument("--scenes", nargs="+", default=SCENES, choices=SCENES)
+    p.add_argument("--knobs", nargs="+", choices=polyhedron_bulk.KNOBS,
+                   help="polydrum and polybed: these knobs only (the others' rows kept from "
+                   "OUT/polyhedron_bulk.csv)")
     p.add_argument("--lmp", help="LAMMPS binary (default $EXADEM_BUILD/lmp or <repo>/build/lmp)")
     p.add_argument("--keep", help="keep the run directories (inputs, logs, drum dumps) here")
     p.add_argument("--machine", help="machine description written with the timings")
@@ -971,20 +985,33 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     work = pathlib.Path(opt.keep) if opt.keep else pathlib.Path(tempfile.mkdtemp(prefix="exadem_sa_"))
     t0 = time.perf_counter()
+    bulk_scenes = [s for s in opt.scenes if s in polyhedron_bulk.SCENES]
     try:
-        rows, info = sweep(lmp, opt.scenes, opt.quick, work, keep_dumps=bool(opt.keep))
+        rows, info = sweep(lmp, [s for s in opt.scenes if s not in bulk_scenes], opt.quick, work,
+                           keep_dumps=bool(opt.keep))
+        bulk, binfo = polyhedron_bulk.sweep(lmp, bulk_scenes, opt.quick, work, knobs=opt.knobs) \
+            if bulk_scenes else ([], dict(times={}))
     finally:
         if not opt.keep:
             shutil.rmtree(work, ignore_errors=True)
-    info["times"]["total"] = time.perf_counter() - t0
-    tt = info["times"].pop("total")
-    write_tables(rows, info, out, opt.quick, opt.machine)
-    plot(rows, out / "speed_accuracy.png", opt.quick, opt.machine)
-    if any(r["scene"].startswith("polyhedra") for r in rows):
-        polyhedron_impacts.plot(rows, out / "polyhedra.png", opt.machine or _machine())
-    print(f"total {tt:.1f} s; wrote {out / 'speed_accuracy.png'}, "
-          f"{out / 'speed_accuracy.csv'}, {out / 'speed_accuracy.md'}")
-    return rows, info
+    tt = time.perf_counter() - t0
+    machine = opt.machine or _machine()
+    wrote = []
+    if rows:
+        write_tables(rows, info, out, opt.quick, opt.machine)
+        plot(rows, out / "speed_accuracy.png", opt.quick, opt.machine)
+        wrote += ["speed_accuracy.png", "speed_accuracy.csv", "speed_accuracy.md"]
+        if any(r["scene"].startswith("polyhedra") for r in rows):
+            polyhedron_impacts.plot(rows, out / "polyhedra.png", machine)
+            wrote.append("polyhedra.png")
+    if bulk_scenes:
+        if opt.knobs:
+            bulk = polyhedron_bulk.merge(out / "polyhedron_bulk.csv", bulk, bulk_scenes, opt.knobs)
+        polyhedron_bulk.write(bulk, binfo, out, opt.quick, machine)
+        polyhedron_bulk.plot(bulk, out / "polyhedron_bulk.png", machine)
+        wrote += ["polyhedron_bulk.png", "polyhedron_bulk.csv", "polyhedron_bulk.md"]
+    print(f"total {tt:.1f} s; wrote " + ", ".join(str(out / w) for w in wrote))
+    return rows + bulk, info
 
 
 if __name__ == "__main__":

@@ -217,3 +217,58 @@ def test_drum(quick):
         # fewer steps per simulated second: a larger dt or a softer kn runs faster
         if r is not ref:
             assert r["phys_per_wall"] > ref["phys_per_wall"]
+
+
+# ------------------------------------------------------------------------------------------
+# the bulk scenes of polyhedra (exadem.polyhedron_bulk), in the same quick sweep
+# ------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def bulk(quick):
+    out = quick[0]
+    with open(out / "polyhedron_bulk.csv") as fh:
+        return [{k: _num(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+
+
+def _bulk(rows, scene, setting):
+    return next(r for r in rows if r["scene"] == scene and r["setting"] == setting)
+
+
+def test_bulk_outputs(quick, bulk):
+    out = quick[0]
+    for name in ("polyhedron_bulk.png", "polyhedron_bulk.csv", "polyhedron_bulk.md"):
+        assert (out / name).stat().st_size > 0
+    assert {(r["scene"], r["setting"]) for r in bulk} == {
+        (scene, s) for scene in ("polydrum", "polybed")
+        for s in ("oct r5 t_c/50", "oct r5 t_c/5", "sphere mu_r 0 t_c/20")}
+
+
+def test_bulk_cost_falls_with_dt(bulk):
+    """t_c/5 takes a tenth of the steps of t_c/50; it runs at least 1.5 times as much
+    simulated time per wall second (measured 3 to 4 times: the contacts of the unsettled
+    grains and the pouring cost the same per simulated second), and spheres run at least
+    three times as many particle-steps per second as octahedra (measured 6 to 7 times)."""
+    for scene in ("polydrum", "polybed"):
+        fine, coarse = _bulk(bulk, scene, "oct r5 t_c/50"), _bulk(bulk, scene, "oct r5 t_c/5")
+        spheres = _bulk(bulk, scene, "sphere mu_r 0 t_c/20")
+        assert coarse["phys_per_wall"] > 1.5 * fine["phys_per_wall"]
+        assert spheres["particle_steps_per_s"] > 3 * fine["particle_steps_per_s"]
+
+
+def test_bed_of_octahedra_settles_at_fine_timesteps_only(bulk):
+    """At t_c/5 the faces lying on faces (6 contacts at once: t_c,face/dt = 2.1) are
+    beyond their stability: the bed does not come to rest (measured kinetic energy
+    3e-2 N m g D against 1e-5 at t_c/50)."""
+    fine, coarse = _bulk(bulk, "polybed", "oct r5 t_c/50"), _bulk(bulk, "polybed", "oct r5 t_c/5")
+    assert fine["ke_end"] < 1e-3
+    assert coarse["ke_end"] > 30 * fine["ke_end"]
+    assert 0.5 < fine["phi"] < 0.75 and 4 < fine["coordination"] < 8
+
+
+def test_drum_of_octahedra_stands_steeper_than_spheres(bulk):
+    """Octahedra stand about 45 degrees in the quick drum, frictional spheres without
+    rolling resistance about 22 (standard errors 2 to 3 degrees each)."""
+    octa, spheres = _bulk(bulk, "polydrum", "oct r5 t_c/50"), _bulk(bulk, "polydrum", "sphere mu_r 0 t_c/20")
+    assert 30 < octa["angle"] < 65
+    assert spheres["angle"] < octa["angle"] - 8
+    assert octa["depth"] > 0 and octa["torque"] > 0

@@ -27,10 +27,10 @@ ComputeExaDEMFeatureCounts::ComputeExaDEMFeatureCounts(LAMMPS *lmp, int narg, ch
   if (narg != 3)
     error->all(FLERR, "compute {} exadem/feature/counts takes no arguments, got '{}'", id, arg[3]);
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   extvector = 1;
-  vector = new double[4];
-  for (int k = 0; k < 4; k++) vector[k] = 0.0;
+  vector = new double[5];
+  for (int k = 0; k < 5; k++) vector[k] = 0.0;
 }
 
 ComputeExaDEMFeatureCounts::~ComputeExaDEMFeatureCounts()

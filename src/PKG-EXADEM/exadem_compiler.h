@@ -45,6 +45,13 @@
 #define EXADEM_FORCE_INLINE inline
 #endif
 
+// The same for a lambda, after its parameter list.
+#if EXADEM_GNU_LIKE && !defined(__CUDACC__)
+#define EXADEM_LAMBDA_FORCE_INLINE __attribute__((always_inline))
+#else
+#define EXADEM_LAMBDA_FORCE_INLINE
+#endif
+
 // Kept out of line (a rare path that would crowd the loop it is called from).
 #if EXADEM_GNU_LIKE
 #define EXADEM_NOINLINE __attribute__((noinline))

@@ -68,7 +68,7 @@ PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
 {
   single_enable = 0;
   label = "pair exadem/polyhedron";
-  for (int k = 0; k < 4; k++) local_counts[k] = 0.0;
+  for (double &c : local_counts) c = 0.0;
 }
 
 void PairExaDEMPolyhedron::settings(int narg, char **arg)
@@ -191,14 +191,15 @@ void PairExaDEMPolyhedron::init_style()
   if (minimal)
     error->all(FLERR, "pair exadem/polyhedron: the shape of type {} has Minkowski radius 0: the "
                "contact law needs rounded bodies (radius > 0)", minimal);
-  // the candidate lists and the branch-free feature screens hold up to 64 features
+  // the candidate lists name up to MAX_WIDE_FEATURES features
+  constexpr int W = ExaDEM::MAX_WIDE_FEATURES;
   for (int t = 1; t <= atom->ntypes && comm->me == 0; t++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(t);
-    if (s && (s->nvertices() > 64 || s->nedges() > 64 || s->nfaces() > 64))
+    if (s && (s->nvertices() > W || s->nedges() > W || s->nfaces() > W))
       error->warning(FLERR, "pair exadem/polyhedron: the shape of type {} ('{}') has {} vertices, {} "
-                     "edges and {} faces, more than 64: its pairs are tested feature pair by feature "
+                     "edges and {} faces, more than {}: its pairs are tested feature pair by feature "
                      "pair at every step (about {} tests per pair of such bodies)", t, s->name,
-                     s->nvertices(), s->nedges(), s->nfaces(),
+                     s->nvertices(), s->nedges(), s->nfaces(), W,
                      2 * s->nvertices() * (s->nfaces() + s->nedges()) + s->nedges() * s->nedges());
   }
 }
@@ -334,7 +335,7 @@ void PairExaDEMPolyhedron::check_deep_contacts()
 // summed over the ranks when asked (by compute exadem/feature/counts, on every rank)
 void PairExaDEMPolyhedron::feature_counts(double *counts)
 {
-  MPI_Allreduce(local_counts, counts, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local_counts, counts, 5, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------

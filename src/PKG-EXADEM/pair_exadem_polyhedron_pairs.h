@@ -175,6 +175,7 @@ void PairExaDEMPolyhedron::evaluate_atom(int ii, PairScratch &scratch, Sink &sin
       tj = tj - cross(arm_j, force);
     };
 
+    bool touching = false;    // (one pair of bodies in contact, however many feature pairs)
     for (const Found &fc : found) {
       const FeatureContact &c = fc.c;
       if (c.dn <= 0.0) {
@@ -211,7 +212,9 @@ void PairExaDEMPolyhedron::evaluate_atom(int ii, PairScratch &scratch, Sink &sin
       apply(arm_i, arm_j, cf.force);
       if (eflag_either) evdwl += ExaDEM::law_elastic_energy<true>(p, reff, c.dn, cf.ft);
       if (i < nlocal) sink.count(count_class(fc.kind), (newton_pair || j < nlocal) ? 1.0 : 0.5);
+      touching = true;
     }
+    if (touching && i < nlocal) sink.count(4, (newton_pair || j < nlocal) ? 1.0 : 0.5);
 
     // The pair's contacts of the last step not in overlap now. One that ended during
     // the last drift owes the settlement of its dashpot (separation_step, with the

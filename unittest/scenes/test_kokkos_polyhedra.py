@@ -80,16 +80,19 @@ def test_scene_touches(tmp_path):
 
 @pytest.mark.parametrize("newton", ["off", "on"])
 def test_threads_follow_the_plain_styles(tmp_path, newton):
-    """1 thread: the plain run exactly (the same sums in the same order); 2 threads: to
-    round-off, grown by the chaos of the tumbling bodies. Measured (newton off), the
-    largest difference of position or velocity at steps 1000, 1200, 1600, 2000: 1e-12,
-    2e-11, 6e-9, 7e-7 (the plain style on 2 MPI ranks against 1: 2e-11, 2e-9, 4e-7,
-    4e-4). A lost share of a force, a history slot mislaid between threads or a stale
-    candidate list parts them at once."""
+    """1 and 2 threads: the plain run to round-off, grown by the chaos of the tumbling
+    bodies. Measured (newton off), the largest difference of position or velocity at
+    steps 1000, 1200, 1600, 2000 on 2 threads: 1e-12, 2e-11, 6e-9, 7e-7 (the plain style
+    on 2 MPI ranks against 1: 2e-11, 2e-9, 4e-7, 4e-4). 1 thread sums in the plain order,
+    but the plain and the /kk styles are compiled apart, and the feature loops' AVX2
+    clones may fuse multiply-adds differently in each: 7e-10 at step 1200 (5e-9 when
+    every feature pair is tested at every step, feature_margin 0). A lost share of a
+    force, a history slot mislaid between threads or a stale candidate list parts them
+    at once."""
     plain, _ = state(tmp_path, "plain", newton=newton)
     one, log = state(tmp_path, "one", extra=kokkos_args(1), newton=newton)
     assert "pair exadem/polyhedron/kk:" in log and "fix drum exadem/wall/cylinder/kk:" in log
-    assert max_diff(plain, one) == 0.0
+    assert max_diff(plain, one) < 1e-8
     two, _ = state(tmp_path, "two", extra=kokkos_args(2), newton=newton)
     assert max_diff(plain, two) < 1e-8
 

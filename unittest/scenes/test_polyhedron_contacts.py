@@ -68,9 +68,9 @@ def test_cube_rests_on_its_face_with_the_analytic_overlap():
     lmp = cube_on_floor(top + R + A / 2 + 0.005, f"kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.5",
                         tc_of() / 50, gravity=(g, 0, 0, -1))
     lmp.command("compute fc all exadem/feature/counts")
-    lmp.command("thermo_style custom step c_fc[1] c_fc[2] c_fc[3] c_fc[4]")
+    lmp.command("thermo_style custom step c_fc[1] c_fc[2] c_fc[3] c_fc[4] c_fc[5]")
     lmp.command("run 30000")
-    counts = [lmp.numpy.extract_compute("fc", 0, 1)[k] for k in range(4)]
+    counts = [lmp.numpy.extract_compute("fc", 0, 1)[k] for k in range(5)]
     x = lmp.numpy.extract_atom("x")[1].copy()
     v = lmp.numpy.extract_atom("v")[1].copy()
     w = lmp.numpy.extract_atom("omega")[1].copy()
@@ -83,7 +83,7 @@ def test_cube_rests_on_its_face_with_the_analytic_overlap():
     assert np.abs(v).max() < 1e-9 and np.abs(w).max() < 1e-9
     assert abs(x[0] - 0.3) < 1e-9 and abs(x[1] - 0.2) < 1e-9
     assert abs(abs(q[0]) - 1) < 1e-12    # no spurious rotation
-    assert counts == [0, 0, 4, 0]    # its 4 bottom corners over the slab's face
+    assert counts == [0, 0, 4, 0, 1]    # its 4 bottom corners over the slab's face: one pair
 
 
 def incline(theta_deg, mu):
@@ -291,6 +291,31 @@ def test_bed_of_spheres_and_octahedra_with_candidates_kept_or_not(tmp_path):
     assert full["zu"].min() < 0.2 + 0.05 + 0.6
     assert max_diff(full, bed(tmp_path, "kept", 1, grain2=spheres), KEYS) < 1e-8
     assert max_diff(full, bed(tmp_path, "kept2", 2, newton="on", grain2=spheres), KEYS) < 1e-8
+
+
+def hull_of_50_points(tmp_path):
+    """A rounded grain of 50 vertices on a sphere, 144 edges and 96 faces: more than
+    the one-word candidate lists name (64)."""
+    sys.path.insert(0, str(REPO / "python"))
+    from exadem.polyhedron_bulk import sphere_points
+    from exadem.shapes import hull_shape, write_shp
+
+    s = hull_shape(0.32 * sphere_points(50), 0.05, name="hull50")
+    assert (s.nv, s.ne, s.nf) == (50, 144, 96)
+    write_shp([s], tmp_path / "hull50.shp")
+    return f"file {tmp_path / 'hull50.shp'} density 2.0"
+
+
+def test_bed_of_many_vertex_grains_with_candidates_kept_or_not(tmp_path):
+    """Grains of 50 vertices among the octahedra: their pairs' candidate lists take two
+    words a candidate and lack the screens of bits; they find what testing every feature
+    pair at every step finds, on 1 and 2 ranks."""
+    grain = hull_of_50_points(tmp_path)
+    full = bed(tmp_path, "full", 1, margin="feature_margin 0", grain2=grain)
+    assert full["zu"].min() < 0.2 + 0.05 + 0.6
+    assert max_diff(full, bed(tmp_path, "kept", 1, grain2=grain), KEYS) < 1e-8
+    assert max_diff(full, bed(tmp_path, "kept2", 2, newton="on", grain2=grain), KEYS) < 1e-8
+    assert max_diff(full, bed(tmp_path, "cubes", 1), KEYS) > 1e-4    # (the grains are in use)
 
 
 BOX = "units lj\natom_style polyhedron\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
@@ -521,6 +546,7 @@ timestep 1e-4
         lmp.command("group one delete")
     lmp.command("run 0")
     counts = np.array([lmp.numpy.extract_compute("fc", 0, 1)[k] for k in range(4)])
+    bodies_in_contact = lmp.numpy.extract_compute("fc", 0, 1)[4]
     lmp.close()
     ref = census(x, q, read_shp(shape_file)[0])
     expected = ref["closest"] if rule == "closest" else ref["exadem"]
@@ -529,6 +555,9 @@ timestep 1e-4
            f"{ref['pairs']} pairs in contact")
     assert ref["pairs"] > 100 and expected.sum() > ref["pairs"]
     assert counts.tolist() == expected.tolist()
+    # one pair of bodies however many feature contacts (a pair whose cores cross deeply
+    # may have contacts by one rule only)
+    assert bodies_in_contact == ref[f"pairs_{rule}"]
     # every local minimum is a contact under both rules: ExaDEM's adds the pairs that
     # are none, the vertices' rule the corners of overlapping faces
     assert (ref["exadem"] - ref["spurious"] == ref["minima"]).all()
