@@ -183,7 +183,10 @@ def _pair_style(g, s):
 SCENES = ("polydrum", "polybed")
 KNOBS = ["timestep", "repeat", "feature_margin", "Minkowski radius", "resolution (sphere-like)",
          "resolution (elongated)", "spheres"]
-RESOLUTIONS = (50, 20, 12, 6)    # vertices of the hulls, the finest first
+# vertices of the hulls, the finest first (an elongated grain of 50 vertices runs over
+# 25 times as slowly as an octahedron: one drum window took more than 15 min here)
+RESOLUTIONS = (50, 20, 12, 6)
+RESOLUTIONS_ELONGATED = (20, 12, 6)
 
 
 def _knobs(quick):
@@ -200,7 +203,7 @@ def _knobs(quick):
     # (6 points on a sphere: the octahedron oct r5)
     out += [("resolution (sphere-like)", BulkSetting(grain=f"sph{n}" if n != 6 else "oct r5"))
             for n in RESOLUTIONS]
-    out += [("resolution (elongated)", BulkSetting(grain=f"elo{n}")) for n in RESOLUTIONS]
+    out += [("resolution (elongated)", BulkSetting(grain=f"elo{n}")) for n in RESOLUTIONS_ELONGATED]
     out += [("spheres", BulkSetting(grain="oct r5"))] + \
         [("spheres", BulkSetting(grain=f"sphere mu_r {m:g}")) for m in (0, 0.1, 0.2, 0.4)]
     return out
@@ -312,7 +315,7 @@ unfix           drum
 {_drum_wall(sc, g, True)}run             {int(round(sc.spinup / dt))}
 write_restart   bed.restart
 """
-    log, wall = _sa().run_lmp(lmp, script, workdir)
+    log, wall = _sa().run_lmp(lmp, script, workdir, timeout=3600)
     n = re.findall(r"with (\d+) atoms", log)
     if not n or int(n[-1]) != sc.grains:
         raise RuntimeError(f"{workdir}: {n[-1] if n else 0} grains poured into the drum, {sc.grains} asked")
@@ -343,7 +346,7 @@ reset_timestep  0
 dump            snap all custom {every} drum.dump id x y z vx vy vz
 run             {n_win}
 """
-    log, wall = sa.run_lmp(lmp, script, workdir)
+    log, wall = sa.run_lmp(lmp, script, workdir, timeout=3600)
     info = sa.parse_log(log)
     snaps = drumlib.read_dump(workdir / "drum.dump")
     (workdir / "drum.dump").unlink()
@@ -428,7 +431,7 @@ thermo          {every}
 run             {steps}
 write_dump      all custom final.txt id x y z modify sort id format float %.10g
 {count}"""
-    log, wall = sa.run_lmp(lmp, script, workdir)
+    log, wall = sa.run_lmp(lmp, script, workdir, timeout=3600)
     info = sa.parse_log(log)
     z = np.loadtxt(workdir / "final.txt", skiprows=9, ndmin=2)
     if len(z) != sc.grains:
@@ -655,13 +658,13 @@ def plot(rows, path, machine):
 
 
 def merge(path, rows, scenes, knobs):
-    """rows, and the rows of the other knobs of these scenes from an earlier CSV (path),
-    in the order of KNOBS."""
+    """rows, and from an earlier CSV (path) the rows of the other knobs and of the other
+    scenes, in the order of SCENES and KNOBS."""
     kept = []
     if pathlib.Path(path).is_file():
         with open(path, newline="") as fh:
             for r in csv.DictReader(fh):
-                if r["scene"] in scenes and r["knob"] not in knobs:
+                if r["scene"] not in scenes or r["knob"] not in knobs:
                     kept.append({k: _value(v) for k, v in r.items()})
     both = kept + rows
     return sorted(both, key=lambda r: (SCENES.index(r["scene"]), KNOBS.index(r["knob"])))
