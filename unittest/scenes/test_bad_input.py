@@ -256,9 +256,12 @@ def prism_shp(n, radius=0.05):
     return "\n".join(lines) + "\n"
 
 
-def test_shapes_beyond_64_features_warn_of_their_cost(tmp_path):
-    (tmp_path / "prism.shp").write_text(prism_shp(40))
-    log = run_lmp(POLY + f"""
+def test_shapes_beyond_4095_features_warn_of_their_cost(tmp_path):
+    """Shapes of up to 4095 vertices, edges and faces keep candidate lists (two words a
+    candidate beyond 64); beyond, their pairs are tested in full at every step."""
+    def log_of(n):
+        (tmp_path / "prism.shp").write_text(prism_shp(n))
+        return run_lmp(POLY + f"""
 comm_modify vel yes
 exadem/shape 1 file {tmp_path / 'prism.shp'}
 create_atoms 1 single 0 0 0
@@ -266,7 +269,9 @@ pair_style exadem/polyhedron
 pair_coeff * * kn 1e4 kt 2e3 mu 0.5 damp 0.3
 run 0
 """, tmp_path)
-    assert "has 80 vertices, 120 edges and 42 faces, more than 64" in log, log[-2000:]
+    assert "more than" not in log_of(40)    # 80 vertices, 120 edges, 42 faces: listed
+    log = log_of(1400)
+    assert "has 2800 vertices, 4200 edges and 1402 faces, more than 4095" in log, log[-2000:]
 
 
 def test_binary_garbage_in_a_shape_file_gives_a_readable_error(tmp_path):
