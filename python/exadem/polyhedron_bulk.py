@@ -322,15 +322,19 @@ write_restart   bed.restart
     return workdir / "bed.restart", wall
 
 
+def _start(s, workdir):
+    """A run of setting s in workdir: its grain, the shape command, the timestep."""
+    g = grain(s.grain)
+    workdir = pathlib.Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    return g, workdir, _shape_line(g, workdir), tc() / s.n
+
+
 def run_drum(lmp, sc, s, bed, workdir):
     """Continue a prepared drum at setting s: the angle of repose, the flowing-layer depth
     and the drum torque over the window."""
     sa = _sa()
-    g = grain(s.grain)
-    workdir = pathlib.Path(workdir)
-    workdir.mkdir(parents=True, exist_ok=True)
-    shape_line = _shape_line(g, workdir)
-    dt = tc() / s.n
+    g, workdir, shape_line, dt = _start(s, workdir)
     n_adapt = int(round(sc.adapt / dt))
     every = max(1, int(round(sc.window / sc.snapshots / dt)))
     n_win = every * sc.snapshots
@@ -394,11 +398,7 @@ QUICK_BED = dict(side=5 * D, grains=200, time=0.5, seeds=(31, 32))
 def run_bed(lmp, sc, s, seed, workdir):
     """Pour the grains onto a plane at setting s; packing fraction and coordination."""
     sa = _sa()
-    g = grain(s.grain)
-    workdir = pathlib.Path(workdir)
-    workdir.mkdir(parents=True, exist_ok=True)
-    shape_line = _shape_line(g, workdir)
-    dt = tc() / s.n
+    g, workdir, shape_line, dt = _start(s, workdir)
     L, H = sc.side, 40 * D
     every = max(1, int(round(0.04 / dt)))
     steps = int(round(sc.time / dt))
@@ -574,19 +574,15 @@ def _pm(r, k, spec):
 
 def write(rows, info, out, quick, machine):
     out = pathlib.Path(out)
-    with open(out / "polyhedron_bulk.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    _sa().write_csv(out / "polyhedron_bulk.csv", rows, COLUMNS)
     md = [f"# Bulk scenes of polyhedra and their sphere substitutes ({'quick' if quick else 'full'} sweep)",
           "", f"Machine: {machine}. Timings from this machine only (LAMMPS's `Loop time`, "
           "1 rank, 1 thread). Grains of the volume of a 2 mm sphere, kn 100 N/m, "
           f"t_c = {tc():.3e} s (one feature contact of two grains). Each knob against its "
           "first row (its finest setting); +- standard errors.", ""]
     dr = [r for r in rows if r["scene"] == "polydrum"]
-    if dr:
-        sc = info["polydrum"]
+    if dr:    # (rows kept from an earlier CSV: the scene as the sweep defines it)
+        sc = info.get("polydrum") or (DrumBulk(**QUICK_DRUM) if quick else DrumBulk())
         md += [f"## Drum ({sc.grains} grains, R = {sc.R * 1e3:g} mm, slice {sc.slice * 1e3:g} mm, "
                f"Froude {sc.froude:g}; window {sc.window:g} s after {sc.adapt:g} s)", "",
                "angle: dynamic angle of repose (exadem.drum); layer: flowing-layer depth in D; "
@@ -603,7 +599,7 @@ def write(rows, info, out, quick, machine):
         md.append("")
     bd = [r for r in rows if r["scene"] == "polybed"]
     if bd:
-        sc = info["polybed"]
+        sc = info.get("polybed") or (BedBulk(**QUICK_BED) if quick else BedBulk())
         md += [f"## Poured bed ({sc.grains} grains, periodic {sc.side / D:g} D x {sc.side / D:g} D, "
                f"{sc.time:g} s, seeds {', '.join(map(str, sc.seeds))})", "",
                "phi: packing fraction between 2 D above the floor and 1.5 D below the surface; "

@@ -764,13 +764,18 @@ def _impact_rows(rows):
             f"{r['tc_err_vs_full']:+.3g} |" for r in rows] + [""]
 
 
-def write_tables(rows, info, out, quick, machine_note=None):
-    out = pathlib.Path(out)
-    with open(out / "speed_accuracy.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
+def write_csv(path, rows, columns):
+    """The rows' values of the columns (empty where a row has none)."""
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
         w.writeheader()
         for r in rows:
-            w.writerow({k: r.get(k, "") for k in COLUMNS})
+            w.writerow({k: r.get(k, "") for k in columns})
+
+
+def write_tables(rows, info, out, quick, machine_note=None):
+    out = pathlib.Path(out)
+    write_csv(out / "speed_accuracy.csv", rows, COLUMNS)
     md = [f"# Speed and accuracy of exadem/sphere and of polyhedra ({'quick' if quick else 'full'} sweep)", "",
           f"Machine: {machine_note or _machine()}. Timings from this machine only "
           f"(loop times from LAMMPS's `Loop time`; wall times include start-up).", ""]
