@@ -28,9 +28,9 @@
    A pair with a body of more than 64 vertices, edges or faces lists each
    candidate in two words (kind and i's feature in 12 bits, j's feature), and
    without the screens that hold 64 features as bits: more candidates, each tested
-   as the full test would. The list holds, in order: for each vertex of i in turn its candidate faces,
-   edges and vertices of j; for each vertex of j its faces and edges of i; the
-   edge pairs, by i's edge then j's.
+   as the full test would. The list holds, in order: for each vertex of i in turn
+   its candidate faces, edges and vertices of j; for each vertex of j its faces and
+   edges of i; the edge pairs, by i's edge then j's.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_FEATURE_CANDIDATES_H
@@ -104,10 +104,6 @@ EXADEM_INLINE double segment_distance_sq(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
   return best;
 }
 
-// The candidate feature pairs of bodies i and j within the margin, through out(word)
-// in the order above. Returns the count of words, or -1 for a body with more than
-// MAX_WIDE_FEATURES vertices, edges or faces or a list of more than MAX_LIST_WORDS
-// (feature_contacts() then).
 // A wide pair's edge pairs within reach, put(EDGE_EDGE, ei, ej): the edges near the
 // other body's bounding sphere (of a body of more than NW edges, all of them, screened
 // in the loop), each pair's bounding spheres first.
@@ -306,6 +302,10 @@ int feature_candidates_of(const BodyView &i_turned, const BodyView &j_turned, do
   return count <= MAX_LIST_WORDS ? count : -1;
 }
 
+// The candidate feature pairs of bodies i and j within the margin, through out(word)
+// in the order above. Returns the count of words, or -1 for a body with more than
+// MAX_WIDE_FEATURES vertices, edges or faces or a list of more than MAX_LIST_WORDS
+// (feature_contacts() then).
 template <class Out>
 int feature_candidates(const BodyView &i, const BodyView &j, double margin, Out &&out)
 {
