@@ -43,7 +43,7 @@ struct PairExaDEMPolyhedronKokkos::ThreadSink {
   };
   std::vector<Chain> chains;
   std::vector<int> freed;
-  double counts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double counts[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   bigint deep = 0;
   int error = 0;    // 1: coincident atoms, 2: too many contacts
   tagint error_i = 0, error_j = 0;
@@ -100,6 +100,7 @@ struct PairExaDEMPolyhedronKokkos::ThreadSink {
                        fij.z, del.x, del.y, del.z);
   }
   void count(int cls, double w) { counts[cls] += w; }
+  void overlap(double fraction) { counts[5] = std::max(counts[5], fraction); }
   void deep_contact() { deep++; }
   void coincident(tagint i, tagint j) { fail(1, i, j, 0); }
   void too_many_contacts(tagint i, tagint j, int n) { fail(2, i, j, n); }
@@ -204,6 +205,7 @@ void PairExaDEMPolyhedronKokkos::settle_threads()
     }
     for (int slot : s.freed) fix_history->close_slot(slot);
     for (int k = 0; k < 5; k++) local_counts[k] += s.counts[k];
+    local_counts[5] = std::max(local_counts[5], s.counts[5]);
     deep_contacts += s.deep;
     s.chains.clear();
     s.freed.clear();

@@ -105,35 +105,6 @@ double turn_bound(const Quat &q0, const Quat &q, double r)
   return 2.0 * r * std::sqrt(std::min(minus, plus));
 }
 
-// A prism over a regular n-gon: 2n vertices, more than a one-word list names for
-// n > 32 (its pairs' lists take two words per candidate)
-Shape prism(int n, double radius)
-{
-  Shape s;
-  s.name = "prism";
-  s.radius = radius;
-  for (int z = 0; z < 2; z++)
-    for (int k = 0; k < n; k++)
-      s.vertices.push_back({0.5 * std::cos(2 * M_PI * k / n), 0.5 * std::sin(2 * M_PI * k / n),
-                            z ? 0.3 : -0.3});
-  auto face = [&](std::vector<int> v) {
-    if (s.face_offsets.empty()) s.face_offsets.push_back(0);
-    s.face_vertices.insert(s.face_vertices.end(), v.begin(), v.end());
-    s.face_offsets.push_back((int) s.face_vertices.size());
-  };
-  std::vector<int> bottom, top;
-  for (int k = 0; k < n; k++) {
-    bottom.push_back(n - 1 - k);
-    top.push_back(n + k);
-    face({k, (k + 1) % n, n + (k + 1) % n, n + k});
-    for (int e : {k, (k + 1) % n, k, n + k, n + k, n + (k + 1) % n}) s.edges.push_back(e);
-  }
-  face(bottom);
-  face(top);
-  EXPECT_EQ(finish_shape(s), "");
-  return s;
-}
-
 // Random pairs near contact, listed at one pose and tested at another: motions whose
 // bound is within the margin find the full test's contacts exactly; motions of four
 // margins miss some (the margin is what makes the list hold). With a prism of 72

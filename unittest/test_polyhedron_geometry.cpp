@@ -400,3 +400,59 @@ TEST(BodyOverlap, AgreesWithGJKAtAnyDepth)
   EXPECT_GT(apart, 1000);
   EXPECT_GT(overlapping - deep, 1000);
 }
+
+// GJK's answer for convex cores (the hulls' distance against the radii) is the full
+// test's (every feature pair, separating axes), for shapes of up to 72 vertices, at
+// every depth; within 1e-5 of the size of touching (a third of the poses: the radii
+// made to touch within 5e-10), where the faces of a shape file may be planar only to
+// 1e-5, it leaves the answer to the full test.
+TEST(BodyOverlap, GJKAgreesWithEveryFeaturePair)
+{
+  std::vector<Shape> shapes;
+  for (const Shape &s : test_shapes())
+    if (s.nfaces() > 0) shapes.push_back(s);
+  shapes.push_back(prism(36, 0.06));
+  shapes.push_back(prism(5, 0.0));    // (sharp: touching cores are the boundary)
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  int overlapping = 0, apart = 0, undecided = 0, differ = 0;
+  for (int trial = 0; trial < 30000; trial++) {
+    const Shape &a = shapes[trial % shapes.size()];
+    const Shape &b = shapes[(trial / shapes.size()) % shapes.size()];
+    Vec3 u = {uni(rng) - 0.5, uni(rng) - 0.5, uni(rng) - 0.5};
+    u = (1.0 / std::sqrt(dot(u, u))) * u;
+    const double span = a.bounding_radius + b.bounding_radius;
+    Placed pi(a, {0.1, -0.2, 0.3}, random_quat(rng));
+    Placed pj(b, pi.x + (span * 1.05 * uni(rng)) * u, random_quat(rng));
+    if (trial % 3 == 0) {    // the radii made to touch within 1e-9, the cores apart
+      const Placed ci(a, pi.x, pi.q, 0.0), cj(b, pj.x, pj.q, 0.0);
+      if (!rounded_bodies_overlap_in_full(ci.view(), cj.view())) {
+        const double half = 0.5 * core_distance(ci, cj) * (1.0 + 1e-9 * (uni(rng) - 0.5));
+        pi = Placed(a, pi.x, pi.q, half);
+        pj = Placed(b, pj.x, pj.q, half);
+      }
+    }
+    const BodyView vi = pi.view(), vj = pj.view();
+    const double reach = vi.bound + vj.bound;
+    const bool full = rounded_bodies_overlap_in_full(vi, vj);
+    const int gjk = dot(vi.center - vj.center, vi.center - vj.center) < reach * reach ?
+        hulls_closer_than(vi, vj, vi.radius + vj.radius) : -2;
+    if (gjk == -2) continue;
+    if (gjk == -1) {
+      undecided++;
+    } else if (gjk != (int) full) {
+      differ++;
+      ADD_FAILURE() << "trial " << trial << ": full " << full << " GJK " << gjk << ", the gap "
+                    << core_distance(pi, pj) - (pi.radius + pj.radius);
+    } else {
+      (full ? overlapping : apart)++;
+    }
+    EXPECT_EQ(rounded_bodies_overlap(vi, vj), full) << "trial " << trial;
+  }
+  std::printf("[ measured ] GJK against every feature pair: %d overlapping, %d apart, %d left to the "
+              "full test, %d differ\n", overlapping, apart, undecided, differ);
+  EXPECT_GT(overlapping, 5000);
+  EXPECT_GT(apart, 3000);
+  EXPECT_GT(undecided, 1000);    // (the poses made to touch)
+  EXPECT_LT(undecided, 12000);
+}

@@ -28,12 +28,15 @@ skins; 50 vertices), the spheres' against oct r5 at N 20. Standard errors: the d
 
 The drum: radius 25 mm, a periodic slice of 5 D, 800 grains poured in at rest, turned at
 Froude 0.15 (omega^2 R / g) into the steady regime at N 10 (one preparation per grain),
-then each setting continues for an adaptation and a measured window. The bed: 600 grains
-poured into a periodic 8 D x 8 D box onto a plane, settled; packing fraction of the
-grains whose centers lie between 2 D above the floor and 1.5 D below the surface (the
-height of all but the top monolayer), coordination Z = 2 (pairs in contact) / grains
-(compute exadem/feature/counts; for spheres the overlapping pairs of compute
-exadem/contacts), the walls' contacts not counted.
+then each setting continues for an adaptation and a measured window. The bed: 400 grains
+rained from a layer 10-15 D above a plane in a periodic 7 D x 7 D box, held by a drag at
+0.1 m/s as they fall (so that no impact overlaps deeper than about 1% of D), then settled
+without it; packing fraction of the grains' volume between 2 D above the floor and 1.5 D
+below the surface (all but the top monolayer), coordination Z = 2 (pairs in contact) /
+grains (compute exadem/feature/counts; for spheres the overlapping pairs of compute
+exadem/contacts), the walls' contacts not counted. Both scenes report the deepest
+overlap of a feature contact against the two grains' roundings (compute
+exadem/feature/counts, every step): at 1 the cores touch.
 """
 import csv
 import math
@@ -187,6 +190,7 @@ KNOBS = ["timestep", "repeat", "feature_margin", "Minkowski radius", "resolution
 # 25 times as slowly as an octahedron: one drum window took more than 15 min here)
 RESOLUTIONS = (50, 20, 12, 6)
 RESOLUTIONS_ELONGATED = (20, 12, 6)
+SPHERE_MURS = (0, 0.1, 0.2, 0.4)
 
 
 def _knobs(quick):
@@ -205,7 +209,7 @@ def _knobs(quick):
             for n in RESOLUTIONS]
     out += [("resolution (elongated)", BulkSetting(grain=f"elo{n}")) for n in RESOLUTIONS_ELONGATED]
     out += [("spheres", BulkSetting(grain="oct r5"))] + \
-        [("spheres", BulkSetting(grain=f"sphere mu_r {m:g}")) for m in (0, 0.1, 0.2, 0.4)]
+        [("spheres", BulkSetting(grain=f"sphere mu_r {m:g}")) for m in SPHERE_MURS]
     return out
 
 
@@ -307,15 +311,16 @@ def prepare_drum(lmp, sc, g, workdir, replica=0):
 {shape_line}region          pour block {-ux!r} {ux!r} 0 {sc.slice!r} {zlo!r} {zhi!r} units box
 {_common(g, BulkSetting(grain=g.name))}{_drum_wall(sc, g, False)}fix             pour all exadem/insert {every} {sc.grains} region pour seed {seed} total {sc.grains} &
                 velocity 0 0 -0.2{_insert_options(g, seed + 1)}
-timestep        {dt!r}
+{_deepest(g)}timestep        {dt!r}
 thermo          {every}
 run             {int(round(sc.pour / dt))}
 unfix           pour
 unfix           drum
 {_drum_wall(sc, g, True)}run             {int(round(sc.spinup / dt))}
-write_restart   bed.restart
+{_PRINT_DEEPEST if not g.is_sphere else ""}write_restart   bed.restart
 """
     log, wall = _sa().run_lmp(lmp, script, workdir, timeout=3600)
+    (workdir / "deepest.txt").write_text("%r %r\n" % _deepest_of(g, log))
     n = re.findall(r"with (\d+) atoms", log)
     if not n or int(n[-1]) != sc.grains:
         raise RuntimeError(f"{workdir}: {n[-1] if n else 0} grains poured into the drum, {sc.grains} asked")
@@ -348,8 +353,8 @@ thermo          {max(1, every // 4)}
 run             {n_adapt}
 reset_timestep  0
 dump            snap all custom {every} drum.dump id x y z vx vy vz
-run             {n_win}
-"""
+{_deepest(g)}run             {n_win}
+{_PRINT_DEEPEST if not g.is_sphere else ""}"""
     log, wall = sa.run_lmp(lmp, script, workdir, timeout=3600)
     info = sa.parse_log(log)
     snaps = drumlib.read_dump(workdir / "drum.dump")
@@ -378,7 +383,8 @@ run             {n_win}
                 torque=torque, torque_sem=torque_sem, atoms=snaps[0].natoms,
                 steps=info["steps"], loop_s=info["loop"], wall_s=wall,
                 particle_steps_per_s=info["particle_steps"] / info["loop"],
-                phys_per_wall=(n_adapt + n_win) * dt / info["loop"])
+                phys_per_wall=(n_adapt + n_win) * dt / info["loop"],
+                **dict(zip(("deepest", "deepest_mean"), _deepest_of(g, log))))
 
 
 # ---------------------------------------------------------------------------------------
@@ -388,11 +394,46 @@ run             {n_win}
 class BedBulk:
     side: float = 7 * D            # periodic in x and y
     grains: int = 400
-    time: float = 0.8              # s, poured and settled
+    fall: float = 0.1              # m/s, the grains' terminal speed in the pour (a drag)
+    pour: float = 0.8              # s, poured under the drag
+    settle: float = 0.3            # s, then settled without it
     seeds: tuple = (31, 32, 33)
 
+    @property
+    def time(self):
+        return self.pour + self.settle
 
-QUICK_BED = dict(side=5 * D, grains=200, time=0.5, seeds=(31, 32))
+
+QUICK_BED = dict(side=5 * D, grains=200, pour=0.6, settle=0.15, seeds=(31, 32))
+
+
+def impact_overlap(speed):
+    """The overlap of a feature contact of two grains meeting at speed (linear law)."""
+    return speed * math.sqrt(0.5 * MASS / KN)
+
+
+def _drag(fall):
+    """A drag that holds the falling grains at the speed fall: gamma = m g / fall. Soft
+    grains poured from a height meet at speeds whose overlaps, v (m_eff/kn)^(1/2), would
+    cross the cores of the sharper grains (1.2 m/s: 13% of D); fall 0.1 m/s: 1.1% of D,
+    under the 4% of two 2% roundings. (A real pour's stiffness is far higher.)"""
+    return f"fix             drag all viscous {MASS * 9.81 / fall!r}\n"
+
+
+def _deepest(g):
+    """The deepest overlap of a feature contact, as a fraction of the two roundings, at
+    every step (polyhedra; nothing for spheres)."""
+    return "" if g.is_sphere else ("compute         fc all exadem/feature/counts\n"
+                                   "fix             deepest all vector 1 c_fc[6]\n")
+
+
+def _deepest_of(g, log):
+    """The deepest overlap of the run, and the mean over its steps of each step's deepest."""
+    m = re.findall(r"^deepest overlap (\S+) mean (\S+)", log, re.M)
+    return tuple(map(float, m[-1])) if m and not g.is_sphere else (float("nan"), float("nan"))
+
+
+_PRINT_DEEPEST = 'print           "deepest overlap $(max(f_deepest)) mean $(ave(f_deepest))"\n'
 
 
 def run_bed(lmp, sc, s, seed, workdir):
@@ -401,16 +442,16 @@ def run_bed(lmp, sc, s, seed, workdir):
     g, workdir, shape_line, dt = _start(s, workdir)
     L, H = sc.side, 40 * D
     every = max(1, int(round(0.04 / dt)))
-    steps = int(round(sc.time / dt))
+    n_pour, n_settle = int(round(sc.pour / dt)), int(round(sc.settle / dt))
+    steps = n_pour + n_settle
     if g.is_sphere:
         count = ("compute         net all exadem/contacts\n"
                  "dump            net all local 1 contacts.txt c_net[3]\n"
                  "thermo_style    custom step ke\n"
                  "run             0 post no\n")
     else:
-        count = ("compute         fc all exadem/feature/counts\n"
-                 "thermo_style    custom step ke c_fc[5]\n"
-                 "run             0 post no\n")
+        count = ("thermo_style    custom step ke c_fc[5]\n"
+                 "run             0 post no\n" + _PRINT_DEEPEST)
     script = f"""# poured bed: {s.label}, seed {seed}
 units           si
 atom_style      {'sphere' if g.is_sphere else 'polyhedron'}
@@ -420,15 +461,18 @@ newton          off
 comm_modify     vel yes
 region          box block 0 {L!r} 0 {L!r} 0 {H!r} units box
 create_box      1 box
-{shape_line}region          pour block 0 {L!r} 0 {L!r} {4 * D!r} {H!r} units box
+{shape_line}region          pour block 0 {L!r} 0 {L!r} {10 * D!r} {15 * D!r} units box
 {_common(g, s)}fix             floor all exadem/wall/plane point 0 0 0 normal 0 0 1 {law(MU_WALL)}{_wall_rolling(g, 0.5 * D)}
-fix             pour all exadem/insert {every} {sc.grains} region pour seed {seed} total {sc.grains} &
-                velocity 0 0 -0.2{_insert_options(g, seed + 100)}
-timestep        {dt!r}
+{_drag(sc.fall)}fix             pour all exadem/insert {every} {sc.grains} region pour seed {seed} total {sc.grains} &
+                volume_fraction 0.2 velocity 0 0 {-sc.fall!r}{_insert_options(g, seed + 100)}
+{_deepest(g)}timestep        {dt!r}
 thermo_style    custom step time ke
 thermo_modify   norm no
 thermo          {every}
-run             {steps}
+run             {n_pour}
+unfix           pour
+unfix           drag
+run             {n_settle}
 write_dump      all custom final.txt id x y z modify sort id format float %.10g
 {count}"""
     log, wall = sa.run_lmp(lmp, script, workdir, timeout=3600)
@@ -451,7 +495,7 @@ write_dump      all custom final.txt id x y z modify sort id format float %.10g
     else:
         pairs = last[2]
     return dict(phi=phi, z=2.0 * pairs / sc.grains, ke=last[1] / (sc.grains * MASS * 9.81 * D),
-                height=hi, info=info, wall=wall, steps=steps, dt=dt)
+                deepest=_deepest_of(g, log), height=hi, info=info, wall=wall, steps=steps, dt=dt)
 
 
 def bed_row(sc, s, runs):
@@ -462,7 +506,8 @@ def bed_row(sc, s, runs):
     return dict(scene="polybed", grain=s.grain, setting=s.label, n=s.n, margin=s.margin,
                 dt=runs[0]["dt"], phi=float(np.mean(phis)), phi_sem=sem(phis),
                 coordination=float(np.mean(zs)), coordination_sem=sem(zs),
-                ke_end=max(r["ke"] for r in runs), atoms=sc.grains,
+                ke_end=max(r["ke"] for r in runs), deepest=max(r["deepest"][0] for r in runs),
+                deepest_mean=float(np.mean([r["deepest"][1] for r in runs])), atoms=sc.grains,
                 steps=sum(r["info"]["steps"] for r in runs), loop_s=loop,
                 wall_s=sum(r["wall"] for r in runs),
                 particle_steps_per_s=sum(r["info"]["particle_steps"] for r in runs) / loop,
@@ -501,12 +546,21 @@ def _finish(knob_rows, keys):
     return out
 
 
-def sweep(lmp, scenes, quick, workroot, log=print, knobs=None):
-    """Run the bulk scenes (all knobs, or those named); returns (rows, info)."""
+def tuned_of(rows):
+    """The tuned spheres of an earlier drum sweep's rows (the last tuning step), or None."""
+    mur = [grain(r["grain"]).mur for r in rows if r["scene"] == "polydrum" and r["knob"] == "spheres"
+           and r["grain"].startswith("sphere")]
+    mur = [m for m in mur if m not in SPHERE_MURS]
+    return BulkSetting(grain=f"sphere mu_r {mur[-1]:.3f}") if mur else None
+
+
+def sweep(lmp, scenes, quick, workroot, log=print, knobs=None, earlier=()):
+    """Run the bulk scenes (all knobs, or those named); returns (rows, info). Without
+    the drum, the bed takes its tuned spheres from the earlier rows of a drum sweep."""
     workroot = pathlib.Path(workroot)
     knobs = [(k, s) for k, s in _knobs(quick) if not knobs or k in knobs]
     rows, info = [], dict(times={})
-    tuned = None
+    tuned = None if "polydrum" in scenes or quick else tuned_of(earlier)
     if "polydrum" in scenes:
         t0 = time.perf_counter()
         sc = DrumBulk(**QUICK_DRUM) if quick else DrumBulk()
@@ -525,18 +579,23 @@ def sweep(lmp, scenes, quick, workroot, log=print, knobs=None):
                 r = results[s]
                 log(f"polydrum {s.label:32s} angle {r['angle']:.2f} +- {r['angle_sem']:.2f} deg, "
                     f"layer {r['depth']:.2f} +- {r['depth_sem']:.2f} D, torque {r['torque'] * 1e3:.3f} "
-                    f"+- {r['torque_sem'] * 1e3:.3f} mN m/m, {r['particle_steps_per_s']:.3g} p-steps/s, "
-                    f"{r['wall_s']:.0f} s")
+                    f"+- {r['torque_sem'] * 1e3:.3f} mN m/m, deepest {r['deepest']:.2f} (mean "
+                    f"{r['deepest_mean']:.2f}), {r['particle_steps_per_s']:.3g} p-steps/s, {r['wall_s']:.0f} s")
             knob_rows.setdefault(knob, []).append(results[s])
 
         for knob, s in knobs:
             one(knob, s)
         target = results.get(BulkSetting())
-        if target and not quick:
+        # the tuning: interpolated between the spheres' angles, then once more between
+        # the nearest two, the first guess among them, if it missed by more than the
+        # drum resolves (the angle is not linear in MUR)
+        for _ in range(2 if target and not quick else 0):
             mur = _tuned_mur(results, target["angle"])
-            if mur is not None:
-                tuned = BulkSetting(grain=f"sphere mu_r {mur:.3f}")
-                one("spheres", tuned)
+            if mur is None or (tuned and abs(results[tuned]["angle"] - target["angle"]) <=
+                               max(1.0, 2.0 * results[tuned]["angle_sem"])):
+                break
+            tuned = BulkSetting(grain=f"sphere mu_r {mur:.3f}")
+            one("spheres", tuned)
         rows += _finish(knob_rows, ("angle", "depth", "torque"))
         info["times"]["polydrum"] = time.perf_counter() - t0
     if "polybed" in scenes:
@@ -551,7 +610,8 @@ def sweep(lmp, scenes, quick, workroot, log=print, knobs=None):
                 results[s] = r = bed_row(sc, s, runs)
                 log(f"polybed  {s.label:32s} phi {r['phi']:.4f} +- {r['phi_sem']:.4f}, Z "
                     f"{r['coordination']:.3f} +- {r['coordination_sem']:.3f}, ke/(N m g D) "
-                    f"{r['ke_end']:.1e}, {r['particle_steps_per_s']:.3g} p-steps/s, {r['wall_s']:.0f} s")
+                    f"{r['ke_end']:.1e}, deepest {r['deepest']:.2f} (mean {r['deepest_mean']:.2f}), "
+                    f"{r['particle_steps_per_s']:.3g} p-steps/s, {r['wall_s']:.0f} s")
             knob_rows.setdefault(knob, []).append(results[s])
         rows += _finish(knob_rows, ("phi", "coordination"))
         info["times"]["polybed"] = time.perf_counter() - t0
@@ -565,11 +625,19 @@ COLUMNS = ["scene", "knob", "setting", "reference", "grain", "n", "margin", "dt"
            "angle_err", "angle_err_sem", "depth", "depth_sem", "depth_err", "depth_err_sem", "torque",
            "torque_sem", "torque_err", "torque_err_sem", "phi", "phi_sem", "phi_err", "phi_err_sem",
            "coordination", "coordination_sem", "coordination_err", "coordination_err_sem", "ke_end",
+           "deepest", "deepest_mean",
            "atoms", "steps", "loop_s", "wall_s", "particle_steps_per_s", "phys_per_wall"]
 
 
 def _pm(r, k, spec):
     return f"{r[k]:{spec}} +- {r[k + '_sem']:{spec}}"
+
+
+def _deep(r):
+    """The deepest overlap of the run and its steps' mean, of the roundings; - for spheres
+    and for rows measured before they were."""
+    d, m = r.get("deepest"), r.get("deepest_mean")
+    return f"{d:.2f} ({m:.2f})" if isinstance(d, float) and math.isfinite(d) else "-"
 
 
 def write(rows, info, out, quick, machine):
@@ -586,31 +654,35 @@ def write(rows, info, out, quick, machine):
         md += [f"## Drum ({sc.grains} grains, R = {sc.R * 1e3:g} mm, slice {sc.slice * 1e3:g} mm, "
                f"Froude {sc.froude:g}; window {sc.window:g} s after {sc.adapt:g} s)", "",
                "angle: dynamic angle of repose (exadem.drum); layer: flowing-layer depth in D; "
-               "torque: on the drum per unit length of slice (mN m / m).", "",
+               "torque: on the drum per unit length of slice (mN m / m); deepest: the deepest "
+               "overlap of a feature contact in the window, and the mean of each step's deepest, "
+               "as a fraction of the two grains' roundings (1: the cores touch).", "",
                "| knob | setting | angle (deg) | abs dev | layer (D) | abs dev | torque | abs dev | "
-               "particle-steps/s | sim s per wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
+               "deepest | particle-steps/s | sim s per wall s |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in dr:
             t = {k: r[k] * 1e3 for k in ("torque", "torque_sem", "torque_err", "torque_err_sem")}
             md.append(f"| {r['knob']} | {r['setting']} | {_pm(r, 'angle', '.2f')} | "
                       f"{_pm(r, 'angle_err', '.2f')} | {_pm(r, 'depth', '.2f')} | "
                       f"{_pm(r, 'depth_err', '.2f')} | {_pm(t, 'torque', '.3f')} | "
-                      f"{_pm(t, 'torque_err', '.3f')} | {r['particle_steps_per_s']:.3g} | "
+                      f"{_pm(t, 'torque_err', '.3f')} | {_deep(r)} | {r['particle_steps_per_s']:.3g} | "
                       f"{r['phys_per_wall']:.4f} |")
         md.append("")
     bd = [r for r in rows if r["scene"] == "polybed"]
     if bd:
         sc = info.get("polybed") or (BedBulk(**QUICK_BED) if quick else BedBulk())
         md += [f"## Poured bed ({sc.grains} grains, periodic {sc.side / D:g} D x {sc.side / D:g} D, "
-               f"{sc.time:g} s, seeds {', '.join(map(str, sc.seeds))})", "",
+               f"falling at {sc.fall:g} m/s for {sc.pour:g} s, then settled {sc.settle:g} s; seeds "
+               f"{', '.join(map(str, sc.seeds))})", "",
                "phi: packing fraction between 2 D above the floor and 1.5 D below the surface; "
                "Z: coordination number (pairs in contact x 2 / grains, walls not counted); "
-               "ke: kinetic energy at the end / (N m g D).", "",
-               "| knob | setting | phi | abs dev | Z | abs dev | ke | particle-steps/s | "
-               "sim s per wall s |", "|---|---|---|---|---|---|---|---|---|"]
+               "ke: kinetic energy at the end / (N m g D); deepest: as for the drum, over the "
+               "pour and the settling.", "",
+               "| knob | setting | phi | abs dev | Z | abs dev | ke | deepest | particle-steps/s | "
+               "sim s per wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
         for r in bd:
             md.append(f"| {r['knob']} | {r['setting']} | {_pm(r, 'phi', '.4f')} | "
                       f"{_pm(r, 'phi_err', '.4f')} | {_pm(r, 'coordination', '.3f')} | "
-                      f"{_pm(r, 'coordination_err', '.3f')} | {r['ke_end']:.1e} | "
+                      f"{_pm(r, 'coordination_err', '.3f')} | {r['ke_end']:.1e} | {_deep(r)} | "
                       f"{r['particle_steps_per_s']:.3g} | {r['phys_per_wall']:.4f} |")
         md.append("")
     t = info.get("times", {})
@@ -653,15 +725,18 @@ def plot(rows, path, machine):
     plt.close(fig)
 
 
+def read_rows(path):
+    """The rows of an earlier CSV (none if there is none)."""
+    if not pathlib.Path(path).is_file():
+        return []
+    with open(path, newline="") as fh:
+        return [{k: _value(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+
+
 def merge(path, rows, scenes, knobs):
     """rows, and from an earlier CSV (path) the rows of the other knobs and of the other
     scenes, in the order of SCENES and KNOBS."""
-    kept = []
-    if pathlib.Path(path).is_file():
-        with open(path, newline="") as fh:
-            for r in csv.DictReader(fh):
-                if r["scene"] not in scenes or r["knob"] not in knobs:
-                    kept.append({k: _value(v) for k, v in r.items()})
+    kept = [r for r in read_rows(path) if r["scene"] not in scenes or r["knob"] not in knobs]
     both = kept + rows
     return sorted(both, key=lambda r: (SCENES.index(r["scene"]), KNOBS.index(r["knob"])))
 

@@ -59,7 +59,8 @@ Scenes and errors:
           fraction, coordination), swept over dt, the Minkowski radius, feature_margin
           and the shape resolution, and spheres of the same volume with and without
           rolling resistance; --knobs runs some knobs only, the others' rows kept from
-          the polyhedron_bulk.csv already in --out.
+          the polyhedron_bulk.csv already in --out (a full run of one of the two
+          keeps the other's rows; the bed alone takes its tuned spheres from them).
 Cost: particle-steps per second (atoms x steps / LAMMPS's "Loop time"), physical time
 simulated per wall-clock second, and steps per collision time of the full-stiffness
 material (t_c,full / dt = N / sqrt(f), machine independent).
@@ -994,7 +995,9 @@ def main(argv=None):
     try:
         rows, info = sweep(lmp, [s for s in opt.scenes if s not in bulk_scenes], opt.quick, work,
                            keep_dumps=bool(opt.keep))
-        bulk, binfo = polyhedron_bulk.sweep(lmp, bulk_scenes, opt.quick, work, knobs=opt.knobs) \
+        bulk, binfo = polyhedron_bulk.sweep(
+            lmp, bulk_scenes, opt.quick, work, knobs=opt.knobs,
+            earlier=polyhedron_bulk.read_rows(out / "polyhedron_bulk.csv") if not opt.quick else ()) \
             if bulk_scenes else ([], dict(times={}))
     finally:
         if not opt.keep:
@@ -1010,8 +1013,9 @@ def main(argv=None):
             polyhedron_impacts.plot(rows, out / "polyhedra.png", machine)
             wrote.append("polyhedra.png")
     if bulk_scenes:
-        if opt.knobs:
-            bulk = polyhedron_bulk.merge(out / "polyhedron_bulk.csv", bulk, bulk_scenes, opt.knobs)
+        if opt.knobs or not opt.quick:    # (a full sweep of one scene keeps the other's rows)
+            bulk = polyhedron_bulk.merge(out / "polyhedron_bulk.csv", bulk, bulk_scenes,
+                                         opt.knobs or polyhedron_bulk.KNOBS)
         polyhedron_bulk.write(bulk, binfo, out, opt.quick, machine)
         polyhedron_bulk.plot(bulk, out / "polyhedron_bulk.png", machine)
         wrote += ["polyhedron_bulk.png", "polyhedron_bulk.csv", "polyhedron_bulk.md"]

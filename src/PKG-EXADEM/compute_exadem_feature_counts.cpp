@@ -27,15 +27,16 @@ ComputeExaDEMFeatureCounts::ComputeExaDEMFeatureCounts(LAMMPS *lmp, int narg, ch
   if (narg != 3)
     error->all(FLERR, "compute {} exadem/feature/counts takes no arguments, got '{}'", id, arg[3]);
   vector_flag = 1;
-  size_vector = 5;
-  extvector = 1;
-  vector = new double[5];
-  for (int k = 0; k < 5; k++) vector[k] = 0.0;
+  size_vector = 6;
+  extvector = -1;    // counts are extensive, the deepest overlap (a fraction) is not
+  extlist = new int[6]{1, 1, 1, 1, 1, 0};
+  vector = new double[6]();
 }
 
 ComputeExaDEMFeatureCounts::~ComputeExaDEMFeatureCounts()
 {
   delete[] vector;
+  delete[] extlist;
 }
 
 void ComputeExaDEMFeatureCounts::init()

@@ -15,8 +15,10 @@
    inserted must be refused in that case too. Here a body's core is its convex
    polyhedron (a shape with faces) or the union of its vertices and edges (a
    sphere, a spherocylinder, a cross of sticks), and two bodies overlap when
-   their cores intersect or come closer than the sum of the radii. Exact and
-   brute force (every feature pair): for insertion, not for the force loop.
+   their cores intersect or come closer than the sum of the radii. Convex cores
+   are decided by GJK's distance of their vertices' hulls (a few passes over
+   the vertices); the rest, and a GJK that does not settle, by brute force
+   (every feature pair). For insertion, not for the force loop.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EXADEM_BODY_OVERLAP_H
@@ -26,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace ExaDEM {
 
@@ -178,8 +181,9 @@ inline bool sticks_meet_polyhedron(const BodyView &sticks, const BodyView &b)
   return false;
 }
 
-// Whether the rounded bodies a and b overlap (closer than touching).
-inline bool rounded_bodies_overlap(const BodyView &a, const BodyView &b)
+// Whether the rounded bodies a and b overlap (closer than touching), every feature
+// pair tested.
+inline bool rounded_bodies_overlap_in_full(const BodyView &a, const BodyView &b)
 {
   const Vec3 dc = a.center - b.center;
   if (dot(dc, dc) >= (a.bound + b.bound) * (a.bound + b.bound)) return false;
@@ -187,6 +191,160 @@ inline bool rounded_bodies_overlap(const BodyView &a, const BodyView &b)
   if (a.nf > 0 && b.nf == 0 && sticks_meet_polyhedron(b, a)) return true;
   if (b.nf > 0 && a.nf == 0 && sticks_meet_polyhedron(a, b)) return true;
   return feature_distance(a, b) < a.radius + b.radius;
+}
+
+// ---------------------------------------------------------------------------
+// GJK on the Minkowski difference of two vertex hulls (Gilbert, Johnson and
+// Keerthi 1988; the simplex's closest point by its Voronoi regions)
+
+// The vertex of b farthest along d.
+inline Vec3 hull_support(const BodyView &b, Vec3 d)
+{
+  int best = 0;
+  double h = dot(b.vertex[0], d);
+  for (int v = 1; v < b.nv; v++) {
+    const double t = dot(b.vertex[v], d);
+    if (t > h) {
+      h = t;
+      best = v;
+    }
+  }
+  return b.vertex[best];
+}
+
+// A simplex of up to 4 points of the difference, reduced to the face (vertex,
+// edge, triangle) whose interior holds the point closest to the origin.
+struct DifferenceSimplex {
+  Vec3 w[4];
+  int n = 0;
+
+  void keep(std::initializer_list<int> ids)
+  {
+    Vec3 kept[4];
+    int m = 0;
+    for (int k : ids) kept[m++] = w[k];
+    for (int k = 0; k < m; k++) w[k] = kept[k];
+    n = m;
+  }
+
+  // The closest point of the segment w[i] w[j] to the origin; reduces to it.
+  Vec3 segment(int i, int j)
+  {
+    const Vec3 a = w[i], ab = w[j] - w[i];
+    const double t = -dot(a, ab), len2 = dot(ab, ab);
+    if (t <= 0.0 || !(len2 > 0.0)) {
+      keep({i});
+      return a;
+    }
+    if (t >= len2) {
+      keep({j});
+      return w[0];
+    }
+    keep({i, j});
+    return a + (t / len2) * ab;
+  }
+
+  // The closest point of the triangle w[i] w[j] w[k] (Ericson, Real-Time Collision
+  // Detection 5.1.5, the query point at the origin); reduces to its feature.
+  Vec3 triangle(int i, int j, int k)
+  {
+    const Vec3 a = w[i], b = w[j], c = w[k], ab = b - a, ac = c - a;
+    const double d1 = -dot(ab, a), d2 = -dot(ac, a);
+    if (d1 <= 0.0 && d2 <= 0.0) return keep({i}), a;
+    const double d3 = -dot(ab, b), d4 = -dot(ac, b);
+    if (d3 >= 0.0 && d4 <= d3) return keep({j}), b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return keep({i, j}), a + (d1 / (d1 - d3)) * ab;
+    const double d5 = -dot(ab, c), d6 = -dot(ac, c);
+    if (d6 >= 0.0 && d5 <= d6) return keep({k}), c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return keep({i, k}), a + (d2 / (d2 - d6)) * ac;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+      return keep({j, k}), b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    const double denom = va + vb + vc;
+    if (!(std::fabs(denom) > 0.0)) return segment(i, j);    // (a degenerate triangle)
+    keep({i, j, k});
+    return a + (vb / denom) * ab + (vc / denom) * ac;
+  }
+
+  // The closest point of the tetrahedron to the origin: 1 and reduced to the nearest
+  // of the faces the origin is beyond, 0 with the origin inside, -1 if it is flat.
+  int tetrahedron(Vec3 &closest, double scale)
+  {
+    static const int face[4][4] = {{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}};
+    const Vec3 all[4] = {w[0], w[1], w[2], w[3]};
+    const double volume = dot(all[3] - all[0], cross(all[1] - all[0], all[2] - all[0]));
+    if (!(std::fabs(volume) > 1e-12 * scale * scale * scale)) return -1;
+    double best = INFINITY;
+    Vec3 kept[3];
+    int nkept = 0;
+    for (const int *f : face) {
+      const Vec3 normal = cross(all[f[1]] - all[f[0]], all[f[2]] - all[f[0]]);
+      const double origin_side = -dot(all[f[0]], normal), inner_side = dot(all[f[3]] - all[f[0]], normal);
+      if (origin_side * inner_side >= 0.0) continue;    // the origin is on the tetrahedron's side
+      w[0] = all[f[0]];
+      w[1] = all[f[1]];
+      w[2] = all[f[2]];
+      n = 3;
+      const Vec3 p = triangle(0, 1, 2);
+      if (dot(p, p) < best) {
+        best = dot(p, p);
+        closest = p;
+        nkept = n;
+        for (int k = 0; k < n; k++) kept[k] = w[k];
+      }
+    }
+    if (nkept == 0) return 0;
+    for (int k = 0; k < nkept; k++) w[k] = kept[k];
+    n = nkept;
+    return 1;
+  }
+};
+
+// Whether the hulls of a's and b's vertices come closer than gap: 1 yes, 0 no, -1
+// undecided: within 1e-5 of the bodies' size of gap (where the hull and the faces
+// may part: a face of a shape file need only be planar to 1e-5 of its size), GJK
+// not settled, or a degenerate simplex.
+inline int hulls_closer_than(const BodyView &a, const BodyView &b, double gap)
+{
+  const double scale = a.bound + b.bound, tol = 1e-12 * scale * scale;
+  const double inside = std::max(0.0, gap - 1e-5 * scale), beyond = gap + 1e-5 * scale;
+  DifferenceSimplex s;
+  Vec3 v = a.center - b.center;    // (a point of the difference's hull)
+  s.w[0] = hull_support(a, -1.0 * v) - hull_support(b, v);
+  s.n = 1;
+  v = s.w[0];
+  for (int pass = 0; pass < 64; pass++) {
+    const double vv = dot(v, v);
+    if (vv < inside * inside) return 1;    // a point of the difference within gap
+    const Vec3 w = hull_support(a, -1.0 * v) - hull_support(b, v);
+    const double vw = dot(v, w);
+    if (vw > 0.0 && vw * vw >= beyond * beyond * vv) return 0;    // a plane separating them by gap
+    if (vv - vw <= tol) return -1;    // settled at the distance gap itself
+    for (int k = 0; k < s.n; k++)
+      if (dot(s.w[k] - w, s.w[k] - w) <= tol) return -1;    // (no progress)
+    s.w[s.n++] = w;
+    if (s.n == 2) v = s.segment(0, 1);
+    else if (s.n == 3) v = s.triangle(0, 1, 2);
+    else {
+      const int beyond = s.tetrahedron(v, scale);
+      if (beyond <= 0) return beyond == 0 ? 1 : -1;    // the origin inside: the cores intersect
+    }
+  }
+  return -1;
+}
+
+// Whether the rounded bodies a and b overlap (closer than touching).
+inline bool rounded_bodies_overlap(const BodyView &a, const BodyView &b)
+{
+  const Vec3 dc = a.center - b.center;
+  if (dot(dc, dc) >= (a.bound + b.bound) * (a.bound + b.bound)) return false;
+  if (a.nf > 0 && b.nf > 0) {    // (convex cores: the hulls of their vertices)
+    const int closer = hulls_closer_than(a, b, a.radius + b.radius);
+    if (closer >= 0) return closer == 1;
+  }
+  return rounded_bodies_overlap_in_full(a, b);
 }
 
 }    // namespace ExaDEM

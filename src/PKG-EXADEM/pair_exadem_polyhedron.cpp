@@ -332,10 +332,12 @@ void PairExaDEMPolyhedron::check_deep_contacts()
                    "the collision time, kn against the load, the initial positions)", total);
 }
 
-// summed over the ranks when asked (by compute exadem/feature/counts, on every rank)
+// summed over the ranks when asked (by compute exadem/feature/counts, on every rank),
+// the deepest overlap the largest of them
 void PairExaDEMPolyhedron::feature_counts(double *counts)
 {
   MPI_Allreduce(local_counts, counts, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local_counts[5], &counts[5], 1, MPI_DOUBLE, MPI_MAX, world);
 }
 
 /* ----------------------------------------------------------------------

@@ -85,7 +85,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   std::vector<char> placed;
   std::vector<int> type_vertices;
   bigint counted_step;
-  double local_counts[5];    // the feature kinds, then the pairs of bodies in contact
+  double local_counts[6];    // the feature kinds, the pairs of bodies in contact, the deepest overlap
   // per type: the radius of the ball about the mass center inside the core; pair
   // evaluations closer than two such balls since the last check, here; whether
   // this run has warned of them

@@ -121,6 +121,7 @@ void PairExaDEMPolyhedron::evaluate_atom(int ii, PairScratch &scratch, Sink &sin
     const bool hertz = p.law == ExaDEM::LAW_HERTZ;
     const double bj_radius = hertz ? view(j).radius : 0.0;
     found.clear();
+    double rounding = 1.0;    // (the two Minkowski radii: what an overlap is measured by)
     if (near) {
       if (!(dot(del, del) > 0.0)) {
         sink.coincident(atom->tag[i], atom->tag[j]);
@@ -138,6 +139,7 @@ void PairExaDEMPolyhedron::evaluate_atom(int ii, PairScratch &scratch, Sink &sin
       vi_grown.bound += grow;
       vj_grown.radius += grow;
       vj_grown.bound += grow;
+      rounding = bi.radius + vj_grown.radius - grow;
       const auto add = [&](int kind, int fi, int fj, FeatureContact c) {
         c.dn -= 2.0 * grow;
         found.push_back({kind, fi, fj, c});
@@ -211,7 +213,10 @@ void PairExaDEMPolyhedron::evaluate_atom(int ii, PairScratch &scratch, Sink &sin
       if (slot != -1) kept.push_back(slot);
       apply(arm_i, arm_j, cf.force);
       if (eflag_either) evdwl += ExaDEM::law_elastic_energy<true>(p, reff, c.dn, cf.ft);
-      if (i < nlocal) sink.count(count_class(fc.kind), (newton_pair || j < nlocal) ? 1.0 : 0.5);
+      if (i < nlocal) {
+        sink.count(count_class(fc.kind), (newton_pair || j < nlocal) ? 1.0 : 0.5);
+        sink.overlap(c.dn / rounding);
+      }
       touching = true;
     }
     if (touching && i < nlocal) sink.count(4, (newton_pair || j < nlocal) ? 1.0 : 0.5);
@@ -319,6 +324,7 @@ struct PairExaDEMPolyhedron::DirectSink {
                        fij.z, del.x, del.y, del.z);
   }
   void count(int cls, double w) { pair->local_counts[cls] += w; }
+  void overlap(double fraction) { pair->local_counts[5] = std::max(pair->local_counts[5], fraction); }
   void deep_contact() { pair->deep_contacts++; }
   void coincident(tagint i, tagint j) { pair->coincident_error(i, j); }
   void too_many_contacts(tagint i, tagint j, int n) { pair->too_many_error(i, j, n); }

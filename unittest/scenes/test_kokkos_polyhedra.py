@@ -50,7 +50,7 @@ fix             drum all exadem/wall/cylinder axis y center 0 0 0 radius 2.8 ome
                 caps -1.5 1.5 kn 2e4 kt 6e3 mu 0.6 restitution 0.5
 fix             floor all exadem/wall/plane point 0 0 -2.4 normal 0 0 1 kn 2e4 kt 6e3 mu 0.6 restitution 0.5
 compute         fc all exadem/feature/counts
-thermo_style    custom step ke c_fc[1] c_fc[2] c_fc[3] c_fc[4] f_drum[5]
+thermo_style    custom step ke c_fc[1] c_fc[2] c_fc[3] c_fc[4] f_drum[5] c_fc[6]
 thermo_modify   norm no format float %.15g
 thermo          100
 timestep        4e-4
@@ -68,14 +68,19 @@ def state(tmp_path, name, nprocs=1, extra=(), newton="off", script=None):
     return read_dump(work / "final.dump"), log
 
 
+def last_thermo(log):
+    return [l.split() for l in log.splitlines() if l.strip().startswith(str(STEPS) + " ")][-1]
+
+
 def test_scene_touches(tmp_path):
     """The scene is a test only if its bodies touch each other and the walls: vertex-edge,
     vertex-face and edge-edge contacts by the end, the drum's torque not zero."""
     _, log = state(tmp_path, "plain")
-    last = [l.split() for l in log.splitlines() if l.strip().startswith(str(STEPS) + " ")][-1]
+    last = last_thermo(log)
     counts = [float(v) for v in last[2:6]]
     assert min(counts[1:]) > 10, counts
     assert abs(float(last[6])) > 1.0
+    assert 0.0 < float(last[7]) < 1.0    # the deepest overlap, of the rounding
 
 
 @pytest.mark.parametrize("newton", ["off", "on"])
@@ -89,21 +94,26 @@ def test_threads_follow_the_plain_styles(tmp_path, newton):
     every feature pair is tested at every step, feature_margin 0). A lost share of a
     force, a history slot mislaid between threads or a stale candidate list parts them
     at once."""
-    plain, _ = state(tmp_path, "plain", newton=newton)
+    plain, plain_log = state(tmp_path, "plain", newton=newton)
     one, log = state(tmp_path, "one", extra=kokkos_args(1), newton=newton)
     assert "pair exadem/polyhedron/kk:" in log and "fix drum exadem/wall/cylinder/kk:" in log
     assert max_diff(plain, one) < 1e-8
-    two, _ = state(tmp_path, "two", extra=kokkos_args(2), newton=newton)
+    two, two_log = state(tmp_path, "two", extra=kokkos_args(2), newton=newton)
     assert max_diff(plain, two) < 1e-8
+    # the threads' counts summed and their deepest overlaps the largest of them
+    deepest = [float(last_thermo(l)[7]) for l in (plain_log, log, two_log)]
+    assert max(deepest) - min(deepest) < 1e-6 * deepest[0], deepest
 
 
 def test_two_ranks_of_two_threads(tmp_path):
     """2 MPI ranks of 2 threads each (ghost bodies, their histories moved with the atoms):
     the 1-rank plain run to round-off (measured: 1.6e-9 at step 1200, as the plain style
     on 2 ranks)."""
-    plain, _ = state(tmp_path, "plain")
-    both, _ = state(tmp_path, "both", nprocs=2, extra=kokkos_args(2))
+    plain, plain_log = state(tmp_path, "plain")
+    both, log = state(tmp_path, "both", nprocs=2, extra=kokkos_args(2))
     assert max_diff(plain, both) < 1e-7
+    deepest = [float(last_thermo(l)[7]) for l in (plain_log, log)]    # (the ranks' largest)
+    assert abs(deepest[1] - deepest[0]) < 1e-5 * deepest[0], deepest
 
 
 def first_half(half):

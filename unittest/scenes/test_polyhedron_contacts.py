@@ -68,9 +68,10 @@ def test_cube_rests_on_its_face_with_the_analytic_overlap():
     lmp = cube_on_floor(top + R + A / 2 + 0.005, f"kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.5",
                         tc_of() / 50, gravity=(g, 0, 0, -1))
     lmp.command("compute fc all exadem/feature/counts")
-    lmp.command("thermo_style custom step c_fc[1] c_fc[2] c_fc[3] c_fc[4] c_fc[5]")
+    lmp.command("thermo_style custom step c_fc[1] c_fc[2] c_fc[3] c_fc[4] c_fc[5] c_fc[6]")
     lmp.command("run 30000")
     counts = [lmp.numpy.extract_compute("fc", 0, 1)[k] for k in range(5)]
+    deepest = lmp.numpy.extract_compute("fc", 0, 1)[5]
     x = lmp.numpy.extract_atom("x")[1].copy()
     v = lmp.numpy.extract_atom("v")[1].copy()
     w = lmp.numpy.extract_atom("omega")[1].copy()
@@ -84,6 +85,7 @@ def test_cube_rests_on_its_face_with_the_analytic_overlap():
     assert abs(x[0] - 0.3) < 1e-9 and abs(x[1] - 0.2) < 1e-9
     assert abs(abs(q[0]) - 1) < 1e-12    # no spurious rotation
     assert counts == [0, 0, 4, 0, 1]    # its 4 bottom corners over the slab's face: one pair
+    assert abs(deepest / (expected / (2 * R)) - 1) < 1e-6    # of the two roundings
 
 
 def incline(theta_deg, mu):
