@@ -27,6 +27,8 @@
 #include "memory_kokkos.h"
 #include "update.h"
 
+#include <Kokkos_UniqueToken.hpp>
+
 using namespace LAMMPS_NS;
 using ExaDEM::Vec3;
 
@@ -159,6 +161,23 @@ void FixExaDEMWallKokkos<DeviceType, PlainWall>::post_force(int vflag)
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 6; k++) this->vatom[i][k] += h_vatom(i, k);
   }
+}
+
+// (bodies by small chunks, as threads come free: a body flat on the wall has many
+// contacts, one in flight none)
+template <class DeviceType, class PlainWall>
+void FixExaDEMWallKokkos<DeviceType, PlainWall>::for_each_near(
+    int n, const std::function<void(int, typename PlainWall::WallShare &)> &body)
+{
+  Kokkos::Experimental::UniqueToken<LMPHostType> token;
+  if ((int) this->shares.size() < token.size()) this->shares.resize(token.size());
+  Kokkos::RangePolicy<LMPHostType, Kokkos::Schedule<Kokkos::Dynamic>> bodies(0, n);
+  bodies.set_chunk_size(8);
+  Kokkos::parallel_for(bodies, [&](const int k) {
+    const int t = token.acquire();
+    body(k, this->shares[t]);
+    token.release(t);
+  });
 }
 
 template <class DeviceType, class PlainWall>

@@ -20,7 +20,8 @@
    (exadem_wall_surfaces.h) to the device by value each step.
 
    On polyhedra (atom_style polyhedron/kk) the fix is the plain one, on the
-   host: its contacts at the vertex balls keep the plain fix's history.
+   host: its contacts at the vertex balls keep the plain fix's history, and
+   its loop over the bodies runs on the host's threads (for_each_near()).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_EXADEM_WALL_KOKKOS_H
@@ -128,8 +129,10 @@ template <class DeviceType, class PlainWall> class FixExaDEMWallKokkos : public 
   virtual ExaDEMWallSums contact_sums(bool vatom_asked) = 0;
   ExaDEMWallLoopData<DeviceType> loop_data() const;
 
-  // polyhedra: every call goes to the plain fix, on the host
+  // polyhedra: every call goes to the plain fix, on the host, whose loop over the
+  // bodies near the wall this runs on the host's threads
   bool plain_polyhedra;
+  void for_each_near(int n, const std::function<void(int, typename PlainWall::WallShare &)> &body) override;
   DAT::tdual_float_2d k_history;
   double **history = nullptr;    // its host side
   int nvalues;                   // per atom

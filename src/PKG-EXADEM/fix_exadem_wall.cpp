@@ -32,6 +32,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -267,7 +268,6 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   const int nsurf = nsurfaces();
   const int *mask = atom->mask;
   double **x = atom->x;
-  std::vector<Vec3> balls;
   const double *radius = atom->radius;
   const double *none = fresh;    // the history of a contact not kept (zeros)
   const double in_reach = ExaDEM::interaction_overlap(law);    // interacting beyond this overlap
@@ -290,37 +290,77 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
   }
 
   const int nnear = (int) near.size();
-  for (int k = 0; k < nnear; k++) {
+  if (avec) {    // polyhedra: each body by one share, the shares settled in order
+    if (shares.empty()) shares.resize(1);
+    for_each_near(nnear, [&](int k, WallShare &share) {
+      const int i = near[k];
+      if (mask[i] & groupbit) polyhedron_contacts(wall, i, update_history, ref, share);
+    });
+    for (WallShare &share : shares) settle(share);
+    return;
+  }
+  for (int k = 0; k < nnear; k++) {    // a sphere touches with its own ball
     const int i = near[k];
     if (!(mask[i] & groupbit)) continue;    // (a dynamic group changes between builds)
     const int first = first_contact[i];
-    if (!avec) {    // a sphere touches with its own ball
-      const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
-      for (int s = 0; s < nsurf; s++) {
-        if (first < 0 && ExaDEM::surface_beyond(wall, xi, radius[i], s, in_reach)) continue;
-        Vec3 n;
-        const double dn = wall.overlap(xi, radius[i], s, false, n);
-        const int slot = first < 0 ? -1 : pool.find(first, s);
-        if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
-          contact_at(wall, i, s, xi, radius[i], dn, n, update_history, ref);
-      }
-      continue;
+    const Vec3 xi = {x[i][0], x[i][1], x[i][2]};
+    for (int s = 0; s < nsurf; s++) {
+      if (first < 0 && ExaDEM::surface_beyond(wall, xi, radius[i], s, in_reach)) continue;
+      Vec3 n;
+      const double dn = wall.overlap(xi, radius[i], s, false, n);
+      const int slot = first < 0 ? -1 : pool.find(first, s);
+      if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
+        contact_at(wall, i, s, xi, radius[i], dn, n, update_history, ref);
     }
-    // a polyhedron with the balls at its vertices
-    const double r = contact_balls(i, balls);
-    if (law.damping_per_pair) {
-      polyhedron_shared_contacts(wall, i, balls, r, update_history, ref);
-      continue;
-    }
-    for (int b = 0; b < (int) balls.size(); b++)
-      for (int s = 0; s < nsurf; s++) {
-        Vec3 n;
-        const double dn = wall.overlap(balls[b], r, s, false, n);
-        const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
-        if (ExaDEM::wall_in_play(law, dn, slot < 0 ? none : pool.values(slot)))
-          contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref);
-      }
   }
+}
+
+void FixExaDEMWall::for_each_near(int n, const std::function<void(int, WallShare &)> &body)
+{
+  for (int k = 0; k < n; k++) body(k, shares[0]);
+}
+
+// A share's contacts that ended leave their chains, those that began take slots;
+// its sums join the fix's.
+void FixExaDEMWall::settle(WallShare &share)
+{
+  for (size_t c = 0; c < share.closed.size(); c += 2) pool.close(first_contact[share.closed[c]], share.closed[c + 1]);
+  for (size_t c = 0; c < share.opened.size(); c += 2) {
+    const int slot = pool.open(first_contact[share.opened[c]], share.opened[c + 1]);
+    std::copy_n(&share.opened_values[c / 2 * nhist], nhist, pool.values(slot));
+  }
+  share.closed.clear();
+  share.opened.clear();
+  share.opened_values.clear();
+  energy += share.energy;
+  for (int k = 0; k < 6; k++) wall_load[k] += share.load[k];
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) virial[k] += share.virial[k];
+  share.energy = 0.0;
+  for (int k = 0; k < 6; k++) share.load[k] = share.virial[k] = 0.0;
+}
+
+// polyhedron i with the balls at its vertices
+template <class Surface>
+void FixExaDEMWall::polyhedron_contacts(const Surface &wall, int i, bool update_history, const Vec3 &ref,
+                                        WallShare &share)
+{
+  std::vector<Vec3> &balls = share.balls;
+  const double r = contact_balls(i, balls);
+  if (law.damping_per_pair) {
+    polyhedron_shared_contacts(wall, i, balls, r, update_history, ref, share);
+    return;
+  }
+  const int nsurf = nsurfaces();
+  const int first = first_contact[i];
+  for (int b = 0; b < (int) balls.size(); b++)
+    for (int s = 0; s < nsurf; s++) {
+      Vec3 n;
+      const double dn = wall.overlap(balls[b], r, s, false, n);
+      const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
+      if (ExaDEM::wall_in_play(law, dn, slot < 0 ? share.fresh : pool.values(slot)))
+        contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref, 0.0, &share);
+    }
 }
 
 // damping per_pair: a body's contacts with one surface share its mass, m / n for the
@@ -329,7 +369,7 @@ template <class Surface> void FixExaDEMWall::contact_loop(const Surface &wall, b
 template <class Surface>
 void FixExaDEMWall::polyhedron_shared_contacts(const Surface &wall, int i,
                                                const std::vector<Vec3> &balls, double r,
-                                               bool update_history, const Vec3 &ref)
+                                               bool update_history, const Vec3 &ref, WallShare &share)
 {
   const int nsurf = nsurfaces();
   const int first = first_contact[i];
@@ -345,8 +385,8 @@ void FixExaDEMWall::polyhedron_shared_contacts(const Surface &wall, int i,
     for (int b = 0; b < (int) balls.size(); b++) {
       const double dn = wall.overlap(balls[b], r, s, false, n);
       const int slot = first < 0 ? -1 : pool.find(first, b * nsurf + s);
-      if (ExaDEM::wall_in_play(law, dn, slot < 0 ? fresh : pool.values(slot)))
-        contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref, mass);
+      if (ExaDEM::wall_in_play(law, dn, slot < 0 ? share.fresh : pool.values(slot)))
+        contact_at(wall, i, b * nsurf + s, balls[b], r, dn, n, update_history, ref, mass, &share);
     }
   }
 }
@@ -383,13 +423,17 @@ void FixExaDEMWall::list_near_atoms(const Surface &wall, double in_reach, double
 // Atom i's contact key (its ball at ball, surface key % nsurfaces()) in play: out
 // of line, so the loop over the atoms (most of them apart from the wall) stays
 // small. A contact whose flag (h[5]) is down after the step keeps no history.
+// Only atom i's force, torque and history are written here: with a share, the
+// slots and sums wait for settle(), so that threads may take atoms of their own.
 template <class Surface>
 EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int key, const Vec3 &ball,
                                                double r, double dn, const Vec3 &n,
-                                               bool update_history, const Vec3 &ref, double mass)
+                                               bool update_history, const Vec3 &ref, double mass,
+                                               WallShare *share)
 {
   int slot = pool.find(first_contact[i], key);
-  double *h = slot < 0 ? fresh : pool.values(slot);
+  double *scratch = share ? share->fresh : fresh;
+  double *h = slot < 0 ? scratch : pool.values(slot);
   const Vec3 xi = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
   const Vec3 vi = {atom->v[i][0], atom->v[i][1], atom->v[i][2]};
   const Vec3 wi = {atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]};
@@ -402,12 +446,23 @@ EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int k
     ExaDEM::wall_contact<false>(law, wall, key % nsurfaces(), ball, r, dn, n, xi, vi, wi, mass,
                                 update->dt, update_history, law.kr > 0.0, avec != nullptr, h, out);
   if (slot < 0 && h[ExaDEM::WALL_FLAG] != 0.0) {    // a contact began
-    slot = pool.open(first_contact[i], key);
-    for (int k = 0; k < nhist; k++) pool.values(slot)[k] = fresh[k];
+    if (share) {
+      share->opened.push_back(i);
+      share->opened.push_back(key);
+      share->opened_values.insert(share->opened_values.end(), h, h + nhist);
+    } else {
+      slot = pool.open(first_contact[i], key);
+      for (int k = 0; k < nhist; k++) pool.values(slot)[k] = h[k];
+    }
   } else if (slot >= 0 && h[ExaDEM::WALL_FLAG] == 0.0) {
-    pool.close(first_contact[i], slot);
+    if (share) {
+      share->closed.push_back(i);
+      share->closed.push_back(slot);
+    } else {
+      pool.close(first_contact[i], slot);
+    }
   }
-  for (int k = 0; k < nhist; k++) fresh[k] = 0.0;
+  for (int k = 0; k < nhist; k++) scratch[k] = 0.0;
   double **f = atom->f, **torque = atom->torque;
   f[i][0] += out.force.x;
   f[i][1] += out.force.y;
@@ -415,10 +470,19 @@ EXADEM_NOINLINE Vec3 FixExaDEMWall::contact_at(const Surface &wall, int i, int k
   torque[i][0] += out.torque.x;
   torque[i][1] += out.torque.y;
   torque[i][2] += out.torque.z;
-  energy += out.energy;
   double vir[6];
-  ExaDEM::wall_load_and_virial(out, xi, ref, wall_load, vir);
-  if (evflag) v_tally(i, vir);
+  if (!share) {
+    energy += out.energy;
+    ExaDEM::wall_load_and_virial(out, xi, ref, wall_load, vir);
+    if (evflag) v_tally(i, vir);
+    return out.force;
+  }
+  share->energy += out.energy;
+  ExaDEM::wall_load_and_virial(out, xi, ref, share->load, vir);
+  if (evflag && vflag_global)
+    for (int k = 0; k < 6; k++) share->virial[k] += vir[k];
+  if (evflag && vflag_atom)
+    for (int k = 0; k < 6; k++) vatom[i][k] += vir[k];
   return out.force;
 }
 
@@ -427,7 +491,8 @@ template void FixExaDEMWall::contact_loop(const ExaDEM::CylinderSurface &, bool)
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::PlaneSurface &) const;
 template tagint FixExaDEMWall::atom_behind(const ExaDEM::CylinderSurface &) const;
 template Vec3 FixExaDEMWall::contact_at(const ExaDEM::MeshFeatureSurface &, int, int, const Vec3 &,
-                                        double, double, const Vec3 &, bool, const Vec3 &, double);
+                                        double, double, const Vec3 &, bool, const Vec3 &, double,
+                                        WallShare *);
 
 int FixExaDEMWall::keyed_features(const ExaDEM::Shape &sh) const
 {

@@ -27,6 +27,7 @@
 #include "exadem_wall_contact.h"
 #include "fix.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -94,14 +95,37 @@ class FixExaDEMWall : public Fix {
     return false;
   }
   template <class Surface> void list_near_atoms(const Surface &wall, double in_reach, double margin);
-  // (returns the force on the particle)
+  static constexpr int MOST_HISTORY = 16;
+  // A share of the polyhedra's contact loop, one per thread: its scratch, the
+  // contacts that began or ended (their slots taken and freed after the loop, when
+  // no thread reads the pool) and its sums.
+  struct WallShare {
+    double fresh[MOST_HISTORY] = {};    // a contact's history before it has a slot
+    std::vector<ExaDEM::Vec3> balls;
+    std::vector<int> opened;               // atom, key of each contact that began
+    std::vector<double> opened_values;     // and its history
+    std::vector<int> closed;               // atom, slot of each that ended
+    double energy = 0.0, load[6] = {}, virial[6] = {};
+  };
+  std::vector<WallShare> shares;    // (the plain fix: one)
+  // body(k, share) for k in [0, n): in order on one share; the Kokkos variant runs
+  // it on the host's threads, a share each.
+  virtual void for_each_near(int n, const std::function<void(int, WallShare &)> &body);
+  void settle(WallShare &share);
+  // (returns the force on the particle; with a share, its slots and sums wait for
+  // settle())
   template <class Surface>
   ExaDEM::Vec3 contact_at(const Surface &wall, int i, int key, const ExaDEM::Vec3 &ball, double r,
                           double dn, const ExaDEM::Vec3 &n, bool update_history,
-                          const ExaDEM::Vec3 &ref, double mass = 0.0);    // (0: the atom's mass)
+                          const ExaDEM::Vec3 &ref, double mass = 0.0,    // (0: the atom's mass)
+                          WallShare *share = nullptr);
+  template <class Surface>
+  void polyhedron_contacts(const Surface &wall, int i, bool update_history, const ExaDEM::Vec3 &ref,
+                           WallShare &share);
   template <class Surface>
   void polyhedron_shared_contacts(const Surface &wall, int i, const std::vector<ExaDEM::Vec3> &balls,
-                                  double r, bool update_history, const ExaDEM::Vec3 &ref);
+                                  double r, bool update_history, const ExaDEM::Vec3 &ref,
+                                  WallShare &share);
 
   // For the subclass's argument loop: a contact-law keyword at arg[iarg] is parsed
   // and its word count returned (0 if it is none); finish_law() after the loop and
@@ -143,7 +167,6 @@ class FixExaDEMWall : public Fix {
   int *first_contact;      // per atom: its first slot in the pool, -1 for none
   int nfirst = 0;          // atoms first_contact holds
   ExaDEM::SlotPool pool;
-  static constexpr int MOST_HISTORY = 16;
   double fresh[MOST_HISTORY] = {};    // a contact's history before it has a slot
   std::vector<int> near;    // the atoms that may touch (list_near_atoms)
   std::vector<unsigned char> away;    // (list_near_atoms) whether atom i is away from all surfaces
