@@ -186,15 +186,16 @@ def _pair_style(g, s):
 SCENES = ("polydrum", "polybed")
 KNOBS = ["timestep", "repeat", "feature_margin", "Minkowski radius", "resolution (sphere-like)",
          "resolution (elongated)", "spheres"]
-# vertices of the hulls, the finest first (an elongated grain of 50 vertices runs over
-# 25 times as slowly as an octahedron: one drum window took more than 15 min here)
+# vertices of the hulls, the finest first; the elongated grain of 50 vertices in the bed
+# only (in the drum its tumbling grains renew their candidate lists every few tens of
+# steps: one window took more than 15 min here, over 25 times an octahedron's)
 RESOLUTIONS = (50, 20, 12, 6)
-RESOLUTIONS_ELONGATED = (20, 12, 6)
+RESOLUTIONS_ELONGATED = {"polydrum": (20, 12, 6), "polybed": (50, 20, 12, 6)}
 SPHERE_MURS = (0, 0.1, 0.2, 0.4)
 
 
-def _knobs(quick):
-    """(knob, setting) pairs, each knob's reference first."""
+def _knobs(quick, scene):
+    """(knob, setting) pairs of a scene, each knob's reference first."""
     if quick:
         return [("timestep", BulkSetting(n=50)), ("timestep", BulkSetting(n=5)),
                 ("spheres", BulkSetting(grain="sphere mu_r 0"))]
@@ -207,7 +208,7 @@ def _knobs(quick):
     # (6 points on a sphere: the octahedron oct r5)
     out += [("resolution (sphere-like)", BulkSetting(grain=f"sph{n}" if n != 6 else "oct r5"))
             for n in RESOLUTIONS]
-    out += [("resolution (elongated)", BulkSetting(grain=f"elo{n}")) for n in RESOLUTIONS_ELONGATED]
+    out += [("resolution (elongated)", BulkSetting(grain=f"elo{n}")) for n in RESOLUTIONS_ELONGATED[scene]]
     out += [("spheres", BulkSetting(grain="oct r5"))] + \
         [("spheres", BulkSetting(grain=f"sphere mu_r {m:g}")) for m in SPHERE_MURS]
     return out
@@ -558,7 +559,8 @@ def sweep(lmp, scenes, quick, workroot, log=print, knobs=None, earlier=()):
     """Run the bulk scenes (all knobs, or those named); returns (rows, info). Without
     the drum, the bed takes its tuned spheres from the earlier rows of a drum sweep."""
     workroot = pathlib.Path(workroot)
-    knobs = [(k, s) for k, s in _knobs(quick) if not knobs or k in knobs]
+    named = knobs
+    knobs_of = lambda scene: [(k, s) for k, s in _knobs(quick, scene) if not named or k in named]
     rows, info = [], dict(times={})
     tuned = None if "polydrum" in scenes or quick else tuned_of(earlier)
     if "polydrum" in scenes:
@@ -583,7 +585,7 @@ def sweep(lmp, scenes, quick, workroot, log=print, knobs=None, earlier=()):
                     f"{r['deepest_mean']:.2f}), {r['particle_steps_per_s']:.3g} p-steps/s, {r['wall_s']:.0f} s")
             knob_rows.setdefault(knob, []).append(results[s])
 
-        for knob, s in knobs:
+        for knob, s in knobs_of("polydrum"):
             one(knob, s)
         target = results.get(BulkSetting())
         # the tuning: interpolated between the spheres' angles, then once more between
@@ -603,7 +605,8 @@ def sweep(lmp, scenes, quick, workroot, log=print, knobs=None, earlier=()):
         sc = BedBulk(**QUICK_BED) if quick else BedBulk()
         info["polybed"] = sc
         results, knob_rows = {}, {}
-        for knob, s in knobs + ([("spheres", tuned)] if tuned else []):
+        with_tuned = tuned and (not named or "spheres" in named)
+        for knob, s in knobs_of("polybed") + ([("spheres", tuned)] if with_tuned else []):
             if s not in results:
                 runs = [run_bed(lmp, sc, s, seed + 100 * s.replica, workroot / "polybed" /
                                 f"{s.label.replace(' ', '_').replace('/', '_')}_{seed}") for seed in sc.seeds]
