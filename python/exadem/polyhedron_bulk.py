@@ -186,11 +186,9 @@ def _pair_style(g, s):
 SCENES = ("polydrum", "polybed")
 KNOBS = ["timestep", "repeat", "feature_margin", "Minkowski radius", "resolution (sphere-like)",
          "resolution (elongated)", "spheres"]
-# vertices of the hulls, the finest first; the elongated grain of 50 vertices in the bed
-# only (in the drum its tumbling grains renew their candidate lists every few tens of
-# steps: one window took more than 15 min here, over 25 times an octahedron's)
+# vertices of the hulls, the finest first
 RESOLUTIONS = (50, 20, 12, 6)
-RESOLUTIONS_ELONGATED = {"polydrum": (20, 12, 6), "polybed": (50, 20, 12, 6)}
+RESOLUTIONS_ELONGATED = {"polydrum": (50, 20, 12, 6), "polybed": (50, 20, 12, 6)}
 SPHERE_MURS = (0, 0.1, 0.2, 0.4)
 
 
