@@ -44,6 +44,7 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
 
   void init() override;
   void pre_exchange() override;
+  void post_run() override { pre_exchange(); }
   void setup_post_neighbor() override;
   void post_neighbor() override;
   double memory_usage() override;
@@ -68,6 +69,11 @@ template <class DeviceType> class FixExaDEMContactHistoryKokkos : public FixExaD
 
   // the per-neighbor data as host arrays (firstflag, firstvalue), for host code
   void sync_to_host();
+
+ protected:
+  void store_for_restart() override { pre_exchange(); }
+
+ public:
   // (after sync_to_host) values per neighbor pair here, not in the plain fix's pool
   const double *contact_values(int i, int jj) const override
   {

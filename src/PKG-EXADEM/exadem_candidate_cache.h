@@ -75,7 +75,8 @@ class CandidateCache {
   {
     margin = margin_in;
     index_by_tag(carry);
-    // (the buffers of the last build and this one trade places: no allocation once grown)
+    // (this build's arrays made anew, those of the last one given back at the end: the
+    // memory between builds holds one build's)
     q0_last.swap(q0);
     spent_last.swap(spent);
     pairs_last.swap(pairs_of);
@@ -103,7 +104,6 @@ class CandidateCache {
     }
     // (room to spare, so that the array follows the pair count without reallocating
     // at each build)
-    if (place.capacity() < (size_t) first[inum]) place.reserve(first[inum] + first[inum] / 8);
     place.assign(first[inum], -1);
     if (!carry) used = 0;
     // a list carried stays where it is; its header takes the new index of j, and its
@@ -136,6 +136,12 @@ class CandidateCache {
     }
     tags.assign(tag, tag + nall);
     if (used > live + live / 8 + squeeze_slack) compact();
+    std::vector<float>().swap(q0_last);
+    std::vector<double>().swap(spent_last);
+    std::vector<int>().swap(pairs_last);
+    std::vector<int>().swap(npairs_last);
+    std::vector<int>().swap(place_last);
+    std::vector<TagAt>().swap(by_tag);
   }
 
   int first_pair(int ii) const { return first[ii]; }

@@ -15,25 +15,40 @@
    (an atom's contacts with a wall, a neighbor pair's contacts in the contact
    history fix) holds the index of its first slot, -1 for none, so an owner
    without contacts costs one int. Freed slots are reused.
+
+   The slots are one array (the sphere pair style reads a slot at the
+   array's start plus its offset), grown by realloc: a large array is then
+   moved by remapping its pages, where a copy into a new array would hold
+   the old and the new at once (at the first step of a packing, when every
+   contact is new, that was the peak of the run's memory).
 ------------------------------------------------------------------------- */
+
 
 #ifndef LMP_EXADEM_SLOT_POOL_H
 #define LMP_EXADEM_SLOT_POOL_H
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
+#include <new>
 #include <vector>
 
 namespace ExaDEM {
 
 class SlotPool {
  public:
+  SlotPool() = default;
+  SlotPool(const SlotPool &) = delete;
+  SlotPool &operator=(const SlotPool &) = delete;
+  ~SlotPool() { give_back(); }
+
   // Values per slot; set while the pool is empty.
   void set_width(int w) { width = w; }
-  double *values(int s) { return vals.data() + (size_t) s * width; }
-  const double *values(int s) const { return vals.data() + (size_t) s * width; }
+  double *values(int s) { return vals + (size_t) s * width; }
+  const double *values(int s) const { return vals + (size_t) s * width; }
   int key(int s) const { return keys[s]; }
   int next(int s) const { return nexts[s]; }
+  int &link(int s) { return nexts[s]; }
 
   // The slot of the chain starting at head with key, or -1.
   int find(int head, int key) const
@@ -57,9 +72,9 @@ class SlotPool {
   // Slot s out of the chain starting at head, and free.
   void close(int &head, int s)
   {
-    int *link = &head;
-    while (*link != s) link = &nexts[*link];
-    *link = nexts[s];
+    int *at = &head;
+    while (*at != s) at = &nexts[*at];
+    *at = nexts[s];
     free_slots.push_back(s);
   }
 
@@ -72,8 +87,8 @@ class SlotPool {
 
   // For owners that keep their chains themselves (the contact history fix, whose
   // contacts carry their keys among their values): a zeroed slot of key 0 in no
-  // chain, the link after slot s, a slot that is in no chain any more freed, and
-  // every slot freed with the room kept.
+  // chain, a slot that is in no chain any more freed, and every slot freed with
+  // the room kept.
   int open_unlinked()
   {
     int s;
@@ -81,45 +96,71 @@ class SlotPool {
       s = free_slots.back();
       free_slots.pop_back();
     } else {
-      s = (int) keys.size();
       // a quarter more room at a time, kept when cleared: the pool follows the contact
-      // count up without doubling, and reallocating it as the count crept up would
-      // leave the freed copies in the heap
-      if (keys.size() == keys.capacity()) {
-        const size_t room = keys.size() + keys.size() / 4 + 64;
-        keys.reserve(room);
-        nexts.reserve(room);
-        vals.reserve(room * width);
-      }
-      keys.push_back(0);
-      nexts.push_back(-1);
-      vals.resize(vals.size() + width);
+      // count up without doubling
+      if (used == room) grow(used + used / 4 + 64);
+      s = (int) used++;
     }
     std::fill_n(values(s), width, 0.0);
     keys[s] = 0;
     nexts[s] = -1;
     return s;
   }
-  int &link(int s) { return nexts[s]; }
   void free_unlinked(int s) { free_slots.push_back(s); }
   void clear()
   {
-    vals.clear();
-    keys.clear();
-    nexts.clear();
+    used = 0;
     free_slots.clear();
+  }
+  // slots given out so far (free ones among them)
+  int size() const { return (int) used; }
+  // every slot free but those in use (in_use[s] != 0, for the size() slots)
+  void free_all_but(const std::vector<char> &in_use)
+  {
+    free_slots.clear();
+    for (int s = (int) used - 1; s >= 0; s--)
+      if (!in_use[s]) free_slots.push_back(s);
+  }
+  // empty, its memory given back
+  void give_back()
+  {
+    clear();
+    std::free(vals);
+    std::free(keys);
+    std::free(nexts);
+    vals = nullptr;
+    keys = nexts = nullptr;
+    room = 0;
+    std::vector<int>().swap(free_slots);
   }
 
   double memory_usage() const
   {
-    return (double) vals.capacity() * sizeof(double) +
-        (double) (keys.capacity() + nexts.capacity() + free_slots.capacity()) * sizeof(int);
+    return (double) room * (width * sizeof(double) + 2 * sizeof(int)) +
+        (double) free_slots.capacity() * sizeof(int);
   }
 
  private:
   int width = 0;
-  std::vector<double> vals;
-  std::vector<int> keys, nexts, free_slots;
+  double *vals = nullptr;
+  int *keys = nullptr, *nexts = nullptr;
+  size_t used = 0;    // slots given out at least once
+  size_t room = 0;    // slots the arrays hold
+  std::vector<int> free_slots;
+
+  void grow(size_t n)
+  {
+    vals = static_cast<double *>(grown(vals, n * width * sizeof(double)));
+    keys = static_cast<int *>(grown(keys, n * sizeof(int)));
+    nexts = static_cast<int *>(grown(nexts, n * sizeof(int)));
+    room = n;
+  }
+  static void *grown(void *p, size_t bytes)
+  {
+    void *q = std::realloc(p, bytes ? bytes : 1);
+    if (!q) throw std::bad_alloc();
+    return q;
+  }
 };
 
 }    // namespace ExaDEM

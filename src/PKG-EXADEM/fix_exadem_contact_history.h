@@ -29,6 +29,15 @@
    moves atoms between ranks and rebuilds the ghosts before the history is
    written, so the history must not be copied again from the (now stale)
    neighbor lists then; the copy taken at the end of the run is current.
+
+   Memory: the lists exist from the copy out of the pool to the copy back
+   (pre_exchange to post_neighbor), in arrays of their exact size. On one
+   rank, where no atom leaves for another, a contact is listed once, at the
+   atom i of its pair (the other atom finds it through the atom map), by its
+   slot in the pool, which stays: a contact costs 8 more bytes at a neighbor
+   list build. On several ranks the lists hold the values, at both atoms, and
+   during a run the pool is given back in between, so the peak holds the pool
+   or the lists, not both. A restart file has the values at both atoms.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -52,6 +61,8 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   FixExaDEMContactHistory(class LAMMPS *, int, char **);
   void pre_exchange() override;
   void post_neighbor() override;
+  void post_run() override;
+  int pack_exchange(int, double *) override;
   void write_restart(FILE *) override;
   int pack_restart(int, double *) override;
   void unpack_restart(int, int) override;
@@ -79,6 +90,25 @@ class FixExaDEMContactHistory : public FixNeighHistory {
 
  protected:
   ExaDEM::SlotPool pool;    // (chains linked here: the keys are among the values)
+
+  // The storage of the partner lists copied out of the pool (partner[i] and
+  // valuepartner[i] point into it; atoms arriving from other ranks take LAMMPS's
+  // pages), and whether each contact is listed at one atom only (then by its slot,
+  // entry_slot(i, m), not its values).
+  std::vector<tagint> partner_ids;
+  std::vector<int> partner_slots;
+  std::vector<double> partner_values;
+  bool listed_once = false;
+  int &entry_slot(int i, int m) { return partner_slots[(partner[i] - partner_ids.data()) + m]; }
+  bool lists_read = false;    // read back into the pool since they were made
+  void store_partners(bool once);    // the pool into the lists
+  void list_at_both();               // lists made once: each contact at both atoms
+  void release_partners();
+  bool one_rank_mapped() const;
+  void mirror(const double *values, double *mirrored, int i, int j);
+  void note_longest_list(int n);
+  // the lists for a restart file written during a run (the pool stays in use)
+  virtual void store_for_restart() { store_partners(false); }
 
   // The largest exchange data of an atom, for maxpartner partners: never shrinking,
   // with room to spare. LAMMPS's Kokkos communication (comm_kokkos.cpp of this

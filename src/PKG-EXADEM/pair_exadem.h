@@ -49,6 +49,10 @@ class PairExaDEM : public Pair {
   virtual int older_history_size() const { return 0; }
   virtual void convert_history(const double *, double *) const {}
 
+  // Gives back what a step rebuilds (the history fix calls it before a neighbor
+  // list build: the peak of memory is then the partner lists, not those too).
+  virtual void release_step_buffers() {}
+
   // Coefficients of type pair (i,j), 1-based types.
   const ExaDEM::ContactParams &params(int i, int j) const { return coeffs[i * (ntypes_alloc + 1) + j]; }
 

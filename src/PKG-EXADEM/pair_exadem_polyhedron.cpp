@@ -220,6 +220,15 @@ void PairExaDEMPolyhedron::place_bodies()
   placed.assign(nall, 0);
 }
 
+// (place_bodies() makes them again at the next step)
+void PairExaDEMPolyhedron::release_step_buffers()
+{
+  std::vector<ExaDEM::Vec3>().swap(space_vertex);
+  std::vector<int>().swap(vertex_at);
+  std::vector<double>().swap(rotation);
+  std::vector<char>().swap(placed);
+}
+
 // (at its first use in a step: a body without a partner near is never placed)
 void PairExaDEMPolyhedron::place(int i)
 {
@@ -282,20 +291,20 @@ void PairExaDEMPolyhedron::evaluate_pairs()
   for (int ii = 0; ii < list->inum; ii++) evaluate_atom(ii, scratch, sink);
 }
 
-// the bodies' placement, and the candidate lists opened and their motion counted
+// the candidate lists opened and their motion counted, and the bodies' placement
+// (after the lists: the memory that opening them takes for a while is back by then)
 void PairExaDEMPolyhedron::prepare_pairs()
 {
-  place_bodies();
-  if (!any_listed) return;
-  if (neighbor->ncalls != cache_build || update->setupflag ||
-      atom->nlocal + atom->nghost != cache.atoms()) {
+  if (any_listed && (neighbor->ncalls != cache_build || update->setupflag ||
+                     atom->nlocal + atom->nghost != cache.atoms())) {
     // (a setup starts afresh: shapes and coefficients may have changed)
     const bool carry = !update->setupflag && cache_build >= 0 && atom->tag_enable;
     cache.open(margin, carry, atom->nlocal + atom->nghost, atom->tag, avec->quat, list->inum,
                list->ilist, list->numneigh, list->firstneigh, NEIGHMASK);
     cache_build = neighbor->ncalls;
   }
-  account_motion();
+  place_bodies();
+  if (any_listed) account_motion();
 }
 
 void PairExaDEMPolyhedron::account_motion()

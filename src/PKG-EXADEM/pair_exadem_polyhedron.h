@@ -50,6 +50,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   double memory_usage() override;
+  void release_step_buffers() override;
 
   // The feature contacts of each kind at the last step, summed over the ranks (a
   // collective call): vertex-vertex, vertex-edge (either way), vertex-face (either
