@@ -42,8 +42,14 @@ class SlotPool {
   SlotPool &operator=(const SlotPool &) = delete;
   ~SlotPool() { give_back(); }
 
-  // Values per slot; set while the pool is empty.
-  void set_width(int w) { width = w; }
+  // Values per slot, and whether slots have keys (an owner that keeps its keys among
+  // the values needs none: key(), find() and open() are for keyed pools); set while
+  // the pool is empty.
+  void set_width(int w, bool with_keys = true)
+  {
+    width = w;
+    keyed = with_keys;
+  }
   double *values(int s) { return vals + (size_t) s * width; }
   const double *values(int s) const { return vals + (size_t) s * width; }
   int key(int s) const { return keys[s]; }
@@ -102,7 +108,7 @@ class SlotPool {
       s = (int) used++;
     }
     std::fill_n(values(s), width, 0.0);
-    keys[s] = 0;
+    if (keyed) keys[s] = 0;
     nexts[s] = -1;
     return s;
   }
@@ -136,12 +142,13 @@ class SlotPool {
 
   double memory_usage() const
   {
-    return (double) room * (width * sizeof(double) + 2 * sizeof(int)) +
+    return (double) room * (width * sizeof(double) + (keyed ? 2 : 1) * sizeof(int)) +
         (double) free_slots.capacity() * sizeof(int);
   }
 
  private:
   int width = 0;
+  bool keyed = true;
   double *vals = nullptr;
   int *keys = nullptr, *nexts = nullptr;
   size_t used = 0;    // slots given out at least once
@@ -151,7 +158,7 @@ class SlotPool {
   void grow(size_t n)
   {
     vals = static_cast<double *>(grown(vals, n * width * sizeof(double)));
-    keys = static_cast<int *>(grown(keys, n * sizeof(int)));
+    if (keyed) keys = static_cast<int *>(grown(keys, n * sizeof(int)));
     nexts = static_cast<int *>(grown(nexts, n * sizeof(int)));
     room = n;
   }

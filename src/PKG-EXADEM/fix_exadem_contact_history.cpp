@@ -37,7 +37,7 @@ static constexpr int COMM_NPARTNER = 1, COMM_PERPARTNER = 2;
 FixExaDEMContactHistory::FixExaDEMContactHistory(LAMMPS *lmp, int narg, char **arg) :
     FixNeighHistory(lmp, narg, arg)
 {
-  pool.set_width(dnum);
+  pool.set_width(dnum, false);    // (a contact's key is among its values)
 }
 
 const double *FixExaDEMContactHistory::contact_values(int i, int jj) const
@@ -267,12 +267,11 @@ void FixExaDEMContactHistory::post_neighbor()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   nlocal_neigh = nlocal;
   nall_neigh = nall;
+  // (no firstvalue: the values are in the pool)
   if (maxatom < nall) {
     memory->sfree(firstflag);
-    memory->sfree(firstvalue);
     maxatom = nall;
     firstflag = (int **) memory->smalloc(maxatom * sizeof(int *), "exadem/history:firstflag");
-    firstvalue = (double **) memory->smalloc(maxatom * sizeof(double *), "exadem/history:firstvalue");
   }
   if (lists_read)
     error->one(FLERR, "fix EXADEM/HISTORY: a neighbor list build without the contact history "
@@ -323,7 +322,6 @@ void FixExaDEMContactHistory::post_neighbor()
     const int jnum = list->numneigh[i];
     int *flags = firstflag[i] = pair_flags.data() + offset;
     offset += jnum;
-    firstvalue[i] = nullptr;    // (values are in the pool)
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
       // the neighbor build marks the pairs that may touch (sizes); the mark goes
@@ -388,7 +386,7 @@ double FixExaDEMContactHistory::memory_usage()
 {
   // (FixNeighHistory's count includes its per-neighbor value pages, unused here)
   double bytes = (double) atom->nmax * (sizeof(int) + sizeof(tagint *) + sizeof(double *));
-  bytes += (double) maxatom * (sizeof(int *) + sizeof(double *));
+  bytes += (double) maxatom * sizeof(int *);
   bytes += ipage_atom[0].size() + dpage_atom[0].size();
   bytes += (double) partner_ids.capacity() * sizeof(tagint) +
       (double) partner_slots.capacity() * sizeof(int) +
