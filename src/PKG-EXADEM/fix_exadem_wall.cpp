@@ -574,10 +574,16 @@ double FixExaDEMWall::compute_vector(int n)
 
 double FixExaDEMWall::memory_usage()
 {
-  // first contacts, the pool, and contact_loop's scratch arrays
-  return (double) atom->nmax * sizeof(int) + pool.memory_usage() +
+  // first contacts, the pool, contact_loop's scratch arrays, and the shares' (one per
+  // thread of the polyhedron loop)
+  double bytes = (double) atom->nmax * sizeof(int) + pool.memory_usage() +
       (double) near.capacity() * sizeof(int) + (double) away.capacity() +
       (double) bounds.capacity() * sizeof(double);
+  for (const WallShare &s : shares)
+    bytes += sizeof(WallShare) + (double) s.balls.capacity() * sizeof(ExaDEM::Vec3) +
+        (double) (s.opened.capacity() + s.closed.capacity()) * sizeof(int) +
+        (double) s.opened_values.capacity() * sizeof(double);
+  return bytes;
 }
 
 void FixExaDEMWall::grow_arrays(int nmax)

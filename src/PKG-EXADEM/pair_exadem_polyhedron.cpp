@@ -64,7 +64,7 @@ PairExaDEMPolyhedron::PairExaDEMPolyhedron(LAMMPS *lmp) :
     any_listed(false),
     cache_build(-1),
     shapes(nullptr), avec(nullptr), counted_step(-1),
-    deep_contacts(0), deep_warned(false)
+    deep_contacts(0), deep_warned(false), deepest_since_check(0.0), cores_warned(false)
 {
   single_enable = 0;
   label = "pair exadem/polyhedron";
@@ -151,7 +151,7 @@ double PairExaDEMPolyhedron::flat_face_factor(int itype, int jtype, double mi, d
 
 void PairExaDEMPolyhedron::init_style()
 {
-  deep_warned = false;    // (a warning per run)
+  deep_warned = cores_warned = false;    // (a warning per run)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (params(i, j).kr > 0.0)
@@ -281,6 +281,8 @@ void PairExaDEMPolyhedron::compute(int eflag, int vflag)
   // so that bodies created in each other are reported before the first step)
   if (neighbor->ago == 0 && !update->setupflag) check_deep_contacts();
   if (list->inum > 0) evaluate_pairs();
+  // (bodies without rounding have an infinite ratio: they are sharp by choice)
+  if (std::isfinite(local_counts[5])) deepest_since_check = MAX(deepest_since_check, local_counts[5]);
   if (update->setupflag) check_deep_contacts();
 }
 
@@ -329,6 +331,21 @@ void PairExaDEMPolyhedron::too_many_error(tagint i, tagint j, int n)
 // other. Said once per run, at a neighbor list build.
 void PairExaDEMPolyhedron::check_deep_contacts()
 {
+  // a feature contact deeper than this fraction of the two roundings: the cores
+  // nearly touch, and the features that touch next are those of the cores
+  constexpr double CORES_NEAR = 0.9;
+  double deepest = 0.0;
+  MPI_Allreduce(&deepest_since_check, &deepest, 1, MPI_DOUBLE, MPI_MAX, world);
+  deepest_since_check = 0.0;
+  if (deepest > CORES_NEAR && !cores_warned) {
+    cores_warned = true;
+    if (comm->me == 0)
+      error->warning(FLERR, "pair exadem/polyhedron: a feature contact overlapped by {:.3g} of "
+                     "the two bodies' roundings (the sum of their Minkowski radii) since the last "
+                     "neighbor list build, more than {}: their cores nearly touch, where contacts "
+                     "are missed and forces jump (a larger rounding, kn against the load and the "
+                     "impact speeds, or a smaller timestep)", deepest, CORES_NEAR);
+  }
   bigint total = 0;
   MPI_Allreduce(&deep_contacts, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   deep_contacts = 0;

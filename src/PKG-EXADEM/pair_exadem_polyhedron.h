@@ -93,6 +93,10 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   std::vector<double> core_inradius;
   bigint deep_contacts;
   bool deep_warned;
+  // the deepest feature contact since the last check, of the two roundings; whether
+  // this run has warned of one beyond CORES_NEAR
+  double deepest_since_check;
+  bool cores_warned;
 
   // A feature contact found, and what the pairs of one listed atom use for
   // themselves (each thread of the /kk style has its own)

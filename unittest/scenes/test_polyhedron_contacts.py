@@ -19,12 +19,10 @@ MASS = RHO * VOLUME
 KN = 1e4
 
 
-def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None, zhi=6,
-                  radius=R):
+def cube_input(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), zhi=6, radius=R):
     """A unit cube (type 1) above a frozen 6 x 6 x 1 slab (type 2) whose top is at
     z = 0.5 + radius, both of Minkowski radius radius."""
-    lmp = new_lammps()
-    commands(lmp, f"""
+    return f"""
 units lj
 atom_style polyhedron
 atom_modify map array
@@ -49,7 +47,14 @@ fix 1 cube nve/polyhedron
 compute q all property/atom qw qi qj qk
 thermo_modify norm no
 timestep {dt}
-""")
+"""
+
+
+def cube_on_floor(z0, law, dt, quat=(1, 0, 0, 0), v=(0, 0, 0), w=(0, 0, 0), gravity=None, zhi=6,
+                  radius=R):
+    """cube_input's scene in this process, with a spin w and a gravity (g, direction)."""
+    lmp = new_lammps()
+    commands(lmp, cube_input(z0, law, dt, quat, v, zhi, radius))
     if any(w):
         inertia = MASS * (A**2 / 6)  # only used to set a spin; the value need not be exact
         lmp.command(f"set atom 2 angmom {w[0] * inertia} {w[1] * inertia} {w[2] * inertia}")
@@ -86,6 +91,28 @@ def test_cube_rests_on_its_face_with_the_analytic_overlap():
     assert abs(abs(q[0]) - 1) < 1e-12    # no spurious rotation
     assert counts == [0, 0, 4, 0, 1]    # its 4 bottom corners over the slab's face: one pair
     assert abs(deepest / (expected / (2 * R)) - 1) < 1e-6    # of the two roundings
+
+
+@pytest.mark.parametrize("fraction", [0.5, 0.95])
+def test_contacts_deeper_than_the_rounding_allows_are_warned_of(tmp_path, fraction):
+    """The cube at rest under a gravity that presses it in by the given fraction of the
+    two roundings (m g / (4 kn) = fraction 2 R): beyond 0.9 the pair style warns, once,
+    with the fraction reached."""
+    g = fraction * 2 * R * 4 * KN / MASS
+    top = 0.5 + R
+    script = cube_input(top + R + A / 2, f"kn {KN} kt {KN * 2 / 7} mu 0.5 damp 0.5", tc_of() / 50)
+    script += (f"fix g cube gravity {g} vector 0 0 -1\n"
+               "neigh_modify every 200 delay 0 check no\n"    # (the check is at the builds)
+               "run 20000\n")
+    log = run_lmp(script, tmp_path)
+    warnings = [line for line in log.splitlines() if "roundings" in line]
+    report(f"cube pressed in by {fraction} of the roundings: {warnings}")
+    if fraction < 0.9:
+        assert not warnings
+    else:
+        assert len(warnings) == 1 and "WARNING" in warnings[0]
+        reached = float(warnings[0].split("overlapped by ")[1].split()[0])
+        assert 0.9 < reached < 1.0    # (the fall overshoots the rest a little)
 
 
 def incline(theta_deg, mu):
