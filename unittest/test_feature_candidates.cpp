@@ -249,12 +249,15 @@ TEST(CandidateCache, KeepsTheFullTestsContactsThroughListBuilds)
         }
       numneigh.resize(n);
       firstneigh.resize(n);
+      // (the farthest two bodies listed may be apart: their bounds and the skin)
+      double reach = 0.0;
+      for (int i = 0; i < n; i++) reach = std::max(reach, 2 * body[i].view().bound + skin);
       for (int i = 0; i < n; i++) {
         numneigh[i] = (int) neigh[i].size();
         firstneigh[i] = neigh[i].data();
       }
-      cache.open(margin, step > 0, n, tag.data(), quat.data(), n, ilist.data(), numneigh.data(),
-                 firstneigh.data(), ~0);
+      cache.open(margin, reach, step > 0, n, tag.data(), quat.data(), n, ilist.data(),
+                 numneigh.data(), firstneigh.data(), ~0);
     }
     cache.account(n, quat.data(), type.data(), core_radius.data());
     const long long listed_before = cache.listed;

@@ -38,9 +38,11 @@
    starts with nothing.
 
    Layout: per pair of the neighbor list an int, the place of its list among
-   16-bit words (-1: none yet); there a 24-byte header (the separation and the
-   base, j's index, the count of candidates and the room for them) and the
-   candidates. The words lie in blocks of 64k that are never given back nor
+   16-bit words (-1: none yet); there an 18-byte header (the base, j's index,
+   the separation in steps of reach / 32767, reach bounding the separation of
+   any pair listed, the count of candidates and the room for them) and the
+   candidates. (The steps' rounding is counted in the base: below 3e-5 of
+   reach, where the margin is a tenth of the neighbor skin.) The words lie in blocks of 64k that are never given back nor
    moved (one growing array, reallocated, held twice the memory in freed
    copies); a list lies in one block. A list made again takes its old place when
    the room suffices; words no candidate uses (lists gone, room left by shorter
@@ -68,12 +70,16 @@ class CandidateCache {
   // At a neighbor list build (carry) or a run's setup (!carry): the atoms' orientations
   // and the pairs' lists carried over by atom ID from the last list (all fresh without
   // carry). The pairs: those of the neighbor list (inum, ilist, numneigh, firstneigh,
-  // the neighbor indices masked by mask), index first_pair(ii) + jj from now on.
+  // the neighbor indices masked by mask), index first_pair(ii) + jj from now on; reach:
+  // the farthest a pair asked for may be apart (the neighbor cutoff).
   template <class Tag>
-  void open(double margin_in, bool carry, int nall, const Tag *tag, double **quat, int inum,
-            const int *ilist, const int *numneigh, int *const *firstneigh, int mask)
+  void open(double margin_in, double reach, bool carry, int nall, const Tag *tag, double **quat,
+            int inum, const int *ilist, const int *numneigh, int *const *firstneigh, int mask)
   {
     margin = margin_in;
+    const double unit_in = std::max(reach, 1e-300) / SEP_STEPS;
+    carry = carry && unit_in == unit;    // (the separations kept are in the old steps)
+    unit = unit_in;
     index_by_tag(carry);
     // (this build's arrays made anew, those of the last one given back at the end: the
     // memory between builds holds one build's)
@@ -189,7 +195,7 @@ class CandidateCache {
     bool holds = at >= 0;
     if (holds) {
       h = head_at(at);
-      const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
+      const Vec3 d = sep - listed_sep(h);
       holds = std::sqrt(dot(d, d)) + turn + spent[i] + spent[j] - h.base <= margin;
     }
     if (!holds) {
@@ -202,9 +208,11 @@ class CandidateCache {
         at = place[p] = take(HEADER + (int) scratch.size());
         h.room = (unsigned short) scratch.size();
       }
-      // the separation as floats, their rounding counted in
-      for (int k = 0; k < 3; k++) h.sep[k] = (float) (k == 0 ? sep.x : k == 1 ? sep.y : sep.z);
-      const Vec3 d = sep - Vec3{h.sep[0], h.sep[1], h.sep[2]};
+      // the separation in steps, their rounding counted in
+      const double to_steps[3] = {sep.x / unit, sep.y / unit, sep.z / unit};
+      for (int k = 0; k < 3; k++)
+        h.sep[k] = (short) std::lround(std::min(std::max(to_steps[k], -SEP_STEPS), SEP_STEPS));
+      const Vec3 d = sep - listed_sep(h);
       h.base = rounded_down(spent[i] + spent[j] - (turn + std::sqrt(dot(d, d))));
       h.j = j;
       h.count = n < 0 ? FULL : (unsigned short) n;
@@ -242,14 +250,19 @@ class CandidateCache {
 
  private:
   struct Head {
-    float sep[3];            // x_i - x_j when listed
     float base;              // spent turns less both turns and the separation's rounding then
     int j;                   // j's index
+    short sep[3];            // x_i - x_j when listed, in steps of unit
     unsigned short count;    // candidates (FULL: the pair is tested in full)
     unsigned short room;     // candidates its place holds
   };
   static int candidates(const Head &h) { return h.count == FULL ? 0 : h.count; }
-  static constexpr int HEADER = sizeof(Head) / sizeof(FeatureCandidate);
+  // (the fields one after another, without the struct's padding)
+  static constexpr size_t HEAD_BYTES = 2 * 4 + 3 * 2 + 2 + 2;
+  static constexpr int HEADER = HEAD_BYTES / sizeof(FeatureCandidate);
+  static constexpr double SEP_STEPS = 32767.0;
+  double unit = 0.0;    // the separation's step
+  Vec3 listed_sep(const Head &h) const { return {h.sep[0] * unit, h.sep[1] * unit, h.sep[2] * unit}; }
   static constexpr int BLOCK_BITS = 16, BLOCK = 1 << BLOCK_BITS;
   static constexpr unsigned short FULL = 0xFFFF;
   struct TagAt {
@@ -280,10 +293,23 @@ class CandidateCache {
   Head head_at(int at) const
   {
     Head h;
-    std::memcpy(&h, word(at), sizeof h);
+    const char *w = reinterpret_cast<const char *>(word(at));
+    std::memcpy(&h.base, w, 4);
+    std::memcpy(&h.j, w + 4, 4);
+    std::memcpy(h.sep, w + 8, 6);
+    std::memcpy(&h.count, w + 14, 2);
+    std::memcpy(&h.room, w + 16, 2);
     return h;
   }
-  void set_head(int at, const Head &h) { std::memcpy(word(at), &h, sizeof h); }
+  void set_head(int at, const Head &h)
+  {
+    char *w = reinterpret_cast<char *>(word(at));
+    std::memcpy(w, &h.base, 4);
+    std::memcpy(w + 4, &h.j, 4);
+    std::memcpy(w + 8, h.sep, 6);
+    std::memcpy(w + 14, &h.count, 2);
+    std::memcpy(w + 16, &h.room, 2);
+  }
 
   FeatureCandidate *word(int at) { return blocks[at >> BLOCK_BITS].data() + (at & (BLOCK - 1)); }
   const FeatureCandidate *word(int at) const

@@ -301,8 +301,8 @@ void PairExaDEMPolyhedron::prepare_pairs()
                      atom->nlocal + atom->nghost != cache.atoms())) {
     // (a setup starts afresh: shapes and coefficients may have changed)
     const bool carry = !update->setupflag && cache_build >= 0 && atom->tag_enable;
-    cache.open(margin, carry, atom->nlocal + atom->nghost, atom->tag, avec->quat, list->inum,
-               list->ilist, list->numneigh, list->firstneigh, NEIGHMASK);
+    cache.open(margin, neighbor->cutneighmax, carry, atom->nlocal + atom->nghost, atom->tag,
+               avec->quat, list->inum, list->ilist, list->numneigh, list->firstneigh, NEIGHMASK);
     cache_build = neighbor->ncalls;
   }
   place_bodies();
