@@ -161,7 +161,6 @@ void FixExaDEMContactHistory::store_partners(bool once)
     ExaDEM::reverse_comm_fix_variable(comm, this);
   }
   listed_once = once;
-  lists_read = false;
   note_longest_list(nlocal_neigh);
   // atoms added since the lists were built (by fixes' pre_exchange) have none
   for (int i = nlocal_neigh; i < atom->nlocal; i++) npartner[i] = 0;
@@ -240,7 +239,9 @@ int FixExaDEMContactHistory::pack_exchange(int i, double *buf)
   return n;
 }
 
-// (read back into the pool: their memory given back)
+// (read back into the pool: their memory given back. A neighbor list build with
+// no copy out of the pool since the last one, as rerun and the replica methods make
+// them, finds no lists, and the pool begins afresh.)
 void FixExaDEMContactHistory::release_partners()
 {
   std::vector<tagint>().swap(partner_ids);
@@ -249,7 +250,7 @@ void FixExaDEMContactHistory::release_partners()
   ipage_atom->reset();
   dpage_atom->reset();
   for (int i = 0; i < atom->nlocal; i++) npartner[i] = 0;
-  lists_read = true;
+  listed_once = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -273,9 +274,6 @@ void FixExaDEMContactHistory::post_neighbor()
     maxatom = nall;
     firstflag = (int **) memory->smalloc(maxatom * sizeof(int *), "exadem/history:firstflag");
   }
-  if (lists_read)
-    error->one(FLERR, "fix EXADEM/HISTORY: a neighbor list build without the contact history "
-               "stored before it (the contacts would be lost)");
 
   if (!listed_once) pool.clear();
   // (listed once: per slot, taken as it was, or mirrored)

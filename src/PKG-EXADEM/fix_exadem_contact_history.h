@@ -100,7 +100,6 @@ class FixExaDEMContactHistory : public FixNeighHistory {
   std::vector<double> partner_values;
   bool listed_once = false;
   int &entry_slot(int i, int m) { return partner_slots[(partner[i] - partner_ids.data()) + m]; }
-  bool lists_read = false;    // read back into the pool since they were made
   void store_partners(bool once);    // the pool into the lists
   void list_at_both();               // lists made once: each contact at both atoms
   void release_partners();
