@@ -41,8 +41,9 @@
    16-bit words (-1: none yet); there an 18-byte header (the base, j's index,
    the separation in steps of reach / 32767, reach bounding the separation of
    any pair listed, the count of candidates and the room for them) and the
-   candidates. (The steps' rounding is counted in the base: below 3e-5 of
-   reach, where the margin is a tenth of the neighbor skin.) The words lie in blocks of 64k that are never given back nor
+   candidates. (The steps' rounding, at most 2.6e-5 of reach, is counted in
+   the base; the margin, a tenth of the neighbor skin by default, is far
+   larger.) The words lie in blocks of 64k that are never given back nor
    moved (one growing array, reallocated, held twice the memory in freed
    copies); a list lies in one block. A list made again takes its old place when
    the room suffices; words no candidate uses (lists gone, room left by shorter
@@ -108,8 +109,6 @@ class CandidateCache {
       pairs_of[ilist[ii]] = first[ii];
       npairs_of[ilist[ii]] = numneigh[ilist[ii]];
     }
-    // (room to spare, so that the array follows the pair count without reallocating
-    // at each build)
     place.assign(first[inum], -1);
     if (!carry) used = 0;
     // a list carried stays where it is; its header takes the new index of j, and its
