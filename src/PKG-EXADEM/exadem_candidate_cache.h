@@ -248,7 +248,9 @@ class CandidateCache {
   size_t squeeze_slack = 1 << 16;       // words beyond an eighth unused before one (a block)
 
  private:
-  struct Head {
+  // (packed, and copied whole: a header put together field by field and then copied
+  // whole stalled the load of the copy, 4% of the settled octahedra bed's time)
+  struct __attribute__((packed)) Head {
     float base;              // spent turns less both turns and the separation's rounding then
     int j;                   // j's index
     short sep[3];            // x_i - x_j when listed, in steps of unit
@@ -256,9 +258,8 @@ class CandidateCache {
     unsigned short room;     // candidates its place holds
   };
   static int candidates(const Head &h) { return h.count == FULL ? 0 : h.count; }
-  // (the fields one after another, without the struct's padding)
-  static constexpr size_t HEAD_BYTES = 2 * 4 + 3 * 2 + 2 + 2;
-  static constexpr int HEADER = HEAD_BYTES / sizeof(FeatureCandidate);
+  static_assert(sizeof(Head) == 18, "a list's header is 18 bytes");
+  static constexpr int HEADER = sizeof(Head) / sizeof(FeatureCandidate);
   static constexpr double SEP_STEPS = 32767.0;
   double unit = 0.0;    // the separation's step
   Vec3 listed_sep(const Head &h) const { return {h.sep[0] * unit, h.sep[1] * unit, h.sep[2] * unit}; }
@@ -292,23 +293,10 @@ class CandidateCache {
   Head head_at(int at) const
   {
     Head h;
-    const char *w = reinterpret_cast<const char *>(word(at));
-    std::memcpy(&h.base, w, 4);
-    std::memcpy(&h.j, w + 4, 4);
-    std::memcpy(h.sep, w + 8, 6);
-    std::memcpy(&h.count, w + 14, 2);
-    std::memcpy(&h.room, w + 16, 2);
+    std::memcpy(&h, word(at), sizeof h);
     return h;
   }
-  void set_head(int at, const Head &h)
-  {
-    char *w = reinterpret_cast<char *>(word(at));
-    std::memcpy(w, &h.base, 4);
-    std::memcpy(w + 4, &h.j, 4);
-    std::memcpy(w + 8, h.sep, 6);
-    std::memcpy(w + 14, &h.count, 2);
-    std::memcpy(w + 16, &h.room, 2);
-  }
+  void set_head(int at, const Head &h) { std::memcpy(word(at), &h, sizeof h); }
 
   FeatureCandidate *word(int at) { return blocks[at >> BLOCK_BITS].data() + (at & (BLOCK - 1)); }
   const FeatureCandidate *word(int at) const

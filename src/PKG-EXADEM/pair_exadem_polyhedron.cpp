@@ -164,6 +164,7 @@ void PairExaDEMPolyhedron::init_style()
   core_inradius.assign(atom->ntypes + 1, 0.0);
   core_reach.assign(atom->ntypes + 1, 0.0);
   type_vertices.assign(atom->ntypes + 1, 0);
+  type_view.assign(atom->ntypes + 1, ExaDEM::BodyView{});
   for (int t = 1; t <= atom->ntypes; t++) {
     const ExaDEM::Shape *s = shapes->shape_of_type(t);
     if (s && !(s->radius > 0.0)) minimal = t;
@@ -174,6 +175,7 @@ void PairExaDEMPolyhedron::init_style()
     core_inradius[t] = MAX(inner, 0.0);
     if (s) core_reach[t] = s->bounding_radius - s->radius;
     if (s) type_vertices[t] = s->nvertices();
+    if (s) type_view[t] = shape_view(*s);
   }
   margin = feature_margin >= 0.0 ? feature_margin : 0.1 * neighbor->skin;
   cache_build = -1;
@@ -247,15 +249,13 @@ void PairExaDEMPolyhedron::place(int i)
   placed[i] = 1;
 }
 
-ExaDEM::BodyView PairExaDEMPolyhedron::view(int i)
+// A shape's part of the views of its bodies: its features, at scale 1, not placed.
+ExaDEM::BodyView PairExaDEMPolyhedron::shape_view(const ExaDEM::Shape &s)
 {
-  if (!placed[i]) place(i);
-  const ExaDEM::Shape &s = *shapes->shape_of_type(atom->type[i]);
-  const double si = avec->scale[i];
-  return {space_vertex.data() + vertex_at[i],
+  return {nullptr,
           nullptr,
           s.face_normals.data(),
-          rotation.data() + 9 * (size_t) i,
+          nullptr,
           s.edge_inward.data(),
           s.edges.data(),
           s.edge_faces.data(),
@@ -266,9 +266,24 @@ ExaDEM::BodyView PairExaDEMPolyhedron::view(int i)
           s.nvertices(),
           s.nedges(),
           s.nfaces(),
-          si * s.radius,
-          {atom->x[i][0], atom->x[i][1], atom->x[i][2]},
-          si * s.bounding_radius};
+          s.radius,
+          {0.0, 0.0, 0.0},
+          s.bounding_radius};
+}
+
+// (the type's view completed: a view per neighbor pair, made from the shape's own
+// arrays, was 4% of the time of a settled octahedra bed)
+ExaDEM::BodyView PairExaDEMPolyhedron::view(int i)
+{
+  if (!placed[i]) place(i);
+  ExaDEM::BodyView b = type_view[atom->type[i]];
+  const double si = avec->scale[i];
+  b.vertex = space_vertex.data() + vertex_at[i];
+  b.rot = rotation.data() + 9 * (size_t) i;
+  b.radius *= si;
+  b.center = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+  b.bound *= si;
+  return b;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -36,6 +36,10 @@ PairStyle(exadem/polyhedron,PairExaDEMPolyhedron);
 
 #include <vector>
 
+namespace ExaDEM {
+struct Shape;
+}
+
 namespace LAMMPS_NS {
 
 class PairExaDEMPolyhedron : public PairExaDEM {
@@ -85,6 +89,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   std::vector<double> rotation;
   std::vector<char> placed;
   std::vector<int> type_vertices;
+  std::vector<ExaDEM::BodyView> type_view;    // per type: the shape's part of view()
   bigint counted_step;
   double local_counts[6];    // the feature kinds, the pairs of bodies in contact, the deepest overlap
   // per type: the radius of the ball about the mass center inside the core; pair
@@ -123,6 +128,7 @@ class PairExaDEMPolyhedron : public PairExaDEM {
   [[noreturn]] void too_many_error(tagint i, tagint j, int n);
   void check_deep_contacts();
   ExaDEM::BodyView view(int i);
+  static ExaDEM::BodyView shape_view(const ExaDEM::Shape &s);
 };
 
 }    // namespace LAMMPS_NS
