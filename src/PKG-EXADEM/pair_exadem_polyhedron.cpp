@@ -272,7 +272,7 @@ ExaDEM::BodyView PairExaDEMPolyhedron::shape_view(const ExaDEM::Shape &s)
 }
 
 // (the type's view completed: a view per neighbor pair, made from the shape's own
-// arrays, was 4% of the time of a settled octahedra bed)
+// arrays, was 4% of the instructions of a settled octahedra bed)
 ExaDEM::BodyView PairExaDEMPolyhedron::view(int i)
 {
   if (!placed[i]) place(i);
