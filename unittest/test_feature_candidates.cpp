@@ -178,6 +178,70 @@ TEST(FeatureCandidates, MissContactsBeyondTheMargin)
   EXPECT_GT(differ, 20);
 }
 
+// The edge-pair screen (crossing_stays_off): two random segments, each of a body about
+// its own center, the lines' closest point on the first beyond one of its ends. Moved
+// within the margin as the cache bounds motion (one center shifted, both turned), the
+// closest point stays beyond that end whenever the screen said so; the screen holds
+// for most such pairs (or it would save nothing); motions of ten margins do bring some
+// of them inside (the bound is not far looser than the motion).
+void screened_segments(double motion_in_margins, int &screened, int &near, int &broken)
+{
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<double> uni(-0.5, 0.5);
+  const double margin = 0.01;
+  screened = near = broken = 0;
+  // height of q's end over the plane through rs across pq's part normal to it, and
+  // of p's (closest point beyond q: h_q < 0; beyond p: h_p > 0)
+  auto heights = [](Vec3 p, Vec3 q, Vec3 r, Vec3 s, double &h_p, double &h_q) {
+    const Vec3 u = q - p, v = s - r;
+    const Vec3 w = u - (dot(u, v) / dot(v, v)) * v;
+    h_p = dot(p - r, (1.0 / length(w)) * w);
+    h_q = h_p + length(w);
+  };
+  for (int trial = 0; trial < 200000; trial++) {
+    const Vec3 ci = {0.0, 0.0, 0.0}, cj = {uni(rng), uni(rng), 0.6 + 0.3 * uni(rng)};
+    const Vec3 p = {uni(rng), uni(rng), uni(rng)}, q = {uni(rng), uni(rng), uni(rng)};
+    const Vec3 r = cj + Vec3{uni(rng), uni(rng), uni(rng)}, s = cj + Vec3{uni(rng), uni(rng), uni(rng)};
+    double h_p, h_q;
+    heights(p, q, r, s, h_p, h_q);
+    if (!(h_q < 0.0 || h_p > 0.0) || segment_distance_sq(p, q, r, s) > 0.04) continue;
+    near++;
+    if (!crossing_stays_off(p, q, r, s, margin)) continue;
+    screened++;
+    const double ri = std::max(length(p - ci), length(q - ci));
+    const double rj = std::max(length(r - cj), length(s - cj));
+    const Vec3 shift = {uni(rng), uni(rng), uni(rng)};
+    const Turn ti = random_turn(rng, 1.0), tj = random_turn(rng, 1.0);
+    const Quat one = {1.0, 0.0, 0.0, 0.0};
+    const double target = motion_in_margins * margin * (0.5 + uni(rng));
+    auto bound = [&](double f) {
+      return f * length(shift) + turn_bound(one, ti.q(f), ri) + turn_bound(one, tj.q(f), rj);
+    };
+    double f = 1.0;
+    while (bound(f) > target) f *= 0.99;
+    const Quat qi = ti.q(f), qj = tj.q(f);
+    const Vec3 dj = cj + f * shift;
+    double h_p1, h_q1;
+    heights(ci + rotate(qi, p - ci), ci + rotate(qi, q - ci), dj + rotate(qj, r - cj),
+            dj + rotate(qj, s - cj), h_p1, h_q1);
+    if ((h_q < 0.0 && !(h_q1 < 0.0)) || (h_p > 0.0 && !(h_p1 > 0.0))) broken++;
+  }
+}
+
+TEST(FeatureCandidates, EdgePairScreenHoldsWithinTheMargin)
+{
+  int screened, near, broken;
+  screened_segments(1.0, screened, near, broken);
+  std::printf("[ measured ] edge pairs within 0.2 whose lines' closest point lies beyond an end: "
+              "%d, screened %d, crossed within the margin %d\n", near, screened, broken);
+  EXPECT_GT(near, 2000);
+  EXPECT_GT(screened, near / 2);
+  EXPECT_EQ(broken, 0);
+  screened_segments(10.0, screened, near, broken);
+  std::printf("[ measured ] moved by ten margins: %d of %d screened pairs crossed\n", broken, screened);
+  EXPECT_GT(broken, 0);
+}
+
 // Bodies moving and turning through one another, their indices shuffled and their
 // pairs listed either way round at each "neighbor list build": at every step the
 // cache's candidates give the full test's contacts, while most steps reuse lists.

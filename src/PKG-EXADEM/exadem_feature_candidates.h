@@ -17,7 +17,9 @@
    more than it moves their points, so until the points of the two cores have
    moved by the margin in all (one center against the other, plus each body's
    turn; the caller keeps that account) no other feature pair comes within
-   reach. candidate_contacts() then finds the contacts feature_contacts() finds,
+   reach (edge pairs whose lines' closest points stay beyond an end of an edge
+   meanwhile are left out: they make no edge-edge contact). candidate_contacts()
+   then finds the contacts feature_contacts() finds,
    in the same order and with the same values, testing only the listed pairs
    with the same feature functions (in the turning octahedra drum, 7 candidates
    per pair of overlapping bounding spheres, of the 420 feature pairs of two
@@ -104,6 +106,44 @@ EXADEM_INLINE double segment_distance_sq(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
   return best;
 }
 
+// Whether the closest points of the lines through edges pq (of one body) and rs (of the
+// other) stay off the interior of pq until the points of the two cores have moved by
+// the margin in all: then no edge-edge contact of the two comes within it. The lines'
+// closest point on pq is where pq crosses the plane through line rs whose normal n is
+// the part of u = q - p across v = s - r; an end of pq beyond that plane by h stays
+// beyond it while h exceeds the margin (the end against rs) plus the end's distance to
+// rs times the turn of n. The turns move the ends by at most the margin in all, so
+// |du|/|u| + |dv|/|v| <= 2 margin / l (l the shorter edge); the unit vectors along u and
+// v turn by at most (pi/2) of that, w (the part of u/|u| across v/|v|, |w| = the sine of
+// the edges' angle) changes by at most twice their turns, 2 pi margin / l, and n = w/|w|
+// turns by at most asin(2 pi margin / (l |w|)) <= pi^2 margin / (l |w|). (Two thirds of
+// the edge pairs within reach in the settled octahedra bed of bench/exadem_drum lie so.)
+EXADEM_INLINE bool crossing_stays_off(Vec3 p, Vec3 q, Vec3 r, Vec3 s, double margin)
+{
+  const Vec3 u = q - p, v = s - r;
+  const double uu = dot(u, u), vv = dot(v, v);
+  if (!(uu > 0.0 && vv > 0.0)) return false;
+  const Vec3 w = u - (dot(u, v) / vv) * v;    // |w| = |u| sin(angle)
+  const double wl = length(w), ul = std::sqrt(uu), ell = std::min(ul, std::sqrt(vv));
+  const double sin_angle = wl / ul;
+  constexpr double PI = 3.14159265358979323846;
+  if (!(2.0 * PI * margin < ell * sin_angle)) return false;    // (no bound on n's turn)
+  const double turn_n = PI * PI * margin / (ell * sin_angle);
+  const Vec3 n = (1.0 / wl) * w;
+  const double h_p = dot(p - r, n), h_q = h_p + wl;    // heights of p and q over the plane
+  auto slack = [&](Vec3 end) {
+    return (margin + std::sqrt(point_segment_distance_sq(end, r, s)) * turn_n) * (1.0 + 1e-9);
+  };
+  return (h_q < 0.0 && -h_q > slack(q)) || (h_p > 0.0 && h_p > slack(p));
+}
+
+// An edge pair within reach whose lines' closest points stay off either edge's interior
+// (crossing_stays_off) makes no edge-edge contact within the margin.
+EXADEM_INLINE bool edges_may_cross(Vec3 p, Vec3 q, Vec3 r, Vec3 s, double margin)
+{
+  return !crossing_stays_off(p, q, r, s, margin) && !crossing_stays_off(r, s, p, q, margin);
+}
+
 // A wide pair's edge pairs within reach, put(EDGE_EDGE, ei, ej): the edges near the
 // other body's bounding sphere (of a body of more than NW edges, all of them, screened
 // in the loop), each pair's bounding spheres first.
@@ -139,7 +179,8 @@ void wide_edge_candidates(const BodyView &i, const BodyView &j, double margin, d
       const Vec3 dm = mid_i - 0.5 * (pj + qj);
       const double lim = lim_i + 0.5 * length(qj - pj);
       if (dot(dm, dm) > lim * lim) continue;
-      if (segment_distance_sq(p, q, pj, qj) < reach * reach) put(EDGE_EDGE, ei, ej);
+      if (segment_distance_sq(p, q, pj, qj) < reach * reach && edges_may_cross(p, q, pj, qj, margin))
+        put(EDGE_EDGE, ei, ej);
     }
   }
 }
@@ -293,8 +334,8 @@ int feature_candidates_of(const BodyView &i_turned, const BodyView &j_turned, do
         // (the closest point of each edge in the other's wedge: an end of it that high)
         if (!beside(up_ei, j, ej) || !beside(up_i[j.edges[2 * ej]] | up_i[j.edges[2 * ej + 1]], i, ei))
           continue;
-        if (segment_distance_sq(p, q, j.vertex[j.edges[2 * ej]], j.vertex[j.edges[2 * ej + 1]]) <
-            reach * reach)
+        const Vec3 r = j.vertex[j.edges[2 * ej]], s = j.vertex[j.edges[2 * ej + 1]];
+        if (segment_distance_sq(p, q, r, s) < reach * reach && edges_may_cross(p, q, r, s, margin))
           put(EDGE_EDGE, ei, ej);
       }
     }
